@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(seareq VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Dynamic requirements of series-elastic actuators for running legs")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SEAREQ_WERROR "Treat compiler warnings as errors" OFF)
+option(SEAREQ_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SEAREQ_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Odeint, Math
+find_package(TBB REQUIRED CONFIG)
+find_package(tomlplusplus REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+
+include(cmake/SeareqLayer.cmake)
+
+# The layers of DESIGN.md §8, in dependency order: each links only the ones above it.
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(SEAREQ_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()
+if(SEAREQ_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+if(bench_sources)
+  add_executable(seareq_bench ${bench_sources})
+  target_link_libraries(seareq_bench PRIVATE seareq::report benchmark::benchmark_main)
+  seareq_warnings(seareq_bench)
+endif()

@@ -1,0 +1,45 @@
+# seareq_layer(NAME DEPS <targets...>)
+# Declares the library target seareq_<NAME> for src/<NAME>: its sources are src/<NAME>/*.cpp, its public
+# headers live in src/<NAME>/include/seareq/<NAME>/. Only the listed dependencies are visible to it, so an
+# include from a layer below fails to compile instead of creeping in.
+function(seareq_layer name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  set(target seareq_${name})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  if(sources)
+    add_library(${target} STATIC ${sources})
+    target_include_directories(${target} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/${name}/include")
+    target_link_libraries(${target} PUBLIC ${ARG_DEPS})
+    seareq_warnings(${target})
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/${name}/include")
+    target_link_libraries(${target} INTERFACE ${ARG_DEPS})
+  endif()
+  add_library(seareq::${name} ALIAS ${target})
+endfunction()
+
+function(seareq_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  if(SEAREQ_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# seareq_tests(LAYER DEPS <targets...>): one GoogleTest executable per layer from tests/<LAYER>/*_test.cpp.
+function(seareq_tests layer)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp")
+  if(NOT sources)
+    return()
+  endif()
+  set(target seareq_${layer}_tests)
+  add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE SEAREQ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               SEAREQ_BINARY="$<TARGET_FILE:seareq>")
+  add_dependencies(${target} seareq)  # tests of the command line run the built binary
+  seareq_warnings(${target})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()

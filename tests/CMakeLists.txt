@@ -1,0 +1,13 @@
+include(GoogleTest)
+# One executable per layer; drop a tests/<layer>/<name>_test.cpp and it is picked up.
+seareq_tests(sampling DEPS seareq::sampling)
+seareq_tests(slip     DEPS seareq::slip)
+seareq_tests(ode      DEPS seareq::ode)
+seareq_tests(leg      DEPS seareq::leg)
+seareq_tests(control  DEPS seareq::control)
+seareq_tests(actuator DEPS seareq::actuator seareq::ode)
+seareq_tests(sim      DEPS seareq::sim)
+seareq_tests(study    DEPS seareq::study)
+seareq_tests(io       DEPS seareq::io)
+seareq_tests(report   DEPS seareq::report)
+seareq_tests(apps     DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,76 @@
+// seareq trial: one gait sample through the pipeline's stages, as one JSON object on stdout.
+#include <cmath>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "seareq/core/error.hpp"
+#include "seareq/core/units.hpp"
+#include "seareq/slip/shooting.hpp"
+
+namespace seareq::app {
+namespace {
+
+struct TrialArgs {
+  double l0_m = 0.0, u_m_s = 0.0, v_m_s = 0.0, theta0_deg = 0.0;
+  double mass_kg = 3.0, gravity_m_s2 = kStandardGravity;
+};
+
+void require(bool ok, const char* key, double value, const char* allowed) {
+  if (!ok) throw InputError(key, format_number(value), allowed);
+}
+
+void validate(const TrialArgs& a) {
+  require(std::isfinite(a.l0_m) && a.l0_m > 0.0, "--l0", a.l0_m, "a leg length > 0 m");
+  require(std::isfinite(a.u_m_s), "--u", a.u_m_s, "a finite speed in m/s");
+  require(std::isfinite(a.v_m_s), "--v", a.v_m_s, "a finite speed in m/s");
+  require(std::isfinite(a.theta0_deg) && std::fabs(a.theta0_deg) < 90.0, "--theta0-deg", a.theta0_deg,
+          "an angle from the vertical with |theta0| < 90 deg");
+  require(std::isfinite(a.mass_kg) && a.mass_kg > 0.0, "--mass", a.mass_kg, "a body mass > 0 kg");
+  require(std::isfinite(a.gravity_m_s2) && a.gravity_m_s2 > 0.0, "--g", a.gravity_m_s2, "gravity > 0 m/s^2");
+}
+
+nlohmann::json slip_json(const slip::SlipRecord& r) {
+  nlohmann::json j;
+  j["status"] = std::string(slip::to_string(r.status));
+  j["roots"] = r.roots;
+  if (r.status == slip::SlipStatus::ok) {
+    j["k_opt"] = r.k_opt_n_per_m;
+    j["stance_time"] = r.stance_time_s;
+    j["r_min"] = r.r_min_m;
+    j["t_r_min"] = r.t_r_min_s;
+    j["y_mid"] = r.y_mid_m;
+    j["vaulting"] = r.vaulting;
+    j["compressions"] = r.compressions;
+    j["symmetry_error"] = r.symmetry_error;
+    j["liftoff"] = {{"theta_deg", rad_to_deg(r.liftoff.theta_rad)}, {"u", r.liftoff.u_m_s}, {"v", r.liftoff.v_m_s}};
+  }
+  return j;
+}
+
+void setup_trial(CLI::App& root) {
+  auto args = std::make_shared<TrialArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "trial", "Run one gait sample through the stages: Shooting K (slip); prints one JSON object");
+  cmd->add_option("--l0", args->l0_m, "SLIP rest leg length [m]")->required();
+  cmd->add_option("--u", args->u_m_s, "horizontal touchdown velocity, forward positive [m/s]")->required();
+  cmd->add_option("--v", args->v_m_s, "vertical touchdown velocity, up positive [m/s]")->required();
+  cmd->add_option("--theta0-deg", args->theta0_deg, "leg angle from the vertical at touchdown [deg]")->required();
+  cmd->add_option("--mass", args->mass_kg, "body mass carried by the leg [kg]")->capture_default_str();
+  cmd->add_option("--g", args->gravity_m_s2, "gravitational acceleration [m/s^2]")->capture_default_str();
+  cmd->callback([args] {
+    validate(*args);
+    const slip::SlipParams params{args->l0_m, args->u_m_s, args->v_m_s, deg_to_rad(args->theta0_deg),
+                                  args->mass_kg, args->gravity_m_s2};
+    nlohmann::json out;
+    out["slip"] = slip_json(slip::shoot_k(params));
+    std::cout << out.dump(2) << '\n';
+  });
+}
+
+}  // namespace
+
+SEAREQ_COMMAND(20, setup_trial);
+
+}  // namespace seareq::app

@@ -1,0 +1,75 @@
+// Invariants of the SLIP stance integration: energy, scaling, event location.
+#include "seareq/slip/stance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace seareq::slip {
+namespace {
+
+const SlipParams kWorked{0.375, 2.25, -0.6, deg_to_rad(40.0)};  // DESIGN §3 worked example
+constexpr double kWorkedK = 473.45;                               // close to its k_opt
+
+std::vector<double> uniform_times(double t_end, int n) {
+  std::vector<double> t(n);
+  for (int i = 0; i < n; ++i) t[i] = t_end * i / (n - 1);
+  return t;
+}
+
+TEST(Stance, ConservesEnergy) {
+  for (double k : {200.0, kWorkedK, 1500.0}) {
+    SCOPED_TRACE("k = " + std::to_string(k));
+    const StanceResult first = simulate_stance(kWorked, k, {});
+    ASSERT_EQ(first.end, StanceEnd::lifted_off);
+    std::vector<SlipState> states;
+    simulate_stance(kWorked, k, {}, false, uniform_times(first.t_end_s, 200), &states);
+    ASSERT_EQ(states.size(), 200u);
+    const double e0 = stance_energy(kWorked, k, touchdown_state(kWorked));
+    for (const SlipState& x : states) EXPECT_NEAR(stance_energy(kWorked, k, x), e0, 1e-9 * e0);
+  }
+}
+
+TEST(Stance, ScalingMassAndStiffnessTogetherLeavesTheTrajectoryUnchanged) {
+  SlipParams heavy = kWorked;
+  heavy.mass_kg *= 2.5;
+  const StanceResult light_run = simulate_stance(kWorked, kWorkedK, {});
+  const StanceResult heavy_run = simulate_stance(heavy, 2.5 * kWorkedK, {});
+  ASSERT_EQ(light_run.end, StanceEnd::lifted_off);
+  EXPECT_NEAR(heavy_run.t_end_s, light_run.t_end_s, 1e-12);
+  const auto times = uniform_times(light_run.t_end_s, 50);
+  std::vector<SlipState> a, b;
+  simulate_stance(kWorked, kWorkedK, {}, false, times, &a);
+  simulate_stance(heavy, 2.5 * kWorkedK, {}, false, times, &b);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(a[i][c], b[i][c], 1e-12);
+}
+
+TEST(Stance, LiftOffIsLocatedOnTheInterpolantNotAtAStep) {
+  const StanceResult run = simulate_stance(kWorked, kWorkedK, {});
+  ASSERT_EQ(run.end, StanceEnd::lifted_off);
+  EXPECT_NEAR(std::hypot(run.state_end[0], run.state_end[1]), kWorked.l0_m, 1e-13);
+  EXPECT_GT(run.state_end[0] * run.state_end[2] + run.state_end[1] * run.state_end[3], 0.0);  // extending
+}
+
+TEST(Stance, MinimumLegLengthIsWhereTheLegStopsShortening) {
+  const StanceResult run = simulate_stance(kWorked, kWorkedK, {});
+  std::vector<SlipState> around;
+  const std::vector<double> times{run.t_r_min_s - 1e-4, run.t_r_min_s + 1e-4};
+  simulate_stance(kWorked, kWorkedK, {}, false, times, &around);
+  for (const SlipState& x : around) EXPECT_GT(std::hypot(x[0], x[1]), run.r_min_m);
+  EXPECT_EQ(run.compressions, 1);
+}
+
+TEST(Stance, TooSoftALegCollapses) {
+  EXPECT_EQ(simulate_stance(kWorked, 5.0, {}).end, StanceEnd::collapsed);
+}
+
+TEST(Stance, ALegThatExtendsFromTouchdownHasNoStance) {
+  const SlipParams rising{0.375, 0.1, 1.0, deg_to_rad(10.0)};
+  EXPECT_EQ(simulate_stance(rising, 500.0, {}).end, StanceEnd::no_compression);
+}
+
+}  // namespace
+}  // namespace seareq::slip

@@ -1,0 +1,144 @@
+// `seareq sample` end to end: runs the built binary (SEAREQ_BINARY) and checks its output and exit status,
+// including the issue-2 done-check (the published IHS levels and seed out).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct RunResult {
+  int status = -1;     // exit status of the binary
+  std::string output;  // the stream that was captured
+};
+
+// Runs `seareq sample <args>` through the shell, capturing stdout (or, with capture_stderr, only stderr).
+RunResult run_sample(const std::string& args, bool capture_stderr = false) {
+  const std::string command = std::string("'") + SEAREQ_BINARY + "' sample " + args +
+                              (capture_stderr ? " 2>&1 >/dev/null" : " 2>/dev/null");
+  RunResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t count = 0;
+  while ((count = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), count);
+  const int wait_status = pclose(pipe);
+  result.status = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+  return result;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST(SampleCli, PrintsThePublishedIhsDesignAsJson) {
+  const RunResult run = run_sample("--method ihs --n 10 --dims 2 --seed 17 --format json");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto json = nlohmann::json::parse(run.output);
+  const std::vector<std::vector<int>> expected{{10, 8}, {8, 2}, {7, 5}, {9, 9}, {6, 10},
+                                               {5, 7},  {2, 6}, {4, 4}, {3, 1}, {1, 3}};
+  EXPECT_EQ(json.at("levels").get<std::vector<std::vector<int>>>(), expected);
+  EXPECT_EQ(json.at("seed_out").get<long long>(), 1207526547);
+  EXPECT_NEAR(json.at("metrics").at("mean_min_dist").get<double>(), 2.612355, 1e-6);
+  EXPECT_NEAR(json.at("metrics").at("std_min_dist").get<double>(), 0.646017, 1e-6);
+  EXPECT_TRUE(json.at("metrics").contains("cov_min_dist"));
+  // Unit cube, cell centres: level 10 of 10 → 0.95.
+  EXPECT_EQ(json.at("values").at(0).at(0).get<double>(), 0.95);
+  EXPECT_EQ(json.at("values").size(), 10u);
+}
+
+TEST(SampleCli, FourDimensionsSampleThePapersBoxAsCsvWithAHeader) {
+  const RunResult run = run_sample("--method lhs --n 7 --dims 4 --seed 3");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto lines = lines_of(run.output);
+  ASSERT_EQ(lines.size(), 8u);
+  EXPECT_EQ(lines[0], "sample,l0,u,v,theta0_deg,level_l0,level_u,level_v,level_theta0_deg");
+  const std::array<double, 4> lo{0.35, 1.5, -1.75, 35.0}, hi{0.40, 3.0, 0.5, 45.0};
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::istringstream row(lines[i]);
+    std::string field;
+    std::getline(row, field, ',');
+    EXPECT_EQ(field, std::to_string(i));
+    for (std::size_t d = 0; d < 4; ++d) {
+      std::getline(row, field, ',');
+      const double value = std::stod(field);
+      EXPECT_GT(value, lo[d]) << lines[i];
+      EXPECT_LT(value, hi[d]) << lines[i];
+    }
+  }
+}
+
+TEST(SampleCli, RandomJsonHasNoLevelsAndValuesRoundTrip) {
+  const RunResult run = run_sample("--method random --n 5 --dims 3 --seed 11 --format json");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto json = nlohmann::json::parse(run.output);
+  EXPECT_FALSE(json.contains("levels"));
+  // The first coordinate is the first draw: 11 · 16807 = 184877, scaled by 4.656612875e−10, printed exactly.
+  EXPECT_EQ(json.at("values").at(0).at(0).get<double>(), 184877 * 4.656612875e-10);
+  EXPECT_EQ(json.at("values").size(), 5u);
+}
+
+TEST(SampleCli, CsvAndJsonCarryTheSameValues) {
+  const RunResult csv = run_sample("--method ihs --n 6 --dims 3 --seed 5 --jitter --format csv");
+  const RunResult json = run_sample("--method ihs --n 6 --dims 3 --seed 5 --jitter --format json");
+  ASSERT_EQ(csv.status, 0);
+  ASSERT_EQ(json.status, 0);
+  const auto parsed = nlohmann::json::parse(json.output);
+  const auto lines = lines_of(csv.output);
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(lines[0], "sample,x1,x2,x3,level_x1,level_x2,level_x3");
+  std::istringstream row(lines[1]);
+  std::string field;
+  std::getline(row, field, ',');
+  for (int d = 0; d < 3; ++d) {
+    std::getline(row, field, ',');
+    EXPECT_EQ(std::stod(field), parsed.at("values").at(0).at(d).get<double>());
+  }
+}
+
+TEST(SampleCli, HelpNamesTheUnits) {
+  const RunResult run = run_sample("--help");
+  EXPECT_EQ(run.status, 0);
+  for (const char* text : {"--method", "--duplication", "--jitter", "theta0_deg", "m/s", "deg"}) {
+    EXPECT_NE(run.output.find(text), std::string::npos) << text;
+  }
+}
+
+TEST(SampleCli, BadArgumentsPrintOneLineAndExitTwo) {
+  struct Case {
+    std::string args;
+    std::string mentions;  // the argument (and value) the message must name
+  };
+  const std::vector<Case> cases{
+      {"--method sobol --n 10 --dims 2 --seed 1", "sobol"},
+      {"--method ihs --n 0 --dims 2 --seed 1", "--n"},
+      {"--method ihs --n ten --dims 2 --seed 1", "ten"},
+      {"--method ihs --n 10 --dims 0 --seed 1", "--dims"},
+      {"--method ihs --n 10 --dims 2 --seed 0", "--seed"},
+      {"--method ihs --n 10 --dims 2 --seed 2147483647", "2147483647"},
+      {"--method ihs --n 10 --dims 2 --seed 1 --duplication 0", "--duplication"},
+      {"--method ihs --n 10 --dims 2 --seed 1 --format xml", "xml"},
+      {"--method ihs --n 10 --dims 2", "--seed"},
+      {"--method ihs --n 10 --dims 2 --seed", "--seed"},
+  };
+  for (const Case& c : cases) {
+    const RunResult run = run_sample(c.args, /*capture_stderr=*/true);
+    EXPECT_EQ(run.status, 2) << c.args;
+    const auto lines = lines_of(run.output);
+    ASSERT_EQ(lines.size(), 1u) << c.args << "\n" << run.output;
+    EXPECT_NE(lines[0].find(c.mentions), std::string::npos) << c.args << ": " << lines[0];
+  }
+  // A rejected value leaves stdout empty.
+  EXPECT_EQ(run_sample("--method ihs --n 0 --dims 2 --seed 1").output, "");
+}
+
+}  // namespace

@@ -1,0 +1,125 @@
+// IHS against the published outputs of Burkardt's reference implementation (DESIGN.md §2), exactly, and the
+// Latin-hypercube property over many (dims, n, duplication, seed).
+#include "seareq/sampling/ihs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "seareq/core/error.hpp"
+#include "seareq/sampling/metrics.hpp"
+
+namespace seareq::sampling {
+namespace {
+
+constexpr std::int64_t kReferenceSeed = 17;
+constexpr int kReferenceDuplication = 5;
+
+TEST(IhsLevels, ReproducesPublishedTwoDimensionalDesign) {
+  MinimalStandardRng rng(kReferenceSeed);
+  const std::vector<int> levels = ihs_levels(2, 10, kReferenceDuplication, rng);
+  const std::vector<int> expected{10, 8, 8, 2, 7, 5, 9, 9, 6, 10, 5, 7, 2, 6, 4, 4, 3, 1, 1, 3};
+  EXPECT_EQ(levels, expected);
+  EXPECT_EQ(rng.seed(), 1207526547);
+  const SpacingMetrics metrics = spacing_metrics(std::span<const int>(levels), 2);
+  EXPECT_NEAR(metrics.mean_min_dist, 2.612355, 1e-6);
+  EXPECT_NEAR(metrics.std_min_dist, 0.646017, 1e-6);
+}
+
+struct PublishedSpacing {
+  int dims;
+  int n;
+  double mean_min_dist;
+  double std_min_dist;  // negative: not published
+};
+
+class IhsPublishedSpacing : public ::testing::TestWithParam<PublishedSpacing> {};
+
+TEST_P(IhsPublishedSpacing, MatchesReferenceTo1e6) {
+  const PublishedSpacing& ref = GetParam();
+  MinimalStandardRng rng(kReferenceSeed);
+  const std::vector<int> levels = ihs_levels(ref.dims, ref.n, kReferenceDuplication, rng);
+  ASSERT_TRUE(is_latin_hypercube(levels, ref.dims));
+  const SpacingMetrics metrics = spacing_metrics(std::span<const int>(levels), ref.dims);
+  EXPECT_NEAR(metrics.mean_min_dist, ref.mean_min_dist, 1e-6);
+  if (ref.std_min_dist >= 0.0) {
+    EXPECT_NEAR(metrics.std_min_dist, ref.std_min_dist, 1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Burkardt, IhsPublishedSpacing,
+                         ::testing::Values(PublishedSpacing{2, 10, 2.612355, 0.646017},
+                                           PublishedSpacing{3, 10, 4.250730, 0.381952},
+                                           PublishedSpacing{4, 10, 5.166268, 0.823054},
+                                           PublishedSpacing{2, 20, 3.939912, -1.0},
+                                           PublishedSpacing{2, 40, 5.416262, -1.0},
+                                           PublishedSpacing{2, 80, 7.629518, -1.0},
+                                           PublishedSpacing{2, 160, 11.037531, -1.0}),
+                         [](const ::testing::TestParamInfo<PublishedSpacing>& param_info) {
+                           // Appending avoids GCC 12's -Wrestrict false positive on "literal" + std::string.
+                           std::string name = "M";
+                           name += std::to_string(param_info.param.dims);
+                           name += "_N";
+                           name += std::to_string(param_info.param.n);
+                           return name;
+                         });
+
+TEST(IhsLevels, IsALatinHypercubeForManyCases) {
+  // A deterministic sweep (no global RNG); every failure names its case so it can be replayed.
+  int cases = 0;
+  for (int dims : {1, 2, 3, 4, 7}) {
+    for (int n : {1, 2, 3, 5, 10, 17, 31}) {
+      for (int duplication : {1, 2, 5}) {
+        for (std::int64_t seed : {std::int64_t{1}, std::int64_t{17}, std::int64_t{123456789},
+                                  std::int64_t{2147483646}}) {
+          MinimalStandardRng rng(seed);
+          const std::vector<int> levels = ihs_levels(dims, n, duplication, rng);
+          EXPECT_EQ(levels.size(), static_cast<std::size_t>(n) * dims);
+          EXPECT_TRUE(is_latin_hypercube(levels, dims))
+              << "dims=" << dims << " n=" << n << " duplication=" << duplication << " seed=" << seed;
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 5 * 7 * 3 * 4);
+}
+
+TEST(IhsLevels, IsDeterministicAndSeedDependent) {
+  MinimalStandardRng a(42), b(42), c(43);
+  const auto levels_a = ihs_levels(3, 25, 5, a);
+  EXPECT_EQ(levels_a, ihs_levels(3, 25, 5, b));
+  EXPECT_EQ(a.seed(), b.seed());
+  EXPECT_NE(levels_a, ihs_levels(3, 25, 5, c));
+}
+
+TEST(IhsLevels, DrawCountMatchesTheConstruction) {
+  // dims draws for the first point, then dims · duplication · count draws for count = n − 1 … 2.
+  const int dims = 3, n = 12, duplication = 4;
+  MinimalStandardRng rng(99);
+  ihs_levels(dims, n, duplication, rng);
+  long draws = dims;
+  for (int count = n - 1; count >= 2; --count) draws += static_cast<long>(dims) * duplication * count;
+  std::int32_t seed = 99;
+  for (long i = 0; i < draws; ++i) seed = minimal_standard_step(seed);
+  EXPECT_EQ(rng.seed(), seed);
+}
+
+TEST(IhsLevels, RejectsBadArgumentsNamingTheKey) {
+  MinimalStandardRng rng(1);
+  const auto key_of = [&](int dims, int n, int duplication) {
+    try {
+      ihs_levels(dims, n, duplication, rng);
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(key_of(0, 10, 5), "dims");
+  EXPECT_EQ(key_of(2, 0, 5), "n");
+  EXPECT_EQ(key_of(2, 10, 0), "duplication");
+  EXPECT_EQ(key_of(2, 1 << 20, 1 << 12), "duplication");
+}
+
+}  // namespace
+}  // namespace seareq::sampling

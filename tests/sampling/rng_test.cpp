@@ -1,0 +1,98 @@
+// The minimal standard generator: the recurrence, its classic check value, the integer mapping's conventions.
+#include "seareq/sampling/rng.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "seareq/core/error.hpp"
+
+namespace seareq::sampling {
+namespace {
+
+TEST(MinimalStandardStep, AgreesWithExactModularArithmetic) {
+  for (std::int64_t seed : {std::int64_t{1}, std::int64_t{17}, std::int64_t{127773}, std::int64_t{127774},
+                            std::int64_t{1207526547}, std::int64_t{2147483646}}) {
+    const std::int64_t exact = (16807 * seed) % 2147483647;
+    EXPECT_EQ(minimal_standard_step(static_cast<std::int32_t>(seed)), exact) << "seed=" << seed;
+  }
+}
+
+TEST(MinimalStandardStep, ReachesParkMillerCheckValue) {
+  // Park & Miller (1988): starting from 1, the 10 000th state is 1043618065.
+  std::int32_t seed = 1;
+  for (int i = 0; i < 10000; ++i) seed = minimal_standard_step(seed);
+  EXPECT_EQ(seed, 1043618065);
+}
+
+TEST(MinimalStandardRng, EveryDrawAdvancesOneStep) {
+  MinimalStandardRng rng(17);
+  std::int32_t seed = 17;
+  rng.next_unit();
+  seed = minimal_standard_step(seed);
+  EXPECT_EQ(rng.seed(), seed);
+  rng.next_int(5, 5);  // a one-value range still consumes a draw
+  seed = minimal_standard_step(seed);
+  EXPECT_EQ(rng.seed(), seed);
+  rng.next_int(0, 1000);
+  EXPECT_EQ(rng.seed(), minimal_standard_step(seed));
+}
+
+TEST(MinimalStandardRng, UnitDrawIsTheScaledState) {
+  MinimalStandardRng rng(17);
+  const double r = rng.next_unit();
+  EXPECT_EQ(r, static_cast<double>(rng.seed()) * 4.656612875e-10);
+  EXPECT_GT(r, 0.0);
+  EXPECT_LT(r, 1.0);
+}
+
+TEST(MinimalStandardRng, IntegerDrawFollowsTheRoundingFormula) {
+  // Replays the state and checks round((1 − r)(a − 0.5) + r(b + 0.5)), halves away from zero, clamped.
+  for (const auto& [a, b] : std::vector<std::pair<int, int>>{{1, 10}, {0, 0}, {0, 7}, {-3, 3}, {-10, -2}}) {
+    MinimalStandardRng rng(123);
+    std::int32_t seed = 123;
+    for (int i = 0; i < 2000; ++i) {
+      const int value = rng.next_int(a, b);
+      seed = minimal_standard_step(seed);
+      const double r = seed * 4.656612875e-10;
+      const double x = (1.0 - r) * (a - 0.5) + r * (b + 0.5);
+      int expected = static_cast<int>(x < 0 ? -std::floor(-x + 0.5) : std::floor(x + 0.5));
+      expected = std::clamp(expected, a, b);
+      ASSERT_EQ(value, expected) << "a=" << a << " b=" << b << " draw=" << i;
+    }
+  }
+}
+
+TEST(MinimalStandardRng, IntegerDrawCoversTheRangeRoughlyUniformly) {
+  MinimalStandardRng rng(2024);
+  std::vector<int> counts(10, 0);
+  const int draws = 100000;
+  for (int i = 0; i < draws; ++i) {
+    const int value = rng.next_int(1, 10);
+    ASSERT_GE(value, 1);
+    ASSERT_LE(value, 10);
+    ++counts[value - 1];
+  }
+  // Each count is binomial(1e5, 0.1): σ ≈ 95, so ±600 is a > 6σ band.
+  for (int count : counts) EXPECT_NEAR(count, draws / 10, 600);
+}
+
+TEST(MinimalStandardRng, RejectsSeedsOutsideTheStateSpace) {
+  for (std::int64_t bad : {std::int64_t{0}, std::int64_t{-5}, std::int64_t{2147483647}, std::int64_t{1} << 40}) {
+    try {
+      MinimalStandardRng rng(bad);
+      ADD_FAILURE() << "seed " << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "seed");
+    }
+  }
+  EXPECT_NO_THROW(MinimalStandardRng{kSeedMin});
+  EXPECT_NO_THROW(MinimalStandardRng{kSeedMax});
+}
+
+}  // namespace
+}  // namespace seareq::sampling

@@ -1,13 +1,18 @@
 // seareq trial: one gait sample through the pipeline's stages, as one JSON object on stdout.
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
+#include "seareq/sim/leg_trial.hpp"
 #include "seareq/slip/shooting.hpp"
+#include "trial_output.hpp"
 
 namespace seareq::app {
 namespace {
@@ -15,6 +20,12 @@ namespace {
 struct TrialArgs {
   double l0_m = 0.0, u_m_s = 0.0, v_m_s = 0.0, theta0_deg = 0.0;
   double mass_kg = 3.0, gravity_m_s2 = kStandardGravity;
+  double min_fold_deg = 10.0;
+  std::string posture = "pantograph";
+  std::string knee = "forward";
+  std::string trajectory_path;
+  std::string sea_spec;
+  std::string sea_initial = "steady";
 };
 
 void require(bool ok, const char* key, double value, const char* allowed) {
@@ -29,6 +40,22 @@ void validate(const TrialArgs& a) {
           "an angle from the vertical with |theta0| < 90 deg");
   require(std::isfinite(a.mass_kg) && a.mass_kg > 0.0, "--mass", a.mass_kg, "a body mass > 0 kg");
   require(std::isfinite(a.gravity_m_s2) && a.gravity_m_s2 > 0.0, "--g", a.gravity_m_s2, "gravity > 0 m/s^2");
+  require(std::isfinite(a.min_fold_deg) && a.min_fold_deg > 0.0 && a.min_fold_deg < 180.0, "--min-fold-deg",
+          a.min_fold_deg, "an interior joint angle in (0, 180) deg");
+  if (a.posture != "pantograph") throw InputError("--posture", a.posture, "pantograph");
+  if (a.knee != "forward" && a.knee != "backward") throw InputError("--knee", a.knee, "forward or backward");
+  if (a.sea_initial != "steady" && a.sea_initial != "unloaded")
+    throw InputError("--sea-initial", a.sea_initial, "steady or unloaded");
+}
+
+sim::LegSetup leg_setup(const TrialArgs& a) {
+  sim::LegSetup setup;
+  // The paper leg (Table 2) carrying the trial's body mass.
+  const leg::ChainModel<3> paper = leg::paper_leg(leg::MassModel::distal_point, a.gravity_m_s2);
+  setup.chain = leg::make_chain<3>(paper.links, a.mass_kg, a.gravity_m_s2);
+  setup.posture = leg::make_pantograph(a.knee == "forward" ? leg::KneeBranch::forward : leg::KneeBranch::backward,
+                                       deg_to_rad(a.min_fold_deg));
+  return setup;
 }
 
 nlohmann::json slip_json(const slip::SlipRecord& r) {
@@ -59,12 +86,45 @@ void setup_trial(CLI::App& root) {
   cmd->add_option("--theta0-deg", args->theta0_deg, "leg angle from the vertical at touchdown [deg]")->required();
   cmd->add_option("--mass", args->mass_kg, "body mass carried by the leg [kg]")->capture_default_str();
   cmd->add_option("--g", args->gravity_m_s2, "gravitational acceleration [m/s^2]")->capture_default_str();
+  cmd->add_option("--min-fold-deg", args->min_fold_deg, "smallest interior angle at ankle and knee [deg]")
+      ->capture_default_str();
+  cmd->add_option("--posture", args->posture, "posture rule of the redundant leg: pantograph")->capture_default_str();
+  cmd->add_option("--knee", args->knee, "knee branch: forward (cat-like) or backward")->capture_default_str();
+  cmd->add_option("--trajectory", args->trajectory_path, "write the time histories to this CSV file");
+  cmd->add_option("--sea", args->sea_spec,
+                  "SEA of knee and ankle (Eq. 10): wn_hz=W,xi=X,ks=K,rho=R [Hz, -, N*m/rad, 1/s]");
+  cmd->add_option("--sea-initial", args->sea_initial, "SEA initial state: steady or unloaded")->capture_default_str();
   cmd->callback([args] {
     validate(*args);
     const slip::SlipParams params{args->l0_m, args->u_m_s, args->v_m_s, deg_to_rad(args->theta0_deg),
                                   args->mass_kg, args->gravity_m_s2};
+    const std::optional<actuator::SeaParams> sea =
+        args->sea_spec.empty() ? std::nullopt : std::optional(parse_sea_spec(args->sea_spec));
+    const sim::LegSetup setup = leg_setup(*args);
+
+    const slip::SlipRecord record = slip::shoot_k(params);
     nlohmann::json out;
-    out["slip"] = slip_json(slip::shoot_k(params));
+    out["slip"] = slip_json(record);
+    std::optional<sim::IdealLegTrial> ideal;
+    std::optional<sim::SeaLegTrial> sea_trial;
+    if (record.status == slip::SlipStatus::ok) {
+      ideal = sim::run_ideal_leg(setup, params, record);
+      out["leg"] = leg_json(*ideal);
+      if (sea) {
+        const sim::SeaConfig config{*sea, *sea,
+                                    args->sea_initial == "steady" ? actuator::SeaInitial::steady
+                                                                  : actuator::SeaInitial::unloaded};
+        if (ideal->status == sim::LegStatus::ok) {
+          sea_trial = sim::run_sea_leg(setup, config, params, record, *ideal, !args->trajectory_path.empty());
+        }
+        out["sea"] = sea_json(sea_trial ? &*sea_trial : nullptr, *sea);
+      }
+    }
+    if (!args->trajectory_path.empty()) {
+      std::ofstream file(args->trajectory_path);
+      if (!file) throw InputError("--trajectory", args->trajectory_path, "a writable file path");
+      write_trajectory_csv(file, ideal ? &*ideal : nullptr, sea_trial ? &*sea_trial : nullptr);
+    }
     std::cout << out.dump(2) << '\n';
   });
 }

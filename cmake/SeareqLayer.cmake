@@ -39,7 +39,9 @@ function(seareq_tests layer)
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE SEAREQ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                SEAREQ_BINARY="$<TARGET_FILE:seareq>")
-  add_dependencies(${target} seareq)  # tests of the command line run the built binary
+  if(layer STREQUAL "apps")
+    add_dependencies(${target} seareq)  # tests of the command line run the built binary
+  endif()
   seareq_warnings(${target})
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

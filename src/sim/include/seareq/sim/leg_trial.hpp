@@ -1,0 +1,110 @@
+#pragma once
+// Stages 3 and 4 of the pipeline (DESIGN.md §4–5): the three-link leg performing one SLIP stance under the
+// impedance controller, first with ideal actuators, then with the knee and ankle torques passing through the
+// parametric SEA of Eq. 10 (the hip stays ideal). Failures are statuses, never exceptions or NaNs.
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "seareq/actuator/sea.hpp"
+#include "seareq/control/impedance.hpp"
+#include "seareq/leg/chain.hpp"
+#include "seareq/leg/posture.hpp"
+#include "seareq/ode/dense.hpp"
+#include "seareq/slip/shooting.hpp"
+
+namespace seareq::sim {
+
+// Everything about the robot and its controller a trial needs; immutable and shared by threads.
+struct LegSetup {
+  leg::ChainModel<3> chain = leg::paper_leg();
+  leg::PostureRule posture = leg::Pantograph{};
+  control::ImpedanceGains gains{};
+  ode::Tolerances tolerances{};
+  double t_max_s = 2.0;  // an ideal stance that has not lifted off by then has failed
+  int rmse_points = 200;  // N_pts of Eq. 11: instants uniformly spaced on [0, T], both ends included
+};
+
+enum class LegStatus {
+  ok,
+  unreachable,         // the SLIP stance needs a leg shorter than the posture rule's reach (or longer than the chain)
+  singular,            // the task Jacobian became singular
+  integration_failed,  // non-finite state, step-size underflow, or no lift-off by t_max
+};
+std::string_view to_string(LegStatus status);
+
+// Joint order everywhere: ankle, knee, hip.
+inline constexpr std::array<std::string_view, 3> kJointNames{"ankle", "knee", "hip"};
+using PerJoint = std::array<double, 3>;
+
+// The state of the leg at one output instant.
+struct LegSample {
+  double t_s;
+  double hip_x_m, hip_y_m;
+  std::array<double, 3> phi_rad;   // absolute link angles (foot, shin, thigh) from +x
+  PerJoint joint_rate_rad_s;       // relative joint rates: φ̇2−φ̇1, φ̇3−φ̇2, −φ̇3 (the body does not rotate)
+  PerJoint torque_nm;              // the torque each joint delivers
+  PerJoint power_w;                // torque × relative joint rate
+};
+
+struct JointEnvelope {
+  PerJoint peak_torque_nm{};  // max |τ| over the stance (output instants and every integration step)
+  PerJoint rms_torque_nm{};   // over the uniformly spaced output instants
+  PerJoint peak_speed_rad_s{};
+  PerJoint peak_power_w{};    // max |τ ω|
+};
+
+// Stage 3's result for one sample. trajectory holds setup.rmse_points samples when status == ok.
+struct IdealLegTrial {
+  LegStatus status = LegStatus::integration_failed;
+  double stance_time_s = 0.0;
+  double r_reach_min_m = 0.0;  // the posture rule's shortest reachable leg
+  double r_reach_max_m = 0.0;
+  JointEnvelope envelope{};
+  std::array<double, 6> touchdown_state{};  // (φ, φ̇) at t = 0: IK of the touchdown, rates from J⁻¹ (u, v, 0)
+  std::vector<LegSample> trajectory;
+  int steps = 0;
+};
+
+// Runs the ideal leg for the SLIP sample (stage 2's record must be ok) until lift-off (|p_hip| = l0 rising).
+IdealLegTrial run_ideal_leg(const LegSetup& setup, const slip::SlipParams& params, const slip::SlipRecord& record);
+
+enum class SeaStatus {
+  ok,
+  left_workspace,      // the hip left the posture rule's reach (or went below the paw)
+  singular,
+  integration_failed,  // non-finite state or step-size underflow
+};
+std::string_view to_string(SeaStatus status);
+
+struct SeaConfig {
+  actuator::SeaParams ankle;
+  actuator::SeaParams knee;
+  actuator::SeaInitial initial = actuator::SeaInitial::steady;
+};
+
+struct SeaLegSample {
+  double t_s;
+  double hip_x_m, hip_y_m;
+  double tau_ankle_nm, tau_knee_nm;  // what the SEAs deliver
+};
+
+// Stage 4's result for one sample at one SEA point.
+struct SeaLegTrial {
+  SeaStatus status = SeaStatus::integration_failed;
+  double t_failed_s = 0.0;  // when a failed run stopped; later instants hold its last position
+  double rmse_m = 0.0;      // RMSE of the hip's height against the ideal run over the ideal's output instants
+  double peak_torque_ankle_nm = 0.0, peak_torque_knee_nm = 0.0;
+  std::vector<SeaLegSample> trajectory;  // filled only when asked
+  int steps = 0;
+};
+
+// Runs the SEA leg for the ideal trial's stance time T (whatever the SEA leg does), from the same touchdown.
+SeaLegTrial run_sea_leg(const LegSetup& setup, const SeaConfig& sea, const slip::SlipParams& params,
+                        const slip::SlipRecord& record, const IdealLegTrial& ideal, bool keep_trajectory = false);
+
+// The N_pts instants of Eq. 11 on [0, T].
+std::vector<double> output_instants(double stance_time_s, int points);
+
+}  // namespace seareq::sim

@@ -1,0 +1,107 @@
+#include <algorithm>
+#include <cmath>
+
+#include "closed_loop.hpp"
+#include "seareq/sim/leg_trial.hpp"
+
+namespace seareq::sim {
+namespace {
+
+using detail::Evaluation;
+using detail::LegSystem;
+
+template <class Rule>
+SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConfig& sea, const slip::SlipParams& p,
+                          const slip::SlipRecord& record, const IdealLegTrial& ideal, bool keep_trajectory) {
+  SeaLegTrial out;
+  const leg::Reach reach = rule.reach(setup.chain);
+  const auto ankle = actuator::sea_coefficients(sea.ankle);
+  const auto knee = actuator::sea_coefficients(sea.knee);
+  bool singular = false;
+  const LegSystem<Rule, true> system{setup.chain, rule,  {record.k_opt_n_per_m, p.l0_m, setup.chain.body_mass_kg,
+                                     setup.chain.gravity_m_s2}, setup.gains, ankle, knee, &singular};
+
+  // The same touchdown as the ideal run; the SEAs start from the torque the controller asks for there.
+  const LegSample& first = ideal.trajectory.front();
+  std::array<double, detail::kSeaStateSize> x0{};
+  for (int i = 0; i < 3; ++i) x0[i] = ideal.touchdown_state[i];
+  {
+    for (int i = 3; i < 6; ++i) x0[i] = ideal.touchdown_state[i];
+    const auto theta = detail::load_angles(x0);
+    const auto sa = actuator::sea_initial_state(ankle, sea.initial, first.torque_nm[0], theta[0]);
+    const auto sk = actuator::sea_initial_state(knee, sea.initial, first.torque_nm[1], theta[1]);
+    x0[6] = sa.x1;
+    x0[7] = sa.x2;
+    x0[8] = sk.x1;
+    x0[9] = sk.x2;
+  }
+
+  ode::DenseRun<detail::kSeaStateSize> run(setup.tolerances);
+  run.start(x0, 0.0);
+  const std::size_t n = ideal.trajectory.size();
+  std::size_t next = 0;
+  double sum_sq = 0.0;
+  Evaluation e;
+  auto take = [&](double t, const std::array<double, detail::kSeaStateSize>& x, double hip_x, double hip_y) {
+    const double dy = hip_y - ideal.trajectory[next].hip_y_m;
+    sum_sq += dy * dy;
+    if (keep_trajectory) {
+      system.evaluate(x, e);
+      out.trajectory.push_back({t, hip_x, hip_y, e.delivered_nm[0], e.delivered_nm[1]});
+    }
+    ++next;
+  };
+  auto peaks = [&](const std::array<double, detail::kSeaStateSize>& x) {
+    const auto theta = detail::load_angles(x);
+    out.peak_torque_ankle_nm =
+        std::max(out.peak_torque_ankle_nm, std::fabs(actuator::sea_output_torque(ankle, {x[6], x[7]}, theta[0])));
+    out.peak_torque_knee_nm =
+        std::max(out.peak_torque_knee_nm, std::fabs(actuator::sea_output_torque(knee, {x[8], x[9]}, theta[1])));
+  };
+  auto in_workspace = [&](const std::array<double, detail::kSeaStateSize>& x) {
+    const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
+    const double r = hip.norm();
+    return hip[1] > 0.0 && r >= reach.r_min_m && r < reach.r_max_m;
+  };
+  peaks(x0);
+
+  const double t_end = ideal.stance_time_s;
+  out.status = SeaStatus::ok;
+  while (next < n) {
+    const ode::StepStatus status = run.step(system);
+    ++out.steps;
+    if (singular) out.status = SeaStatus::singular;
+    else if (status != ode::StepStatus::ok) out.status = SeaStatus::integration_failed;
+    else if (!in_workspace(run.current_state())) out.status = SeaStatus::left_workspace;
+    if (out.status != SeaStatus::ok) break;
+    peaks(run.current_state());
+    const double t1 = run.current_time();
+    while (next < n && (ideal.trajectory[next].t_s <= t1 || (next + 1 == n && t1 >= t_end))) {
+      const double t = ideal.trajectory[next].t_s;
+      const auto x = run.state_at(t);
+      const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
+      take(t, x, hip[0], hip[1]);
+    }
+  }
+  if (out.status != SeaStatus::ok) {
+    // A failed leg is scored as if it had stopped where it last was: hold the last good position.
+    out.t_failed_s = run.previous_time();
+    const auto x = run.previous_state();
+    const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
+    while (next < n) take(ideal.trajectory[next].t_s, x, hip[0], hip[1]);
+  }
+  out.rmse_m = std::sqrt(sum_sq / static_cast<double>(n));
+  return out;
+}
+
+}  // namespace
+
+SeaLegTrial run_sea_leg(const LegSetup& setup, const SeaConfig& sea, const slip::SlipParams& params,
+                        const slip::SlipRecord& record, const IdealLegTrial& ideal, bool keep_trajectory) {
+  if (ideal.status != LegStatus::ok || ideal.trajectory.empty()) return SeaLegTrial{};
+  return std::visit(
+      [&](const auto& rule) { return integrate_sea(setup, rule, sea, params, record, ideal, keep_trajectory); },
+      setup.posture);
+}
+
+}  // namespace seareq::sim

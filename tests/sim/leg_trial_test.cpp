@@ -1,0 +1,155 @@
+// The leg with ideal actuators (stage 3) and with SEAs (stage 4) against DESIGN §4–5 and the SLIP stage.
+#include "seareq/sim/leg_trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace seareq::sim {
+namespace {
+
+const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};  // DESIGN §4 worked example
+const slip::SlipParams kWorked3{0.375, 2.25, -0.6, deg_to_rad(40.0)};  // DESIGN §3 worked example
+
+actuator::SeaParams sea_at(double omega_n_hz, double xi, double ks = 100.0, double rho = 5.0) {
+  return {hz_to_rad_s(omega_n_hz), xi, ks, rho};
+}
+
+SeaLegTrial sea_run(const slip::SlipParams& p, const actuator::SeaParams& sea, bool keep = false) {
+  const LegSetup setup;
+  const slip::SlipRecord record = slip::shoot_k(p);
+  const IdealLegTrial ideal = run_ideal_leg(setup, p, record);
+  EXPECT_EQ(ideal.status, LegStatus::ok);
+  return run_sea_leg(setup, {sea, sea}, p, record, ideal, keep);
+}
+
+TEST(IdealLeg, WorkedExampleOfDesign4) {
+  const slip::SlipRecord record = slip::shoot_k(kWorked4);
+  ASSERT_EQ(record.status, slip::SlipStatus::ok);
+  EXPECT_NEAR(record.k_opt_n_per_m, 544.72, 0.005);
+  const IdealLegTrial trial = run_ideal_leg(LegSetup{}, kWorked4, record);
+  ASSERT_EQ(trial.status, LegStatus::ok);
+  EXPECT_NEAR(trial.stance_time_s, 0.23466, 5e-6);
+  EXPECT_NEAR(trial.envelope.peak_torque_nm[2], 2.617, 5e-4);  // hip
+  EXPECT_NEAR(trial.envelope.peak_torque_nm[0], 5.316, 5e-4);  // ankle
+  EXPECT_NEAR(trial.envelope.peak_torque_nm[1], 6.750, 5e-4);  // knee
+  EXPECT_EQ(trial.trajectory.size(), 200u);
+}
+
+TEST(IdealLeg, DeepCompressionOfDesign3IsUnreachable) {
+  const slip::SlipRecord record = slip::shoot_k(kWorked3);
+  ASSERT_EQ(record.status, slip::SlipStatus::ok);
+  const IdealLegTrial trial = run_ideal_leg(LegSetup{}, kWorked3, record);
+  EXPECT_EQ(trial.status, LegStatus::unreachable);
+  EXPECT_LT(record.r_min_m, trial.r_reach_min_m);
+}
+
+TEST(IdealLeg, AStricterFoldLimitMakesDesign4Unreachable) {
+  LegSetup setup;
+  setup.posture = leg::make_pantograph(leg::KneeBranch::forward, deg_to_rad(30.0));  // reach 0.310 m > r_min 0.280 m
+  const slip::SlipRecord record = slip::shoot_k(kWorked4);
+  const IdealLegTrial trial = run_ideal_leg(setup, kWorked4, record);
+  EXPECT_EQ(trial.status, LegStatus::unreachable);
+  EXPECT_NEAR(trial.r_reach_min_m, 0.25 * std::sqrt(5.0 - 4.0 * std::cos(deg_to_rad(30.0))), 1e-12);
+}
+
+// The first test of the whole chain (DESIGN §4): with ideal actuators the shoulder follows the SLIP stance.
+TEST(IdealLeg, ShoulderFollowsTheSlipStanceOverThePaperBox) {
+  const std::uint64_t seed = 20261214;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> l0(0.35, 0.40), u(1.5, 3.0), v(-1.75, 0.5), theta(35.0, 45.0);
+  const LegSetup setup;
+  int compared = 0, drawn = 0;
+  while (compared < 50 && drawn < 2000) {
+    ++drawn;
+    const slip::SlipParams p{l0(rng), u(rng), v(rng), deg_to_rad(theta(rng))};
+    const slip::SlipRecord record = slip::shoot_k(p);
+    if (record.status != slip::SlipStatus::ok) continue;
+    const IdealLegTrial trial = run_ideal_leg(setup, p, record);
+    if (trial.status == LegStatus::unreachable) continue;
+    SCOPED_TRACE(testing::Message() << "sample " << drawn << ": l0=" << p.l0_m << " u=" << p.u_m_s
+                                    << " v=" << p.v_m_s << " theta0=" << rad_to_deg(p.theta0_rad));
+    ASSERT_EQ(trial.status, LegStatus::ok);
+    EXPECT_NEAR(trial.stance_time_s, record.stance_time_s, 1e-8);
+    std::vector<double> times;
+    for (const LegSample& s : trial.trajectory) times.push_back(s.t_s);
+    std::vector<slip::SlipState> slip_states;
+    slip::simulate_stance(p, record.k_opt_n_per_m, {}, false, times, &slip_states);
+    ASSERT_EQ(slip_states.size(), trial.trajectory.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      worst = std::max(worst, std::hypot(trial.trajectory[i].hip_x_m - slip_states[i][0],
+                                         trial.trajectory[i].hip_y_m - slip_states[i][1]));
+    }
+    EXPECT_LT(worst, 1e-8);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 50) << "only " << compared << " reachable samples in " << drawn << " draws";
+}
+
+TEST(SeaLeg, WorkedExampleOfDesign5) {
+  EXPECT_NEAR(sea_run(kWorked4, sea_at(35.0, 0.65)).rmse_m, 0.891e-3, 0.891e-6);
+  EXPECT_NEAR(sea_run(kWorked4, sea_at(10.0, 0.3)).rmse_m, 8.24e-3, 8.24e-6);
+}
+
+TEST(SeaLeg, ErrorFallsMonotonicallyAsTheActuatorGetsFaster) {
+  const slip::SlipParams samples[] = {kWorked4, {0.39, 2.8, 0.3, deg_to_rad(37.0)}, {0.37, 2.0, -0.1, deg_to_rad(36.0)}};
+  for (const slip::SlipParams& p : samples) {
+    SCOPED_TRACE(testing::Message() << "l0=" << p.l0_m << " u=" << p.u_m_s << " v=" << p.v_m_s);
+    double previous = INFINITY;
+    for (double hz : {10.0, 20.0, 40.0, 80.0, 160.0}) {
+      const SeaLegTrial t = sea_run(p, sea_at(hz, 0.65));
+      ASSERT_EQ(t.status, SeaStatus::ok) << hz << " Hz";
+      EXPECT_LT(t.rmse_m, previous) << hz << " Hz";
+      previous = t.rmse_m;
+    }
+    EXPECT_LT(previous, 2e-4);
+  }
+}
+
+TEST(SeaLeg, AFastDecoupledSeaIsTheIdealActuator) {
+  const SeaLegTrial t = sea_run(kWorked4, sea_at(3000.0, 1.0, 0.0, 0.0), true);
+  ASSERT_EQ(t.status, SeaStatus::ok);
+  EXPECT_LT(t.rmse_m, 1e-6);
+  const slip::SlipRecord record = slip::shoot_k(kWorked4);
+  const IdealLegTrial ideal = run_ideal_leg(LegSetup{}, kWorked4, record);
+  ASSERT_EQ(t.trajectory.size(), ideal.trajectory.size());
+  for (std::size_t i = 0; i < t.trajectory.size(); ++i) {
+    EXPECT_NEAR(t.trajectory[i].hip_x_m, ideal.trajectory[i].hip_x_m, 1e-6);
+    EXPECT_NEAR(t.trajectory[i].hip_y_m, ideal.trajectory[i].hip_y_m, 1e-6);
+  }
+}
+
+// A leg that leaves its workspace is a recorded status, scored as if it had stopped where it was.
+TEST(SeaLeg, LeavingTheWorkspaceIsAStatusWithAFiniteError) {
+  const slip::SlipRecord record = slip::shoot_k(kWorked4);
+  const IdealLegTrial ideal = run_ideal_leg(LegSetup{}, kWorked4, record);
+  LegSetup strict;  // joint stops at 30°: the stance compresses past them
+  strict.posture = leg::make_pantograph(leg::KneeBranch::forward, deg_to_rad(30.0));
+  const auto sea = sea_at(35.0, 0.65);
+  const SeaLegTrial t = run_sea_leg(strict, {sea, sea}, kWorked4, record, ideal, true);
+  EXPECT_EQ(t.status, SeaStatus::left_workspace);
+  EXPECT_GT(t.t_failed_s, 0.0);
+  EXPECT_LT(t.t_failed_s, ideal.stance_time_s);
+  EXPECT_TRUE(std::isfinite(t.rmse_m));
+  EXPECT_GT(t.rmse_m, 1e-3);
+  ASSERT_EQ(t.trajectory.size(), ideal.trajectory.size());
+  EXPECT_EQ(t.trajectory.back().hip_y_m, t.trajectory[t.trajectory.size() - 2].hip_y_m);  // held
+}
+
+TEST(SeaLeg, UnloadedStartIsWorseThanSteady) {
+  const SeaLegTrial steady = sea_run(kWorked4, sea_at(35.0, 0.65));
+  const slip::SlipRecord record = slip::shoot_k(kWorked4);
+  const LegSetup setup;
+  const IdealLegTrial ideal = run_ideal_leg(setup, kWorked4, record);
+  const auto sea = sea_at(35.0, 0.65);
+  const SeaLegTrial unloaded =
+      run_sea_leg(setup, {sea, sea, actuator::SeaInitial::unloaded}, kWorked4, record, ideal);
+  ASSERT_EQ(unloaded.status, SeaStatus::ok);
+  EXPECT_GT(unloaded.rmse_m, steady.rmse_m);
+}
+
+}  // namespace
+}  // namespace seareq::sim

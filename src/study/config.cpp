@@ -1,0 +1,94 @@
+#include "seareq/study/config.hpp"
+
+#include <set>
+
+#include "seareq/core/error.hpp"
+
+namespace seareq::study {
+
+std::string_view key_of(SeaParam p) {
+  switch (p) {
+    case SeaParam::omega_n: return "omega_n_hz";
+    case SeaParam::xi: return "xi";
+    case SeaParam::ks: return "ks";
+    case SeaParam::rho: return "rho";
+  }
+  return "?";
+}
+
+std::optional<SeaParam> parse_sea_param(std::string_view key) {
+  for (SeaParam p : kSeaParams)
+    if (key_of(p) == key) return p;
+  return std::nullopt;
+}
+
+std::string_view to_string(Criterion::Kind kind) {
+  switch (kind) {
+    case Criterion::Kind::rmse_max: return "rmse_max_m";
+    case Criterion::Kind::reduction_min: return "reduction_min";
+    case Criterion::Kind::rmse_of_round: return "rmse_of_round";
+  }
+  return "?";
+}
+
+std::string_view to_string(Demanding d) { return d == Demanding::higher ? "higher" : "lower"; }
+
+StudyConfig paper_study() {
+  StudyConfig c;
+  const auto literal = [](double v) { return ValueSource{v, ""}; };
+  const auto from = [](const char* round) { return ValueSource{0.0, round}; };
+  const Criterion paper_reduction{Criterion::Kind::reduction_min, 0.939, ""};
+  // Round I (Table 3): ωn ∈ 2π·[10, 60] rad/s × ξ ∈ [0.3, 1.0], Ks = 100 N·m/rad, ρ = 5 1/s [choice, DESIGN §5].
+  c.rounds.push_back({"I",
+                      {SeaParam::omega_n, literal(10.0), literal(60.0), 5},
+                      {SeaParam::xi, literal(0.3), literal(1.0), 5},
+                      {FixedValue{SeaParam::ks, literal(100.0)}, FixedValue{SeaParam::rho, literal(5.0)}},
+                      paper_reduction});
+  // Round II (Table 4): narrowed to [ωn*, 60 Hz] × [ξ*, 1.0], against round I's 10 Hz reference.
+  c.rounds.push_back({"II",
+                      {SeaParam::omega_n, from("I"), literal(60.0), 5},
+                      {SeaParam::xi, from("I"), literal(1.0), 5},
+                      {FixedValue{SeaParam::ks, literal(100.0)}, FixedValue{SeaParam::rho, literal(5.0)}},
+                      {Criterion::Kind::reduction_min, 0.939, "I"}});
+  // Round III (Table 5): Ks ∈ [10, 500] N·m/rad × ρ ∈ [1, 10] 1/s at (ωn*, ξ*), no worse than round II's choice.
+  c.rounds.push_back({"III",
+                      {SeaParam::ks, literal(10.0), literal(500.0), 5},
+                      {SeaParam::rho, literal(1.0), literal(10.0), 5},
+                      {FixedValue{SeaParam::omega_n, from("II")}, FixedValue{SeaParam::xi, from("II")}},
+                      {Criterion::Kind::rmse_of_round, 0.0, "II"}});
+  return c;
+}
+
+void validate_rounds(const StudyConfig& config) {
+  std::set<std::string> earlier;
+  for (std::size_t r = 0; r < config.rounds.size(); ++r) {
+    const RoundSpec& round = config.rounds[r];
+    const std::string key = "rounds[" + std::to_string(r) + "]";
+    if (round.name.empty()) throw InputError(key + ".name", "\"\"", "a non-empty round name");
+    if (earlier.contains(round.name)) throw InputError(key + ".name", round.name, "a name no other round has");
+    std::set<SeaParam> seen{round.x.param, round.y.param, round.fixed[0].param, round.fixed[1].param};
+    if (seen.size() != 4) throw InputError(key, round.name, "two swept and two fixed parameters, all different");
+    auto check_source = [&](const ValueSource& s, const std::string& what) {
+      if (!s.from_round.empty() && !earlier.contains(s.from_round))
+        throw InputError(key + "." + what, s.from_round, "the name of an earlier round");
+    };
+    for (const Axis* axis : {&round.x, &round.y}) {
+      const std::string name(key_of(axis->param));
+      if (axis->points < 2) throw InputError(key + "." + name + ".points", std::to_string(axis->points), "at least 2");
+      check_source(axis->min, name + ".min");
+      check_source(axis->max, name + ".max");
+    }
+    for (const FixedValue& f : round.fixed) check_source(f.value, std::string(key_of(f.param)));
+    if (round.criterion.kind != Criterion::Kind::rmse_max && !round.criterion.round.empty()) {
+      if (!earlier.contains(round.criterion.round))
+        throw InputError(key + ".criterion.round", round.criterion.round, "the name of an earlier round");
+    }
+    if (round.criterion.kind == Criterion::Kind::rmse_of_round) {
+      if (!earlier.contains(round.criterion.round))
+        throw InputError(key + ".criterion.rmse_of_round", round.criterion.round, "the name of an earlier round");
+    }
+    earlier.insert(round.name);
+  }
+}
+
+}  // namespace seareq::study

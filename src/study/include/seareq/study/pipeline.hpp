@@ -1,0 +1,82 @@
+#pragma once
+// The staged pipeline of DESIGN.md §1: sample → slip → ideal leg → SEA rounds → requirements.
+// Stage 3 runs once per sample; every grid point of every round reuses its trajectories. Every sample keeps
+// its status through every stage. Work runs on oneTBB and is written by index and reduced in a fixed
+// order, so results do not depend on the thread count.
+
+#include <array>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "seareq/sampling/draw.hpp"
+#include "seareq/study/config.hpp"
+#include "seareq/study/requirements.hpp"
+
+namespace seareq::study {
+
+struct SampleOutcome {
+  int id = 0;  // 1-based slot of the sampling design
+  slip::SlipParams params{};
+  slip::SlipRecord slip{};
+  sim::IdealLegTrial leg{};
+};
+
+// One grid point of a round, pooled over the samples that are ok at stage 3 (Eq. 11).
+struct GridPoint {
+  std::array<double, 4> values{};  // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s]
+  double rmse_m = 0.0;             // sqrt(mean over samples of the per-sample mean squared error)
+  double rmse_max_m = 0.0;         // largest per-sample RMSE
+  double rmse_p95_m = 0.0;         // 95th percentile of the per-sample RMSE (linear interpolation)
+  int n_ok = 0;                    // samples whose SEA run completed
+  int n_failed = 0;                // samples whose SEA run failed (scored holding their last position)
+  std::vector<int> worst_ids;      // up to 3 sample ids, worst first
+};
+
+struct RoundResult {
+  RoundSpec spec;                  // with every ValueSource resolved
+  bool ran = false;
+  std::string skipped_because;     // when !ran: an earlier round it depends on had no admissible corner
+  std::vector<double> x_values, y_values;
+  std::vector<GridPoint> grid;     // x-major: index i·ny + j
+  RequirementResult requirement;
+};
+
+struct JointEnvelopes {  // over all stage-3 ok samples, joints ankle, knee, hip
+  sim::JointEnvelope max{};  // the largest per-sample peak (and RMS) per joint
+  std::array<int, 3> peak_torque_sample{};  // which sample set each peak torque
+};
+
+struct StageTiming {
+  std::string stage;
+  double wall_s = 0.0, cpu_s = 0.0;
+  long trials = 0;
+};
+
+struct StudyResult {
+  StudyConfig config;
+  sampling::SampleSet samples;
+  std::vector<SampleOutcome> outcomes;
+  std::vector<RoundResult> rounds;
+  JointEnvelopes envelopes;
+  std::map<std::string, int> slip_counts, leg_counts;  // per status name
+  int vaulting = 0;
+  std::vector<StageTiming> timings;
+};
+
+struct RunOptions {
+  int threads = 0;  // 0: oneTBB's default (all cores)
+  // Called from the calling thread between chunks of work: stage name, done, total.
+  std::function<void(const std::string&, long, long)> progress;
+};
+
+StudyResult run_study(const StudyConfig& config, const RunOptions& options = {});
+
+// The SLIP touchdown of a sample of the box (order l0, u, v, theta0_deg).
+slip::SlipParams slip_params_of(const sampling::SampleSet& samples, int index, const sim::LegSetup& leg);
+
+// Pooled statistics of per-sample RMSEs (Eq. 11): fills rmse, max, p95, worst ids of `point`.
+void pool_rmse(const std::vector<double>& per_sample_rmse, const std::vector<int>& ids, GridPoint& point);
+
+}  // namespace seareq::study

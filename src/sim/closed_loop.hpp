@@ -42,6 +42,7 @@ struct LegSystem {
   actuator::SeaCoefficients ankle{};
   actuator::SeaCoefficients knee{};
   bool* singular_flag = nullptr;  // set when any evaluation meets a singular Jacobian
+  bool ideal_knee_and_ankle = false;  // SeaConfig::ideal_actuators
 
   void evaluate(const State& x, Evaluation& e) const {
     const leg::Vec<3> phi = angles(x), phidot = rates(x);
@@ -52,6 +53,7 @@ struct LegSystem {
       e.delivered_nm = {actuator::sea_output_torque(ankle, {x[6], x[7]}, theta[0]),
                         actuator::sea_output_torque(knee, {x[8], x[9]}, theta[1]),
                         e.control.joint_torque_nm[2]};
+      if (ideal_knee_and_ankle) e.delivered_nm = e.control.joint_torque_nm;
       // M φ̈ = Q(τ) − h − G and M φ̈_des = Q(τ_des) − h − G, so φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des).
       const leg::Vec<3> dq =
           leg::generalized_forces_from_joint_torques<3>(e.delivered_nm - e.control.joint_torque_nm);

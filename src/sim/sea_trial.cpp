@@ -19,7 +19,8 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   const auto knee = actuator::sea_coefficients(sea.knee);
   bool singular = false;
   const LegSystem<Rule, true> system{setup.chain, rule,  {record.k_opt_n_per_m, p.l0_m, setup.chain.body_mass_kg,
-                                     setup.chain.gravity_m_s2}, setup.gains, ankle, knee, &singular};
+                                     setup.chain.gravity_m_s2}, setup.gains, ankle, knee, &singular,
+                                     sea.ideal_actuators};
 
   // The same touchdown as the ideal run; the SEAs start from the torque the controller asks for there.
   const LegSample& first = ideal.trajectory.front();

@@ -207,7 +207,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       const SampleOutcome& o = result.outcomes[ok[s]];
       const actuator::SeaParams sea = sea_params(round.grid[p].values);
       const sim::SeaLegTrial trial =
-          sim::run_sea_leg(config.leg, {sea, sea, config.sea_initial}, o.params, o.slip, o.leg);
+          sim::run_sea_leg(config.leg, {sea, sea, config.sea_initial, config.ideal_actuators_in_rounds}, o.params, o.slip, o.leg);
       rmse[t] = trial.rmse_m;
       failed[t] = trial.status != sim::SeaStatus::ok;
     });

@@ -82,6 +82,8 @@ struct SeaConfig {
   actuator::SeaParams ankle;
   actuator::SeaParams knee;
   actuator::SeaInitial initial = actuator::SeaInitial::steady;
+  // Diagnostic: run the SEA machinery with ideal knee and ankle (delivered = commanded); RMSE must be 0.
+  bool ideal_actuators = false;
 };
 
 struct SeaLegSample {

@@ -72,6 +72,7 @@ struct StudyConfig {
   sampling::SamplingSpec sampling{sampling::SamplingMethod::ihs, 300, 1, 5, false};
   slip::ShootingOptions shooting{};
   actuator::SeaInitial sea_initial = actuator::SeaInitial::steady;
+  bool ideal_actuators_in_rounds = false;  // diagnostic: every round must then give RMSE 0
   std::vector<RoundSpec> rounds;
   std::array<Demanding, 4> demanding{Demanding::higher, Demanding::higher, Demanding::lower, Demanding::lower};
   std::string output_dir = "seareq-out/paper";

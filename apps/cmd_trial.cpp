@@ -79,7 +79,9 @@ nlohmann::json slip_json(const slip::SlipRecord& r) {
 void setup_trial(CLI::App& root) {
   auto args = std::make_shared<TrialArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "trial", "Run one gait sample through the stages: Shooting K (slip); prints one JSON object");
+      "trial",
+      "Run one gait sample through the stages: Shooting K (slip), the ideal leg (leg) and, with --sea, the SEA "
+      "leg (sea); prints one JSON object");
   cmd->add_option("--l0", args->l0_m, "SLIP rest leg length [m]")->required();
   cmd->add_option("--u", args->u_m_s, "horizontal touchdown velocity, forward positive [m/s]")->required();
   cmd->add_option("--v", args->v_m_s, "vertical touchdown velocity, up positive [m/s]")->required();
@@ -91,15 +93,15 @@ void setup_trial(CLI::App& root) {
   cmd->add_option("--posture", args->posture, "posture rule of the redundant leg: pantograph")->capture_default_str();
   cmd->add_option("--knee", args->knee, "knee branch: forward (cat-like) or backward")->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory_path, "write the time histories to this CSV file");
-  cmd->add_option("--sea", args->sea_spec,
-                  "SEA of knee and ankle (Eq. 10): wn_hz=W,xi=X,ks=K,rho=R [Hz, -, N*m/rad, 1/s]");
+  CLI::Option* sea_option = cmd->add_option(
+      "--sea", args->sea_spec, "SEA of knee and ankle (Eq. 10): wn_hz=W,xi=X,ks=K,rho=R [Hz, -, N*m/rad, 1/s]");
   cmd->add_option("--sea-initial", args->sea_initial, "SEA initial state: steady or unloaded")->capture_default_str();
-  cmd->callback([args] {
+  cmd->callback([args, sea_option] {
     validate(*args);
     const slip::SlipParams params{args->l0_m, args->u_m_s, args->v_m_s, deg_to_rad(args->theta0_deg),
                                   args->mass_kg, args->gravity_m_s2};
     const std::optional<actuator::SeaParams> sea =
-        args->sea_spec.empty() ? std::nullopt : std::optional(parse_sea_spec(args->sea_spec));
+        sea_option->count() == 0 ? std::nullopt : std::optional(parse_sea_spec(args->sea_spec));
     const sim::LegSetup setup = leg_setup(*args);
 
     const slip::SlipRecord record = slip::shoot_k(params);

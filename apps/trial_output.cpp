@@ -21,6 +21,7 @@ actuator::SeaParams parse_sea_spec(const std::string& spec) {
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
     if (key != "wn_hz" && key != "xi" && key != "ks" && key != "rho")
       throw InputError("--sea key '" + key + "'", spec, allowed);
+    if (values.contains(key)) throw InputError("--sea " + key, spec, "each key given once");
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || end != text.data() + text.size() || !std::isfinite(value))
@@ -30,8 +31,15 @@ actuator::SeaParams parse_sea_spec(const std::string& spec) {
   for (const char* key : {"wn_hz", "xi", "ks", "rho"}) {
     if (!values.contains(key)) throw InputError("--sea " + std::string(key), "(missing)", allowed);
   }
+  // Ranges checked here so the message names the key the user typed (SeaParams::validate names its fields).
+  auto require = [&](const char* key, bool ok, const char* range) {
+    if (!ok) throw InputError("--sea " + std::string(key), format_number(values[key]), range);
+  };
+  require("wn_hz", values["wn_hz"] > 0.0, "wn_hz > 0 Hz");
+  require("xi", values["xi"] > 0.0, "xi > 0");
+  require("ks", values["ks"] >= 0.0, "ks >= 0 N*m/rad");
+  require("rho", values["rho"] >= 0.0, "rho >= 0 1/s");
   const actuator::SeaParams params{hz_to_rad_s(values["wn_hz"]), values["xi"], values["ks"], values["rho"]};
-  if (!(values["wn_hz"] > 0.0)) throw InputError("--sea wn_hz", format_number(values["wn_hz"]), "wn_hz > 0 Hz");
   params.validate("--sea");
   return params;
 }

@@ -1,43 +1,29 @@
 // `seareq sample` end to end: runs the built binary (SEAREQ_BINARY) and checks its output and exit status,
 // including the issue-2 done-check (the published IHS levels and seed out).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
-#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "apps/run_binary.hpp"
+
 namespace {
+
+using seareq::test::lines_of;
 
 struct RunResult {
   int status = -1;     // exit status of the binary
   std::string output;  // the stream that was captured
 };
 
-// Runs `seareq sample <args>` through the shell, capturing stdout (or, with capture_stderr, only stderr).
+// Runs `seareq sample <args>`, keeping stdout (or, with capture_stderr, only stderr).
 RunResult run_sample(const std::string& args, bool capture_stderr = false) {
-  const std::string command = std::string("'") + SEAREQ_BINARY + "' sample " + args +
-                              (capture_stderr ? " 2>&1 >/dev/null" : " 2>/dev/null");
-  RunResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t count = 0;
-  while ((count = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), count);
-  const int wait_status = pclose(pipe);
-  result.status = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
-  return result;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream stream(text);
-  for (std::string line; std::getline(stream, line);) lines.push_back(line);
-  return lines;
+  const seareq::test::RunResult run = seareq::test::run_seareq("sample " + args);
+  return {run.status, capture_stderr ? run.err : run.out};
 }
 
 TEST(SampleCli, PrintsThePublishedIhsDesignAsJson) {

@@ -1,0 +1,55 @@
+#pragma once
+// Runs the built seareq binary (SEAREQ_BINARY) for the command-line tests: exit status, stdout and stderr,
+// each captured separately, so a test can check that an error leaves stdout empty.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace seareq::test {
+
+struct RunResult {
+  int status = -1;  // exit status of the binary (-1 if it did not exit normally)
+  std::string out;  // what it wrote on stdout
+  std::string err;  // what it wrote on stderr
+};
+
+// Runs `seareq <args>` through the shell (args are shell words, quote them as on a command line).
+inline RunResult run_seareq(const std::string& args) {
+  RunResult result;
+  std::string err_path = (std::filesystem::temp_directory_path() / "seareq_stderr_XXXXXX").string();
+  const int fd = mkstemp(err_path.data());
+  if (fd < 0) return result;
+  close(fd);
+  const std::string command = std::string("'") + SEAREQ_BINARY + "' " + args + " 2>'" + err_path + "'";
+  if (FILE* pipe = popen(command.c_str(), "r"); pipe != nullptr) {
+    std::array<char, 4096> buffer{};
+    std::size_t count = 0;
+    while ((count = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), count);
+    const int wait_status = pclose(pipe);
+    result.status = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+  }
+  std::ifstream err_file(err_path);
+  std::ostringstream err_text;
+  err_text << err_file.rdbuf();
+  result.err = err_text.str();
+  std::remove(err_path.c_str());
+  return result;
+}
+
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace seareq::test

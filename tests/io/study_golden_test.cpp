@@ -1,0 +1,153 @@
+// End to end: a small study's result files against golden files under tests/data/golden/small (numbers to
+// 1e-6 relative, text exactly), and the embedded paper study's structure. Regenerate the golden files only on
+// purpose: SEAREQ_UPDATE_GOLDEN=1 ./seareq_io_tests --gtest_filter='StudyGolden.*'
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "seareq/io/results.hpp"
+
+namespace seareq::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+study::StudyConfig small_study() {
+  study::StudyConfig c = study::paper_study();
+  c.sampling.n = 20;
+  for (study::RoundSpec& r : c.rounds) r.x.points = r.y.points = 3;
+  return c;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, sep)) out.push_back(item);
+  if (!text.empty() && text.back() == sep) out.emplace_back();
+  return out;
+}
+
+// The lines of a text file, without the empty string after its final newline.
+std::vector<std::string> lines_of(const std::string& text) {
+  auto lines = split(text, '\n');
+  if (!lines.empty() && lines.back().empty()) lines.pop_back();
+  return lines;
+}
+
+bool as_number(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+void expect_close(double a, double b, const std::string& where) {
+  EXPECT_NEAR(a, b, 1e-6 * std::max(std::fabs(a), std::fabs(b)) + 1e-15) << where;
+}
+
+void compare_csv(const std::string& got, const std::string& want, const std::string& name) {
+  const auto got_lines = split(got, '\n'), want_lines = split(want, '\n');
+  ASSERT_EQ(got_lines.size(), want_lines.size()) << name;
+  for (std::size_t l = 0; l < got_lines.size(); ++l) {
+    const auto g = split(got_lines[l], ','), w = split(want_lines[l], ',');
+    ASSERT_EQ(g.size(), w.size()) << name << " line " << l + 1;
+    for (std::size_t c = 0; c < g.size(); ++c) {
+      double a = 0.0, b = 0.0;
+      const std::string where = name + ":" + std::to_string(l + 1) + " column " + std::to_string(c + 1);
+      if (as_number(g[c], a) && as_number(w[c], b)) expect_close(a, b, where);
+      else EXPECT_EQ(g[c], w[c]) << where;
+    }
+  }
+}
+
+void compare_json(const nlohmann::json& got, const nlohmann::json& want, const std::string& where) {
+  if (got.is_number() && want.is_number()) return expect_close(got.get<double>(), want.get<double>(), where);
+  ASSERT_EQ(got.type(), want.type()) << where;
+  if (got.is_object()) {
+    ASSERT_EQ(got.size(), want.size()) << where;
+    for (auto it = want.begin(); it != want.end(); ++it) {
+      ASSERT_TRUE(got.contains(it.key())) << where << "." << it.key();
+      compare_json(got[it.key()], it.value(), where + "." + it.key());
+    }
+  } else if (got.is_array()) {
+    ASSERT_EQ(got.size(), want.size()) << where;
+    for (std::size_t k = 0; k < got.size(); ++k) compare_json(got[k], want[k], where + "[" + std::to_string(k) + "]");
+  } else {
+    EXPECT_EQ(got, want) << where;
+  }
+}
+
+TEST(StudyGolden, SmallStudyMatchesTheGoldenFiles) {
+  const fs::path out = fs::temp_directory_path() / "seareq-golden-small";
+  fs::remove_all(out);
+  write_results(study::run_study(small_study()), out);
+  const fs::path golden = fs::path(SEAREQ_TEST_DATA_DIR) / "golden" / "small";
+  const std::vector<std::string> files{"samples.csv", "round-I.csv", "round-II.csv", "round-III.csv",
+                                       "requirements.json"};
+  if (std::getenv("SEAREQ_UPDATE_GOLDEN") != nullptr) {
+    fs::create_directories(golden);
+    for (const auto& f : files) fs::copy_file(out / f, golden / f, fs::copy_options::overwrite_existing);
+    GTEST_SKIP() << "golden files rewritten in " << golden;
+  }
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    ASSERT_TRUE(fs::exists(out / f));
+    ASSERT_TRUE(fs::exists(golden / f)) << "missing golden file";
+    if (f.ends_with(".json")) compare_json(nlohmann::json::parse(read(out / f)), nlohmann::json::parse(read(golden / f)), f);
+    else compare_csv(read(out / f), read(golden / f), f);
+  }
+}
+
+// The embedded paper study: N = 300, three 5 × 5 rounds, and files whose columns are as documented.
+TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
+  const fs::path out = fs::temp_directory_path() / "seareq-paper-structure";
+  fs::remove_all(out);
+  const study::StudyResult result = study::run_study(study::paper_study());
+  write_results(result, out);
+
+  const auto samples = lines_of(read(out / "samples.csv"));
+  ASSERT_EQ(samples.size(), 301u);
+  EXPECT_EQ(samples[0],
+            "id,l0,u,v,theta0_deg,slip_status,k_opt,stance_time,r_min,vaulting,leg_status,"
+            "peak_torque_ankle_nm,peak_torque_knee_nm,peak_torque_hip_nm");
+  const nlohmann::json req = nlohmann::json::parse(read(out / "requirements.json"));
+  EXPECT_EQ(req["counts"]["samples"], 300);
+  int slip_total = 0;
+  for (const auto& [status, count] : req["counts"]["slip"].items()) slip_total += count.get<int>();
+  EXPECT_EQ(slip_total, 300);
+  // DESIGN §3–4: about 6 % without a symmetric k, a fifth to a third of the box reachable.
+  const double no_k = req["counts"]["slip"]["no_symmetric_k"].get<double>() / 300.0;
+  EXPECT_GT(no_k, 0.02);
+  EXPECT_LT(no_k, 0.12);
+  const double reachable = req["counts"]["leg_ok_fraction"].get<double>();
+  EXPECT_GT(reachable, 0.2);
+  EXPECT_LT(reachable, 0.34);
+  for (const char* round : {"I", "II", "III"}) {
+    const auto lines = lines_of(read(out / (std::string("round-") + round + ".csv")));
+    ASSERT_EQ(lines.size(), 26u) << round;
+    EXPECT_EQ(lines[0], "omega_n_hz,xi,ks,rho,rmse_m,rmse_max_m,rmse_p95_m,n_ok,n_failed,worst_ids");
+  }
+  for (const char* p : {"omega_n_hz", "xi", "ks", "rho"}) EXPECT_TRUE(req["requirements"].contains(p)) << p;
+  EXPECT_TRUE(req["requirements"]["omega_n_hz"].contains("bandwidth_hz_min"));
+  // DESIGN §6's expected shape: RMSE(35 Hz)/RMSE(10 Hz) ≈ 0.10 and RMSE(47.5 Hz)/RMSE(10 Hz) ≈ 0.06 at ξ = 0.3.
+  const auto& grid = result.rounds[0].grid;  // x-major: ωn 10, 22.5, 35, 47.5, 60 × ξ 0.3 … 1.0
+  EXPECT_NEAR(grid[10].rmse_m / grid[0].rmse_m, 0.10, 0.02);
+  EXPECT_NEAR(grid[15].rmse_m / grid[0].rmse_m, 0.06, 0.01);
+}
+
+}  // namespace
+}  // namespace seareq::io

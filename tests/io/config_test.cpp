@@ -1,0 +1,270 @@
+// Config loading (issue 6 items 1–2): defaults, round trip through to_toml, and one test per kind of
+// validation message, each with its FILE:LINE:COL.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "seareq/core/error.hpp"
+#include "seareq/core/units.hpp"
+#include "seareq/io/config.hpp"
+
+namespace seareq::io {
+namespace {
+
+using study::SeaParam;
+
+std::string error_of(const std::string& text) {
+  try {
+    load_config_text(text, "t.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, EmptyFileIsThePaperStudy) {
+  const study::StudyConfig c = load_config_text("", "empty.toml");
+  EXPECT_EQ(to_toml(c), to_toml(study::paper_study()));
+  const auto paper = leg::paper_leg();
+  EXPECT_EQ(c.leg.chain.coupling, paper.coupling);
+  EXPECT_EQ(c.leg.chain.gravity_coefficient, paper.gravity_coefficient);
+  EXPECT_EQ(c.sampling.n, 300);
+  EXPECT_EQ(c.sampling.seed, 1);
+  ASSERT_EQ(c.rounds.size(), 3u);
+  EXPECT_EQ(c.rounds[1].x.min.from_round, "I");
+  EXPECT_EQ(c.output_dir, "seareq-out/paper");
+}
+
+TEST(Config, DefaultsRoundTrip) {
+  const std::string text = to_toml(study::paper_study());
+  const study::StudyConfig c = load_config_text(text, "defaults.toml");
+  EXPECT_EQ(to_toml(c), text);
+  EXPECT_EQ(c.leg.chain.coupling, leg::paper_leg().coupling);
+  EXPECT_EQ(std::get<leg::Pantograph>(c.leg.posture).min_fold_rad, deg_to_rad(10.0));
+}
+
+TEST(Config, EveryKeyIsReadAndRoundTrips) {
+  const std::string text = R"(
+[robot]
+g_m_s2 = 9.8
+body_mass_kg = 2.5
+mass_model = "uniform_rod"
+knee = "backward"
+min_fold_deg = 12.5
+[[robot.links]]
+length_m = 0.2
+mass_kg = 0.4
+[[robot.links]]
+length_m = 0.3
+mass_kg = 0.6
+com_offset_m = 0.1
+inertia_kg_m2 = 0.002
+[[robot.links]]
+length_m = 0.25
+mass_kg = 0.5
+[controller]
+kp_per_s2 = 300
+kd_per_s = 30.5
+[slip.box]
+l0_m = [0.3, 0.45]
+u_m_s = [1, 2]
+v_m_s = [-1, 0.25]
+theta0_deg = [30, 40]
+[sampling]
+method = "lhs"
+n = 40
+seed = 7
+duplication = 3
+jitter = true
+[shooting]
+k_dimless_min = 2
+k_dimless_max = 1000
+scan_points = 32
+k_rel_tol = 1e-9
+symmetry_tol = 1e-5
+t_max_s = 1.5
+collapse_fraction = 0.1
+[shooting.integration]
+abs_tol = 1e-10
+rel_tol = 1e-9
+initial_step_s = 1e-5
+max_step_s = 0.005
+[integration]
+abs_tol = 1e-11
+rel_tol = 1e-10
+t_max_s = 1.0
+[sea]
+initial = "unloaded"
+rmse_points = 50
+[[rounds]]
+name = "A"
+x = { param = "ks", min = 10, max = 400, points = 3 }
+y = { param = "rho", min = 1, max = 9, points = 4 }
+fixed = { omega_n_hz = 30, xi = 0.7 }
+criterion = { kind = "rmse_max_m", value = 0.002 }
+[[rounds]]
+name = "B"
+x = { param = "omega_n_hz", min = 20, max = 50 }
+y = { param = "xi", min = 0.4, max = 1 }
+fixed = { ks = "A", rho = "A" }
+criterion = { kind = "rmse_of_round", round = "A" }
+[requirements]
+rho = "higher"
+[output]
+dir = "out/x \"y\""
+)";
+  const study::StudyConfig c = load_config_text(text, "all.toml");
+  EXPECT_EQ(c.leg.chain.gravity_m_s2, 9.8);
+  EXPECT_EQ(c.leg.chain.body_mass_kg, 2.5);
+  EXPECT_EQ(c.mass_model, leg::MassModel::uniform_rod);
+  EXPECT_EQ(c.leg.chain.links[0].com_offset_m, 0.1);               // uniform rod default: L/2
+  EXPECT_DOUBLE_EQ(c.leg.chain.links[0].inertia_com_kg_m2, 0.4 * 0.04 / 12.0);
+  EXPECT_EQ(c.leg.chain.links[1].inertia_com_kg_m2, 0.002);
+  EXPECT_EQ(std::get<leg::Pantograph>(c.leg.posture).knee, leg::KneeBranch::backward);
+  EXPECT_EQ(c.leg.gains.kd_per_s, 30.5);
+  EXPECT_EQ(c.box.ranges[0].lo, 0.3);
+  EXPECT_EQ(c.box.ranges[0].name, "l0");
+  EXPECT_EQ(c.box.ranges[3].hi, 40.0);
+  EXPECT_EQ(c.sampling.method, sampling::SamplingMethod::lhs);
+  EXPECT_EQ(c.sampling.n, 40);
+  EXPECT_TRUE(c.sampling.jitter);
+  EXPECT_EQ(c.shooting.scan_points, 32);
+  EXPECT_EQ(c.shooting.stance.tolerances.max_step_s, 0.005);
+  EXPECT_EQ(c.leg.tolerances.abs, 1e-11);
+  EXPECT_EQ(c.leg.tolerances.max_step_s, ode::Tolerances{}.max_step_s);  // absent: default
+  EXPECT_EQ(c.leg.t_max_s, 1.0);
+  EXPECT_EQ(c.sea_initial, actuator::SeaInitial::unloaded);
+  EXPECT_EQ(c.leg.rmse_points, 50);
+  ASSERT_EQ(c.rounds.size(), 2u);
+  EXPECT_EQ(c.rounds[0].criterion.kind, study::Criterion::Kind::rmse_max);
+  EXPECT_EQ(c.rounds[0].x.points, 3);
+  EXPECT_EQ(c.rounds[1].x.points, 5);
+  EXPECT_EQ(c.rounds[1].fixed[0].param, SeaParam::ks);
+  EXPECT_EQ(c.rounds[1].fixed[0].value.from_round, "A");
+  EXPECT_EQ(c.demanding[3], study::Demanding::higher);
+  EXPECT_EQ(c.output_dir, "out/x \"y\"");
+
+  const std::string written = to_toml(c);
+  const study::StudyConfig back = load_config_text(written, "written.toml");
+  EXPECT_EQ(to_toml(back), written);
+  EXPECT_EQ(back.leg.chain.coupling, c.leg.chain.coupling);
+  EXPECT_EQ(back.leg.chain.inertia_kg_m2, c.leg.chain.inertia_kg_m2);
+  EXPECT_EQ(std::get<leg::Pantograph>(back.leg.posture).min_fold_rad,
+            std::get<leg::Pantograph>(c.leg.posture).min_fold_rad);
+}
+
+TEST(ConfigErrors, ParseErrorHasLineAndColumn) {
+  EXPECT_EQ(error_of("[robot]\nbody_mass_kg = = 3\n").rfind("t.toml:2:", 0), 0u) << error_of("[robot]\nx = = 3\n");
+}
+
+TEST(ConfigErrors, UnknownKeys) {
+  const std::string e = error_of("[robot]\nbody_mas_kg = 3.0\n[nonsense]\n");
+  EXPECT_NE(e.find("t.toml:2:1: key 'robot.body_mas_kg': unknown key; expected one of g_m_s2, body_mass_kg"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:3:2: key 'nonsense': unknown key; expected one of robot"), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, WrongTypes) {
+  const std::string e = error_of("[sampling]\nn = \"many\"\njitter = 1\n[robot]\nbody_mass_kg = true\n");
+  EXPECT_NE(e.find("t.toml:2:5: key 'sampling.n': a string is not an integer; expected an integer in [2, "),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:3:10: key 'sampling.jitter': an integer is not a boolean; expected true or false"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:5:16: key 'robot.body_mass_kg': a boolean is not a number; expected a finite number > 0"),
+            std::string::npos) << e;
+}
+
+TEST(ConfigErrors, CollectsEveryProblemOneLineEach) {
+  const std::string e = error_of("[robot]\nbody_mass_kg = -1\ng_m_s2 = -9.81\n[sea]\nrmse_points = 1\n");
+  int lines = 1;
+  for (char ch : e) lines += ch == '\n';
+  EXPECT_EQ(lines, 3) << e;
+  EXPECT_NE(e.find("t.toml:2:16: key 'robot.body_mass_kg': -1 is out of range; expected a finite number > 0"),
+            std::string::npos) << e;
+}
+
+TEST(ConfigErrors, MinAboveMax) {
+  const std::string e = error_of("[slip.box]\nu_m_s = [3.0, 1.5]\n[shooting]\nk_dimless_min = 5000\n");
+  EXPECT_NE(e.find("t.toml:2:9: key 'slip.box.u_m_s': min 3 is not below max 1.5; expected [min, max] with min < max"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:4:17: key 'shooting.k_dimless_min': min 5000 is not below"), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, NonPositiveLengthsAndMasses) {
+  std::string text = "[[robot.links]]\nlength_m = 0\n[[robot.links]]\nmass_kg = -0.5\n[[robot.links]]\n";
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("t.toml:2:12: key 'robot.links[0].length_m': 0 is out of range; expected a finite number > 0"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:4:11: key 'robot.links[1].mass_kg': -0.5 is out of range"), std::string::npos) << e;
+  EXPECT_NE(error_of("[[robot.links]]\n").find("key 'robot.links': 1 entries"), std::string::npos);
+  EXPECT_NE(error_of("[slip.box]\nl0_m = [0.0, 0.4]\n").find("key 'slip.box.l0_m[0]': 0 is out of range"),
+            std::string::npos);
+}
+
+const char* kRoundHead = "[[rounds]]\nname = \"I\"\n";
+
+TEST(ConfigErrors, OnePointSweep) {
+  const std::string e = error_of(std::string(kRoundHead) +
+                                 "x = { param = \"omega_n_hz\", min = 10, max = 10, points = 1 }\n"
+                                 "y = { param = \"xi\", min = 0.3, max = 1.0 }\nfixed = { ks = 100, rho = 5 }\n");
+  EXPECT_NE(e.find("t.toml:3:35: key 'rounds[0].x.min': min 10 is not below max 10"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:3:58: key 'rounds[0].x.points': 1 is out of range; expected an integer in [2, 1000]"),
+            std::string::npos) << e;
+}
+
+TEST(ConfigErrors, RoundReferences) {
+  const std::string e = error_of(
+      std::string(kRoundHead) +
+      "x = { param = \"omega_n_hz\", min = \"II\", max = 60 }\ny = { param = \"xi\", min = \"nope\", max = 1.0 }\n"
+      "fixed = { ks = 100, rho = \"I\" }\ncriterion = { kind = \"rmse_of_round\", round = \"II\" }\n"
+      "[[rounds]]\nname = \"II\"\nx = { param = \"ks\", min = 10, max = 500 }\ny = { param = \"rho\", min = 1, max = 10 }\n"
+      "fixed = { omega_n_hz = \"I\", xi = \"I\" }\n");
+  EXPECT_NE(e.find("t.toml:3:35: key 'rounds[0].x.min': round \"II\" comes later; expected a number or the name of "
+                   "an earlier round"), std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:4:27: key 'rounds[0].y.min': no round is named \"nope\""), std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:5:27: key 'rounds[0].fixed.rho': round \"I\" refers to itself"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'rounds[0].criterion.round': round \"II\" comes later"), std::string::npos) << e;
+  EXPECT_EQ(e.find("rounds[1]"), std::string::npos) << e;  // round II refers to I: fine
+}
+
+TEST(ConfigErrors, UnknownNames) {
+  const std::string e = error_of(
+      "[robot]\nposture = \"crouch\"\nmass_model = \"cloud\"\nknee = \"sideways\"\n[sampling]\nmethod = \"sobol\"\n"
+      "[sea]\ninitial = \"hot\"\n[requirements]\nxi = \"either\"\n" + std::string(kRoundHead) +
+      "x = { param = \"omega\", min = 10, max = 60 }\ny = { param = \"xi\", min = 0.3, max = 1.0 }\n"
+      "fixed = { ks = 100, rho = 5 }\ncriterion = { kind = \"best\" }\n");
+  EXPECT_NE(e.find("t.toml:2:11: key 'robot.posture': unknown value \"crouch\"; expected \"pantograph\""),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("key 'robot.mass_model': unknown value \"cloud\"; expected \"distal_point\" or \"uniform_rod\""),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("key 'robot.knee': unknown value \"sideways\""), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'sampling.method': unknown value \"sobol\"; expected \"ihs\", \"lhs\" or \"random\""),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("key 'sea.initial': unknown value \"hot\""), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'requirements.xi': unknown value \"either\""), std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:13:15: key 'rounds[0].x.param': unknown parameter \"omega\"; expected \"omega_n_hz\""),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("key 'rounds[0].criterion.kind': unknown value \"best\""), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, RoundStructure) {
+  const std::string e = error_of("[[rounds]]\nname = \"I\"\nx = { param = \"xi\", min = 0.3, max = 1 }\n"
+                                 "y = { param = \"xi\", min = 0.3, max = 1 }\nfixed = { xi = 1 }\n"
+                                 "[[rounds]]\nname = \"I\"\n");
+  EXPECT_NE(e.find("key 'rounds[0].y.param': parameter swept twice"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'rounds[0].fixed.xi': the parameter is also swept"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'rounds[1].name': a second round named \"I\""), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'rounds[1].x': missing"), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, UnreadableFile) {
+  EXPECT_THROW(load_config_file("/nonexistent/seareq.toml"), InputError);
+}
+
+TEST(ConfigHash, Fnv1a64KnownValues) {
+  EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");
+  EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");
+}
+
+}  // namespace
+}  // namespace seareq::io

@@ -5,7 +5,9 @@
 
 #include "command.hpp"
 #include "seareq/core/error.hpp"
+#include "seareq/io/figure_data.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/report/report.hpp"
 #include "seareq/study/pipeline.hpp"
 
 namespace seareq::app {
@@ -40,6 +42,8 @@ void setup_run(CLI::App& root) {
     const auto start = std::chrono::steady_clock::now();
     const study::StudyResult result = study::run_study(config, options);
     io::write_results(result, config.output_dir);
+    io::write_figure_data(result, config.output_dir);
+    report::write_report(config.output_dir);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     io::print_summary(std::cout, result, wall);
     std::cout << "results: " << config.output_dir << '\n';

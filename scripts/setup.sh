@@ -4,6 +4,7 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build
   libeigen3-dev libboost-dev libtbb-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  chromium  # headless rendering of report.html in tests/report/chromium_test.cpp
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

@@ -1,0 +1,51 @@
+#pragma once
+// Reading a results directory written by `seareq run` (io/results.hpp, io/figure_data.hpp) back into
+// tables for the report. Every problem — a missing file, a JSON syntax error, a missing column, a row with
+// the wrong number of fields, a field that must be a number and is not — throws seareq::InputError with one
+// line naming the file (and line) and what was expected.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace seareq::report {
+
+// A CSV file with a header row; fields are not quoted (the result files never need quoting).
+struct CsvTable {
+  std::string file;  // for messages
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  // Index of a column; throws InputError when absent.
+  std::size_t column(std::string_view name) const;
+  // The field as a number; throws InputError naming file, line and column when it is not one.
+  double number(std::size_t row, std::size_t column) const;
+  const std::string& field(std::size_t row, std::size_t column) const { return rows[row][column]; }
+};
+
+// Parses CSV text; `file` names it in messages. Checks every row has as many fields as the header and that
+// each of `required` is a column.
+CsvTable parse_csv(const std::string& text, const std::string& file, const std::vector<std::string>& required);
+
+struct RoundTable {
+  std::string name;
+  std::string x_key, y_key;   // the swept pair (config keys: omega_n_hz, xi, ks, rho)
+  nlohmann::json info;        // the round's entry of requirements.json
+  CsvTable grid;              // round-<name>.csv
+};
+
+struct ResultsData {
+  std::filesystem::path dir;
+  nlohmann::json requirements;        // requirements.json
+  CsvTable samples;                   // samples.csv
+  std::vector<RoundTable> rounds;     // the rounds that ran, in study order
+  CsvTable trajectories;              // trajectories.csv
+  CsvTable joints;                    // joints.csv
+};
+
+ResultsData read_results_dir(const std::filesystem::path& dir);
+
+}  // namespace seareq::report

@@ -1,0 +1,79 @@
+#include <sstream>
+
+#include "seareq/core/error.hpp"
+#include "seareq/io/results.hpp"
+#include "seareq/report/figures.hpp"
+#include "seareq/report/report.hpp"
+#include "seareq/report/svg.hpp"
+
+namespace seareq::report {
+namespace {
+
+constexpr const char* kCss = R"css(
+body { font-family: "DejaVu Sans", "Liberation Sans", Arial, Helvetica, sans-serif; color: #1a1a1a;
+       max-width: 1160px; margin: 24px auto; padding: 0 20px; line-height: 1.45; font-size: 15px; }
+h1 { font-size: 24px; margin-bottom: 4px; } h2 { font-size: 19px; border-bottom: 1px solid #bbb; padding-bottom: 3px;
+     margin-top: 34px; }
+p.meta { color: #555; margin-top: 0; } p.statement { font-size: 16px; background: #f3f6fa; border-left: 4px solid #0072b2;
+     padding: 8px 12px; }
+table.data { border-collapse: collapse; margin: 14px 0 22px; font-size: 14px; }
+table.data caption { caption-side: top; text-align: left; font-weight: bold; padding-bottom: 6px; }
+table.data th, table.data td { border-bottom: 1px solid #ddd; padding: 4px 12px; text-align: left; vertical-align: top; }
+table.data th { background: #f0f0f0; border-bottom: 2px solid #999; }
+figure { margin: 18px 0 30px; } figcaption { font-size: 14px; color: #333; max-width: 1000px; margin-top: 6px; }
+svg.plot { display: block; max-width: 100%; height: auto; font-family: inherit; }
+svg .frame { fill: none; stroke: #333; stroke-width: 1; }
+svg .grid { stroke: #e3e3e3; stroke-width: 1; }
+svg .tick { stroke: #333; stroke-width: 1; }
+svg .tick-label { font-size: 12px; fill: #222; } svg .axis-title { font-size: 13px; fill: #111; }
+svg .panel-title { font-size: 14px; font-weight: bold; fill: #111; } svg .legend { font-size: 12px; fill: #222; }
+svg .cell { stroke: #fff; stroke-width: 1; } svg .cell-label { font-size: 11px; fill: #fff; }
+svg .cell-label.dark { fill: #111; }
+svg .chosen { fill: none; stroke: #e4002b; stroke-width: 3; } svg .pareto { fill: #fff; stroke: #111; stroke-width: 1.5; }
+svg .trajectory { fill: none; stroke-width: 1.6; } svg .trajectory.ideal { stroke: #000; stroke-width: 2.2;
+     stroke-dasharray: 6 4; }
+svg .legend-ideal { stroke: #000; stroke-width: 2.2; stroke-dasharray: 6 4; } svg .legend-sea { stroke-width: 2.5; }
+svg .sample { stroke: none; fill-opacity: 0.8; }
+svg .point, svg .legend-point { fill: #0072b2; fill-opacity: 0.25; }
+svg .envelope { fill: none; stroke: #d55e00; stroke-width: 1.8; stroke-dasharray: 5 3; }
+p.empty { color: #a00; }
+)css";
+
+}  // namespace
+
+std::string report_html(const ResultsData& data) {
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seareq report</title><style>";
+  html.append(kCss).append("</style></head><body>");
+  html.append("<h1>SEA requirements for a three-link leg</h1><p class=\"meta\">seareq report of <code>");
+  html.append(escape(data.dir.string())).append("</code>: ").append(std::to_string(data.samples.rows.size()));
+  html.append(" samples of the SLIP box, ").append(std::to_string(data.rounds.size())).append(" SEA rounds.</p>");
+  html.append(requirement_tables(data));
+  int figure = 1;
+  html.append("<section id=\"rounds\"><h2>2 Pooled RMSE per round (paper Figs. 5, 7, 8)</h2>");
+  if (data.rounds.empty()) html.append("<p class=\"empty\">No round ran.</p>");
+  for (const RoundTable& r : data.rounds) html.append(heatmap_figure(data, r, figure++));
+  html.append("</section><section id=\"trajectory-section\"><h2>3 Ideal versus SEA trajectories (paper Fig. 6)</h2>");
+  html.append(trajectory_figure(data, figure++));
+  html.append("</section><section id=\"coverage-section\"><h2>4 Sampling coverage of the SLIP box</h2>");
+  html.append(coverage_figure(data, figure++));
+  html.append("</section><section id=\"torque-speed-section\"><h2>5 Joint torque–speed envelopes</h2>");
+  html.append(torque_speed_figure(data, figure++));
+  html.append("</section></body></html>\n");
+  return html;
+}
+
+std::filesystem::path write_report(const std::filesystem::path& dir) {
+  std::string html;
+  try {
+    html = report_html(read_results_dir(dir));
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = (dir / "requirements.json").string();
+    what.append(": unexpected content (").append(e.what()).append("); expected requirements.json as written by `seareq run`");
+    throw InputError(what);
+  }
+  const std::filesystem::path path = dir / "report.html";
+  io::write_file_atomically(path, html);
+  return path;
+}
+
+}  // namespace seareq::report

@@ -1,0 +1,141 @@
+#include "seareq/report/results_dir.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "seareq/core/error.hpp"
+
+namespace seareq::report {
+namespace {
+
+std::string message(const std::string& file, const std::string& what) {
+  std::string s = file;
+  s.append(": ").append(what);
+  return s;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(message(path.string(), "cannot open; expected a file written by `seareq run`"));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& file) {
+  if (!j.is_object() || !j.contains(key)) {
+    std::string what = "missing key '";
+    what.append(key).append("'; expected requirements.json as written by `seareq run`");
+    throw InputError(message(file, what));
+  }
+  return j.at(key);
+}
+
+}  // namespace
+
+std::size_t CsvTable::column(std::string_view name) const {
+  for (std::size_t k = 0; k < header.size(); ++k)
+    if (header[k] == name) return k;
+  std::string what = "no column '";
+  what.append(name).append("' in the header");
+  throw InputError(message(file, what));
+}
+
+double CsvTable::number(std::size_t row, std::size_t col) const {
+  const std::string& s = rows[row][col];
+  double v = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+    std::string what = "line ";
+    what.append(std::to_string(row + 2)).append(", column '").append(header[col]).append("': '").append(s);
+    what.append("' is not a number");
+    throw InputError(message(file, what));
+  }
+  return v;
+}
+
+CsvTable parse_csv(const std::string& text, const std::string& file, const std::vector<std::string>& required) {
+  CsvTable table;
+  table.file = file;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (number == 1) {
+      table.header = split(line);
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<std::string> fields = split(line);
+    if (fields.size() != table.header.size()) {
+      std::string what = "line ";
+      what.append(std::to_string(number)).append(" has ").append(std::to_string(fields.size()));
+      what.append(" fields; expected ").append(std::to_string(table.header.size())).append(" as in the header");
+      throw InputError(message(file, what));
+    }
+    table.rows.push_back(std::move(fields));
+  }
+  if (number == 0) throw InputError(message(file, "empty; expected a header line"));
+  for (const std::string& name : required) table.column(name);
+  return table;
+}
+
+ResultsData read_results_dir(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir))
+    throw InputError(message(dir.string(), "not a directory; expected a results directory written by `seareq run`"));
+  ResultsData data;
+  data.dir = dir;
+  const std::string req_file = (dir / "requirements.json").string();
+  try {
+    data.requirements = nlohmann::json::parse(read_text(dir / "requirements.json"));
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = "not valid JSON (";
+    what.append(e.what()).append(")");
+    throw InputError(message(req_file, what));
+  }
+  for (const char* key : {"requirements", "rounds", "joint_envelopes", "counts"}) member(data.requirements, key, req_file);
+  const auto csv = [&dir](const std::string& name, const std::vector<std::string>& required) {
+    return parse_csv(read_text(dir / name), (dir / name).string(), required);
+  };
+  data.samples = csv("samples.csv", {"id", "l0", "u", "v", "theta0_deg", "slip_status", "leg_status"});
+  const std::vector<std::string> grid_columns{"omega_n_hz", "xi", "ks", "rho", "rmse_m"};
+  for (const nlohmann::json& r : data.requirements.at("rounds")) {
+    if (!member(r, "ran", req_file).get<bool>()) continue;
+    RoundTable round;
+    round.name = member(r, "name", req_file).get<std::string>();
+    const nlohmann::json& swept = member(r, "swept", req_file);
+    if (!swept.is_array() || swept.size() != 2) throw InputError(message(req_file, "a round's 'swept' must list two keys"));
+    round.x_key = swept[0].get<std::string>();
+    round.y_key = swept[1].get<std::string>();
+    round.info = r;
+    round.grid = csv(member(r, "file", req_file).get<std::string>(), grid_columns);
+    round.grid.column(round.x_key);
+    round.grid.column(round.y_key);
+    data.rounds.push_back(std::move(round));
+  }
+  data.trajectories = csv("trajectories.csv", {"sample_id", "role", "omega_n_hz", "xi", "t_s", "y_ideal_m", "y_sea_m"});
+  std::vector<std::string> joint_columns{"sample_id", "t_s"};
+  for (const char* j : {"ankle", "knee", "hip"}) {
+    joint_columns.push_back(std::string("speed_").append(j).append("_rad_s"));
+    joint_columns.push_back(std::string("torque_").append(j).append("_nm"));
+  }
+  data.joints = csv("joints.csv", joint_columns);
+  return data;
+}
+
+}  // namespace seareq::report

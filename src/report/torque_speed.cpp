@@ -12,7 +12,7 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
   std::string out = "<figure class=\"figure\" id=\"fig-torque-speed\">";
   if (j.rows.empty()) return out.append("<p class=\"empty\">No sample completed the ideal stance.</p></figure>");
   const nlohmann::json& env = data.requirements.at("joint_envelopes");
-  const double panel_w = 370, panel_h = 360;
+  const double panel_w = 370, panel_h = 410;
   std::string body;
   int k = 0;
   for (const char* joint : {"ankle", "knee", "hip"}) {
@@ -31,7 +31,7 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
     const auto sr = nice_range(-std::max(s_max, peak_speed) * 1.05, std::max(s_max, peak_speed) * 1.05, 4);
     const auto tr = nice_range(-std::max(t_max, peak_torque) * 1.05, std::max(t_max, peak_torque) * 1.05, 4);
     const double ox = k * panel_w;
-    const Frame f = make_frame(ox + 80, 40, panel_w - 105, panel_h - 110, sr, tr);
+    const Frame f = make_frame(ox + 80, 40, panel_w - 105, panel_h - 140, sr, tr);
     body.append("<g class=\"panel\" data-joint=\"").append(joint).append("\">");
     body.append(axes(f, nice_ticks(sr[0], sr[1], 4), nice_ticks(tr[0], tr[1], 4), "joint speed ω [rad/s]",
                      "joint torque τ [N·m]"));
@@ -50,7 +50,7 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
                      f.y(-peak_torque) - f.y(peak_torque), extra));
     std::string note = "peak |τ| ";
     note.append(label(peak_torque, 3)).append(" N·m, peak |ω| ").append(label(peak_speed, 3)).append(" rad/s");
-    body.append(text(f.left, panel_h - 40, note, "start", "legend"));
+    body.append(text(f.left, panel_h - 38, note, "start", "legend"));
     body.append("</g>");
     ++k;
   }

@@ -1,11 +1,16 @@
-// seareq run: the whole study (DESIGN §1), by default the paper's (embedded), into a results directory.
+// seareq run [CONFIG]: the whole study (DESIGN §1), by default the paper's (embedded), into a results directory.
 #include <chrono>
 #include <iostream>
 #include <unistd.h>
 
+#include <tbb/info.h>
+
 #include "command.hpp"
+#include "progress.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/io/figure_data.hpp"
+#include "seareq/io/config.hpp"
+#include "seareq/io/manifest.hpp"
 #include "seareq/io/results.hpp"
 #include "seareq/report/report.hpp"
 #include "seareq/study/pipeline.hpp"
@@ -14,6 +19,7 @@ namespace seareq::app {
 namespace {
 
 struct RunArgs {
+  std::string config_file;
   std::string output_dir;
   int threads = 0;
   bool quiet = false;
@@ -22,26 +28,30 @@ struct RunArgs {
 void setup_run(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand("run", "Run the study (the paper's, embedded) and write its results");
-  cmd->add_option("-o,--output", args->output_dir, "results directory (default seareq-out/paper)");
+  cmd->add_option("config", args->config_file, "study config (TOML, docs/config.md); default: the paper study");
+  cmd->add_option("-o,--output", args->output_dir, "results directory (overrides output.dir)");
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "print only errors and the final summary");
   cmd->callback([args] {
     if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
-    study::StudyConfig config = study::paper_study();
+    // Validated before anything is created on disk.
+    study::StudyConfig config =
+        args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
     if (!args->output_dir.empty()) config.output_dir = args->output_dir;
     study::RunOptions options;
     options.threads = args->threads;
     if (!args->quiet) {
-      const bool tty = isatty(STDERR_FILENO) != 0;
-      options.progress = [tty](const std::string& stage, long done, long total) {
-        std::cerr << (tty ? "\r" : "") << stage << ": " << done << '/' << total << (tty ? "   " : "\n");
-        if (tty && done == total) std::cerr << '\n';
-      };
+      auto line = std::make_shared<ProgressLine>(std::cerr, isatty(STDERR_FILENO) != 0);
+      options.progress = [line](const std::string& stage, long done, long total) { line->update(stage, done, total); };
     }
+    io::RunInfo info{SEAREQ_VERSION, SEAREQ_GIT_REVISION, io::utc_now_iso8601(), "",
+                     args->threads > 0 ? args->threads : tbb::info::default_concurrency()};
     const auto start = std::chrono::steady_clock::now();
     const study::StudyResult result = study::run_study(config, options);
     io::write_results(result, config.output_dir);
+    info.end_utc = io::utc_now_iso8601();
+    io::write_run_record(result, info, config.output_dir);
     io::write_figure_data(result, config.output_dir);
     report::write_report(config.output_dir);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -58,24 +58,6 @@ sim::LegSetup leg_setup(const TrialArgs& a) {
   return setup;
 }
 
-nlohmann::json slip_json(const slip::SlipRecord& r) {
-  nlohmann::json j;
-  j["status"] = std::string(slip::to_string(r.status));
-  j["roots"] = r.roots;
-  if (r.status == slip::SlipStatus::ok) {
-    j["k_opt"] = r.k_opt_n_per_m;
-    j["stance_time"] = r.stance_time_s;
-    j["r_min"] = r.r_min_m;
-    j["t_r_min"] = r.t_r_min_s;
-    j["y_mid"] = r.y_mid_m;
-    j["vaulting"] = r.vaulting;
-    j["compressions"] = r.compressions;
-    j["symmetry_error"] = r.symmetry_error;
-    j["liftoff"] = {{"theta_deg", rad_to_deg(r.liftoff.theta_rad)}, {"u", r.liftoff.u_m_s}, {"v", r.liftoff.v_m_s}};
-  }
-  return j;
-}
-
 void setup_trial(CLI::App& root) {
   auto args = std::make_shared<TrialArgs>();
   CLI::App* cmd = root.add_subcommand(

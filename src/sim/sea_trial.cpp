@@ -25,17 +25,14 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   // The same touchdown as the ideal run; the SEAs start from the torque the controller asks for there.
   const LegSample& first = ideal.trajectory.front();
   std::array<double, detail::kSeaStateSize> x0{};
-  for (int i = 0; i < 3; ++i) x0[i] = ideal.touchdown_state[i];
-  {
-    for (int i = 3; i < 6; ++i) x0[i] = ideal.touchdown_state[i];
-    const auto theta = detail::load_angles(x0);
-    const auto sa = actuator::sea_initial_state(ankle, sea.initial, first.torque_nm[0], theta[0]);
-    const auto sk = actuator::sea_initial_state(knee, sea.initial, first.torque_nm[1], theta[1]);
-    x0[6] = sa.x1;
-    x0[7] = sa.x2;
-    x0[8] = sk.x1;
-    x0[9] = sk.x2;
-  }
+  for (int i = 0; i < 6; ++i) x0[i] = ideal.touchdown_state[i];
+  const auto theta0 = detail::load_angles(x0);
+  const auto sa = actuator::sea_initial_state(ankle, sea.initial, first.torque_nm[0], theta0[0]);
+  const auto sk = actuator::sea_initial_state(knee, sea.initial, first.torque_nm[1], theta0[1]);
+  x0[6] = sa.x1;
+  x0[7] = sa.x2;
+  x0[8] = sk.x1;
+  x0[9] = sk.x2;
 
   ode::DenseRun<detail::kSeaStateSize> run(setup.tolerances);
   run.start(x0, 0.0);
@@ -66,7 +63,6 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   };
   peaks(x0);
 
-  const double t_end = ideal.stance_time_s;
   out.status = SeaStatus::ok;
   while (next < n) {
     const ode::StepStatus status = run.step(system);
@@ -77,7 +73,8 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
     if (out.status != SeaStatus::ok) break;
     peaks(run.current_state());
     const double t1 = run.current_time();
-    while (next < n && (ideal.trajectory[next].t_s <= t1 || (next + 1 == n && t1 >= t_end))) {
+    // The last instant is the ideal stance time T itself: the loop runs until a step covers it.
+    while (next < n && ideal.trajectory[next].t_s <= t1) {
       const double t = ideal.trajectory[next].t_s;
       const auto x = run.state_at(t);
       const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));

@@ -1,5 +1,6 @@
 // Config files through the command line (issue 6 items 1–3): `seareq config`, `seareq run CONFIG`, bad
 // configs (exit 2, one FILE:LINE:COL line per problem, nothing on disk) and the run record.
+#include "support/files.hpp"
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -35,12 +36,7 @@ class ConfigCli : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  static std::string read(const fs::path& path) { return seareq::test::read_file(path); }
   fs::path dir_;
 };
 

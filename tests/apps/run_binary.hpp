@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "support/files.hpp"
+
 namespace seareq::test {
 
 struct RunResult {
@@ -43,13 +45,6 @@ inline RunResult run_seareq(const std::string& args) {
   result.err = err_text.str();
   std::remove(err_path.c_str());
   return result;
-}
-
-inline std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream stream(text);
-  for (std::string line; std::getline(stream, line);) lines.push_back(line);
-  return lines;
 }
 
 }  // namespace seareq::test

@@ -1,6 +1,7 @@
 // `seareq trial` as a user sees it: runs the built binary (SEAREQ_BINARY) on the worked examples of DESIGN §3–5
 // (issue 3 and 4 done-checks), reads the trajectory CSV it writes, and checks that every bad argument exits 2 with
 // one line on stderr naming it and nothing on stdout.
+#include "support/files.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,10 +128,7 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 Csv read_csv(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  std::ostringstream text;
-  text << file.rdbuf();
-  const auto lines = lines_of(text.str());
+  const auto lines = lines_of(seareq::test::read_file(path));
   Csv csv;
   if (lines.empty()) return csv;
   csv.header = split(lines[0]);

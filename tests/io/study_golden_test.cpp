@@ -12,25 +12,16 @@
 #include <nlohmann/json.hpp>
 
 #include "seareq/io/results.hpp"
+#include "support/files.hpp"
+#include "support/small_study.hpp"
 
 namespace seareq::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-study::StudyConfig small_study() {
-  study::StudyConfig c = study::paper_study();
-  c.sampling.n = 20;
-  for (study::RoundSpec& r : c.rounds) r.x.points = r.y.points = 3;
-  return c;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using test::lines_of;
+using test::read_file;
 
 std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> out;
@@ -39,13 +30,6 @@ std::vector<std::string> split(const std::string& text, char sep) {
   while (std::getline(s, item, sep)) out.push_back(item);
   if (!text.empty() && text.back() == sep) out.emplace_back();
   return out;
-}
-
-// The lines of a text file, without the empty string after its final newline.
-std::vector<std::string> lines_of(const std::string& text) {
-  auto lines = split(text, '\n');
-  if (!lines.empty() && lines.back().empty()) lines.pop_back();
-  return lines;
 }
 
 bool as_number(const std::string& s, double& v) {
@@ -94,7 +78,7 @@ void compare_json(const nlohmann::json& got, const nlohmann::json& want, const s
 TEST(StudyGolden, SmallStudyMatchesTheGoldenFiles) {
   const fs::path out = fs::temp_directory_path() / "seareq-golden-small";
   fs::remove_all(out);
-  write_results(study::run_study(small_study()), out);
+  write_results(study::run_study(test::small_paper_study(20)), out);
   const fs::path golden = fs::path(SEAREQ_TEST_DATA_DIR) / "golden" / "small";
   const std::vector<std::string> files{"samples.csv", "round-I.csv", "round-II.csv", "round-III.csv",
                                        "requirements.json"};
@@ -107,8 +91,8 @@ TEST(StudyGolden, SmallStudyMatchesTheGoldenFiles) {
     SCOPED_TRACE(f);
     ASSERT_TRUE(fs::exists(out / f));
     ASSERT_TRUE(fs::exists(golden / f)) << "missing golden file";
-    if (f.ends_with(".json")) compare_json(nlohmann::json::parse(read(out / f)), nlohmann::json::parse(read(golden / f)), f);
-    else compare_csv(read(out / f), read(golden / f), f);
+    if (f.ends_with(".json")) compare_json(nlohmann::json::parse(read_file(out / f)), nlohmann::json::parse(read_file(golden / f)), f);
+    else compare_csv(read_file(out / f), read_file(golden / f), f);
   }
 }
 
@@ -119,12 +103,12 @@ TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
   const study::StudyResult result = study::run_study(study::paper_study());
   write_results(result, out);
 
-  const auto samples = lines_of(read(out / "samples.csv"));
+  const auto samples = lines_of(read_file(out / "samples.csv"));
   ASSERT_EQ(samples.size(), 301u);
   EXPECT_EQ(samples[0],
             "id,l0,u,v,theta0_deg,slip_status,k_opt,stance_time,r_min,vaulting,leg_status,"
             "peak_torque_ankle_nm,peak_torque_knee_nm,peak_torque_hip_nm");
-  const nlohmann::json req = nlohmann::json::parse(read(out / "requirements.json"));
+  const nlohmann::json req = nlohmann::json::parse(read_file(out / "requirements.json"));
   EXPECT_EQ(req["counts"]["samples"], 300);
   int slip_total = 0;
   for (const auto& [status, count] : req["counts"]["slip"].items()) slip_total += count.get<int>();
@@ -137,7 +121,7 @@ TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
   EXPECT_GT(reachable, 0.2);
   EXPECT_LT(reachable, 0.34);
   for (const char* round : {"I", "II", "III"}) {
-    const auto lines = lines_of(read(out / (std::string("round-") + round + ".csv")));
+    const auto lines = lines_of(read_file(out / (std::string("round-") + round + ".csv")));
     ASSERT_EQ(lines.size(), 26u) << round;
     EXPECT_EQ(lines[0], "omega_n_hz,xi,ks,rho,rmse_m,rmse_max_m,rmse_p95_m,n_ok,n_failed,worst_ids");
   }

@@ -1,6 +1,8 @@
 // The report as a user sees it (issue 6, item 6): a tiny study's results rendered by headless Chromium. The
 // rendered DOM must hold every figure with all its data (counted against the result files), and the
 // screenshot must be a PNG.
+#include "support/files.hpp"
+#include "support/small_study.hpp"
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,21 +28,11 @@ std::size_t count(const std::string& s, const std::string& what) {
   return n;
 }
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::size_t data_rows(const fs::path& csv) { return count(read(csv), "\n") - 1; }
+std::size_t data_rows(const fs::path& csv) { return count(test::read_file(csv), "\n") - 1; }
 
 // The paper's study made tiny: N = 20 samples, 3 × 3 grids.
 fs::path tiny_results(const fs::path& dir) {
-  study::StudyConfig config = study::paper_study();
-  config.sampling.n = 20;
-  for (study::RoundSpec& r : config.rounds) r.x.points = r.y.points = 3;
-  const study::StudyResult result = study::run_study(config);
+  const study::StudyResult result = study::run_study(test::small_paper_study(20));
   io::write_results(result, dir);
   io::write_figure_data(result, dir);
   write_report(dir);
@@ -64,12 +56,12 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   const std::string url = "file://" + fs::absolute(dir / "report.html").string();
 
   ASSERT_EQ(chromium(work / "profile-dom", "--dump-dom " + url, work / "dom.html"), 0);
-  const std::string dom = read(work / "dom.html");
+  const std::string dom = test::read_file(work / "dom.html");
   ASSERT_GT(dom.size(), 1000u) << "empty DOM";
   ASSERT_NE(dom.find("id=\"requirement-table\""), std::string::npos);
 
   // Heatmaps: one cell per grid point of each round file.
-  const nlohmann::json req = nlohmann::json::parse(read(dir / "requirements.json"));
+  const nlohmann::json req = nlohmann::json::parse(test::read_file(dir / "requirements.json"));
   int rounds_ran = 0;
   for (const nlohmann::json& r : req.at("rounds")) {
     if (!r.at("ran").get<bool>()) continue;
@@ -122,7 +114,7 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
                      work / "shot.log"),
             0);
   ASSERT_TRUE(fs::exists(png));
-  const std::string bytes = read(png);
+  const std::string bytes = test::read_file(png);
   ASSERT_GT(bytes.size(), 10000u);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }

@@ -2,6 +2,7 @@
 // actuator through the sweep machinery.
 #include "seareq/study/pipeline.hpp"
 #include "seareq/core/error.hpp"
+#include "support/small_study.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +12,7 @@ namespace seareq::study {
 namespace {
 
 // N = 24 samples of the paper box and 3 × 3 grids: a few seconds of CPU at most.
-StudyConfig small_study() {
-  StudyConfig c = paper_study();
-  c.sampling.n = 24;
-  for (RoundSpec& r : c.rounds) r.x.points = r.y.points = 3;
-  return c;
-}
+StudyConfig small_study() { return test::small_paper_study(24); }
 
 TEST(Pipeline, EverySampleKeepsAStatusThroughEveryStage) {
   const StudyResult r = run_study(small_study());

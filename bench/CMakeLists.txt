@@ -4,3 +4,8 @@ if(bench_sources)
   target_link_libraries(seareq_bench PRIVATE seareq::report benchmark::benchmark_main)
   seareq_warnings(seareq_bench)
 endif()
+
+# The accuracy study that chose the production tolerances (bench/README.md); a plain program, not a benchmark.
+add_executable(seareq_accuracy accuracy_study.cpp)
+target_link_libraries(seareq_accuracy PRIVATE seareq::study)
+seareq_warnings(seareq_accuracy)

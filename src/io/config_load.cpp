@@ -339,11 +339,15 @@ void load_sections(Loader& L, const toml::table& root, study::StudyConfig& c) {
     c.leg.t_max_s = L.number(*t, "integration", "t_max_s", c.leg.t_max_s, positive());
   }
   if (const toml::table* t = L.table(root, "", "sea")) {
-    L.check_keys(*t, "sea", {"initial", "rmse_points", "ideal_actuators"});
+    L.check_keys(*t, "sea", {"initial", "rmse_points", "ideal_actuators", "integration"});
     c.sea_initial = static_cast<actuator::SeaInitial>(
         L.choice(*t, "sea", "initial", static_cast<int>(c.sea_initial), {"steady", "unloaded"}));
     c.leg.rmse_points = static_cast<int>(L.integer(*t, "sea", "rmse_points", c.leg.rmse_points, 2, 1000000));
     c.ideal_actuators_in_rounds = L.boolean(*t, "sea", "ideal_actuators", c.ideal_actuators_in_rounds);
+    if (const toml::table* it = L.table(*t, "sea", "integration")) {
+      L.check_keys(*it, "sea.integration", {"abs_tol", "rel_tol", "initial_step_s", "max_step_s"});
+      load_tolerances(L, *it, "sea.integration", c.leg.sea_tolerances);
+    }
   }
   if (const toml::table* t = L.table(root, "", "requirements")) {
     L.check_keys(*t, "requirements", kParamNames);

@@ -96,7 +96,8 @@ std::string to_toml(const study::StudyConfig& c) {
   out << "t_max_s = " << num(c.leg.t_max_s) << '\n';
   out << "\n[sea]\ninitial = " << str(c.sea_initial == actuator::SeaInitial::steady ? "steady" : "unloaded")
       << "\nrmse_points = " << c.leg.rmse_points
-      << "\nideal_actuators = " << (c.ideal_actuators_in_rounds ? "true" : "false") << '\n';
+      << "\nideal_actuators = " << (c.ideal_actuators_in_rounds ? "true" : "false") << "\n\n[sea.integration]\n";
+  tolerances(out, c.leg.sea_tolerances);
   for (const study::RoundSpec& round : c.rounds) {
     out << "\n[[rounds]]\nname = " << str(round.name) << "\nx = " << axis(round.x) << "\ny = " << axis(round.y)
         << "\nfixed = { " << study::key_of(round.fixed[0].param) << " = " << value(round.fixed[0].value) << ", "

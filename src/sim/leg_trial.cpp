@@ -81,61 +81,66 @@ LegSample make_sample(double t, const std::array<double, S>& x, const Evaluation
   return s;
 }
 
-void update_peaks(JointEnvelope& env, const LegSample& s) {
-  for (int j = 0; j < 3; ++j) {
-    env.peak_torque_nm[j] = std::max(env.peak_torque_nm[j], std::fabs(s.torque_nm[j]));
-    env.peak_speed_rad_s[j] = std::max(env.peak_speed_rad_s[j], std::fabs(s.joint_rate_rad_s[j]));
-    env.peak_power_w[j] = std::max(env.peak_power_w[j], std::fabs(s.power_w[j]));
-  }
-}
-
-// One pass of the ideal leg to lift-off. With `instants`, records the samples there and the envelope.
+// Integrates the ideal leg to lift-off (|p_hip| = l0 rising), keeping every accepted step in `history`.
 template <class Rule>
-LegStatus integrate_ideal(const LegSetup& setup, const Rule& rule, const slip::SlipParams& p,
-                          const slip::SlipRecord& record, const std::array<double, 6>& x0,
-                          const std::vector<double>* instants, IdealLegTrial& out) {
-  bool singular = false;
-  const LegSystem<Rule, false> system{setup.chain, rule, spring_task(setup, record, p), setup.gains, {}, {}, &singular};
+LegStatus integrate_to_liftoff(const LegSetup& setup, const LegSystem<Rule, false>& system, const bool& singular,
+                               double l0, const std::array<double, 6>& x0, ode::DenseHistory<6>& history,
+                               IdealLegTrial& out) {
   ode::DenseRun<6> run(setup.tolerances);
   run.start(x0, 0.0);
-  std::size_t next = 0;
-  Evaluation e;
-  auto record_up_to = [&](double t_limit) {
-    if (instants == nullptr) return;
-    while (next < instants->size() && (*instants)[next] <= t_limit) {
-      const auto x = run.state_at((*instants)[next]);
-      system.evaluate(x, e);
-      out.trajectory.push_back(make_sample((*instants)[next], x, e));
-      update_peaks(out.envelope, out.trajectory.back());
-      ++next;
-    }
-  };
-  if (instants != nullptr) {
-    system.evaluate(x0, e);
-    update_peaks(out.envelope, make_sample(0.0, x0, e));
-  }
-  auto lift = [&](double t) { return leg_length_squared_minus_rest(setup.chain, run.state_at(t), p.l0_m); };
+  double la = leg_length_squared_minus_rest(setup.chain, x0, l0);  // at the start of the step; its end's next
   out.steps = 0;
   while (true) {
     const ode::StepStatus status = run.step(system);
     ++out.steps;
     if (singular) return LegStatus::singular;
     if (status != ode::StepStatus::ok) return LegStatus::integration_failed;
+    history.append(run);
     const double t0 = run.previous_time(), t1 = run.current_time();
-    const double la = leg_length_squared_minus_rest(setup.chain, run.previous_state(), p.l0_m);
-    const double lb = leg_length_squared_minus_rest(setup.chain, run.current_state(), p.l0_m);
-    if (instants != nullptr) {
-      system.evaluate(run.current_state(), e);
-      if (!e.control.singular) update_peaks(out.envelope, make_sample(t1, run.current_state(), e));
-    }
+    const double lb = leg_length_squared_minus_rest(setup.chain, run.current_state(), l0);
     if (t0 > 0.0 && la < 0.0 && lb >= 0.0) {
-      const double t_lift = ode::locate_crossing(lift, t0, t1, la, lb);
-      if (instants == nullptr) out.stance_time_s = t_lift;
-      record_up_to(t1);  // the last instant is T itself, found by the first pass; it lies in this step
+      auto lift = [&](double t) { return leg_length_squared_minus_rest(setup.chain, run.state_at(t), l0); };
+      out.stance_time_s = ode::locate_crossing(lift, t0, t1, la, lb);
       return LegStatus::ok;
     }
-    record_up_to(t1);
+    la = lb;
     if (t1 >= setup.t_max_s) return LegStatus::integration_failed;
+  }
+}
+
+// One of the envelope's peak quantities of a sample: |τ|, |ω| or |τ ω| of joint j.
+using PeakQuantity = double (*)(const LegSample&, int j);
+double abs_torque(const LegSample& s, int j) { return std::fabs(s.torque_nm[j]); }
+double abs_speed(const LegSample& s, int j) { return std::fabs(s.joint_rate_rad_s[j]); }
+double abs_power(const LegSample& s, int j) { return std::fabs(s.power_w[j]); }
+
+// The histories at the output instants of [0, T]; each peak of the envelope is the largest value there,
+// refined on the interpolant between the neighbouring instants, so it does not depend on the step sizes.
+template <class Rule>
+void record_histories(const LegSetup& setup, const LegSystem<Rule, false>& system,
+                      const ode::DenseHistory<6>& history, IdealLegTrial& out) {
+  const std::vector<double> instants = output_instants(out.stance_time_s, setup.rmse_points);
+  Evaluation e;
+  auto sample_at = [&](double t) {
+    const auto x = history.state_at(t);
+    system.evaluate(x, e);
+    return make_sample(t, x, e);
+  };
+  out.trajectory.reserve(instants.size());
+  for (double t : instants) out.trajectory.push_back(sample_at(t));
+
+  const std::size_t last = instants.size() - 1;
+  auto peak = [&](PeakQuantity q, int j) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i <= last; ++i)
+      if (q(out.trajectory[i], j) > q(out.trajectory[best], j)) best = i;
+    const double a = instants[best == 0 ? 0 : best - 1], b = instants[std::min(best + 1, last)];
+    return ode::locate_maximum([&](double t) { return q(sample_at(t), j); }, a, b);
+  };
+  for (int j = 0; j < 3; ++j) {
+    out.envelope.peak_torque_nm[j] = peak(abs_torque, j);
+    out.envelope.peak_speed_rad_s[j] = peak(abs_speed, j);
+    out.envelope.peak_power_w[j] = peak(abs_power, j);
   }
 }
 
@@ -167,14 +172,13 @@ IdealLegTrial run_ideal_leg(const LegSetup& setup, const slip::SlipParams& p, co
           return trial;
         }
         trial.touchdown_state = *x0;
-        // Pass 1 finds the stance time T; pass 2 records the histories on the N_pts instants of [0, T].
-        trial.status = integrate_ideal(setup, rule, p, record, *x0, nullptr, trial);
-        if (trial.status != LegStatus::ok) return trial;
-        const std::vector<double> instants = output_instants(trial.stance_time_s, setup.rmse_points);
-        trial.trajectory.reserve(instants.size());
-        trial.status = integrate_ideal(setup, rule, p, record, *x0, &instants, trial);
-        if (trial.status == LegStatus::ok && trial.trajectory.size() != instants.size())
-          trial.status = LegStatus::integration_failed;
+        bool singular = false;
+        const LegSystem<std::decay_t<decltype(rule)>, false> system{
+            setup.chain, rule, spring_task(setup, record, p), setup.gains, {}, {}, &singular};
+        ode::DenseHistory<6> history;
+        history.reserve(512);
+        trial.status = integrate_to_liftoff(setup, system, singular, p.l0_m, *x0, history, trial);
+        if (trial.status == LegStatus::ok) record_histories(setup, system, history, trial);
         if (trial.status == LegStatus::ok) finish_envelope(trial);
         return trial;
       },

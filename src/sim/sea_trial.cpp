@@ -34,7 +34,8 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   x0[8] = sk.x1;
   x0[9] = sk.x2;
 
-  ode::DenseRun<detail::kSeaStateSize> run(setup.tolerances);
+  // The ideal-actuator diagnostic compares like with like: it integrates at the ideal leg's tolerance.
+  ode::DenseRun<detail::kSeaStateSize> run(sea.ideal_actuators ? setup.tolerances : setup.sea_tolerances);
   run.start(x0, 0.0);
   const std::size_t n = ideal.trajectory.size();
   std::size_t next = 0;

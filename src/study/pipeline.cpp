@@ -218,6 +218,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       g.n_failed = static_cast<int>(std::count(failed.begin() + p * m, failed.begin() + (p + 1) * m, 1));
       g.n_ok = static_cast<int>(m) - g.n_failed;
       pool_rmse(per_sample, ok_ids, g);
+      g.per_sample_rmse_m = per_sample;
       pooled[p] = m == 0 ? NAN : g.rmse_m;
     }
     const Demanding dx = config.demanding[static_cast<int>(round.spec.x.param)];

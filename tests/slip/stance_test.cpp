@@ -17,16 +17,23 @@ std::vector<double> uniform_times(double t_end, int n) {
   return t;
 }
 
+// The energy error over one stance stays within a few times the integration tolerance: at the tight
+// tolerance of ode::Tolerances{} and at the production one (StanceOptions{}), each with its own bound.
 TEST(Stance, ConservesEnergy) {
-  for (double k : {200.0, kWorkedK, 1500.0}) {
-    SCOPED_TRACE("k = " + std::to_string(k));
-    const StanceResult first = simulate_stance(kWorked, k, {});
-    ASSERT_EQ(first.end, StanceEnd::lifted_off);
-    std::vector<SlipState> states;
-    simulate_stance(kWorked, k, {}, false, uniform_times(first.t_end_s, 200), &states);
-    ASSERT_EQ(states.size(), 200u);
-    const double e0 = stance_energy(kWorked, k, touchdown_state(kWorked));
-    for (const SlipState& x : states) EXPECT_NEAR(stance_energy(kWorked, k, x), e0, 1e-9 * e0);
+  StanceOptions tight;
+  tight.tolerances = ode::Tolerances{};
+  const std::pair<StanceOptions, double> cases[] = {{tight, 1e-9}, {StanceOptions{}, 1e-8}};
+  for (const auto& [options, bound] : cases) {
+    for (double k : {200.0, kWorkedK, 1500.0}) {
+      SCOPED_TRACE("k = " + std::to_string(k) + ", rel_tol = " + std::to_string(options.tolerances.rel));
+      const StanceResult first = simulate_stance(kWorked, k, options);
+      ASSERT_EQ(first.end, StanceEnd::lifted_off);
+      std::vector<SlipState> states;
+      simulate_stance(kWorked, k, options, false, uniform_times(first.t_end_s, 200), &states);
+      ASSERT_EQ(states.size(), 200u);
+      const double e0 = stance_energy(kWorked, k, touchdown_state(kWorked));
+      for (const SlipState& x : states) EXPECT_NEAR(stance_energy(kWorked, k, x), e0, bound * e0);
+    }
   }
 }
 

@@ -6,12 +6,16 @@
 //
 // States are fixed-size std::array<double, N>: odeint's array algebra then allocates nothing per step.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
+#include <vector>
 
+#include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
@@ -19,6 +23,8 @@
 namespace seareq::ode {
 
 // Step-size control. The controller keeps the local error below abs + rel·|x| per component (odeint's norm).
+// Each stage sets its own production values (slip::StanceOptions, sim::LegSetup), chosen by the accuracy
+// study of bench/README.md; these defaults are the tight ones the tests compare against.
 struct Tolerances {
   double abs = 1e-12;
   double rel = 1e-12;
@@ -77,6 +83,32 @@ class DenseRun {
   double initial_step_s_;
 };
 
+// The accepted steps of a finished run, kept so that the run can be interpolated anywhere afterwards (for
+// output instants that depend on an event the run located at its end). One snapshot of the stepper per step.
+template <std::size_t N>
+class DenseHistory {
+ public:
+  using State = std::array<double, N>;
+
+  void reserve(std::size_t steps) { steps_.reserve(steps); }
+  void clear() { steps_.clear(); }
+  void append(const DenseRun<N>& run) { steps_.push_back(run); }
+  std::size_t size() const { return steps_.size(); }
+  double start_time() const { return steps_.front().previous_time(); }
+  double end_time() const { return steps_.back().current_time(); }
+
+  // The interpolant of the step that covers t, t in [start_time(), end_time()] (clamped outside).
+  State state_at(double t) const {
+    auto it = std::lower_bound(steps_.begin(), steps_.end(), t,
+                               [](const DenseRun<N>& step, double time) { return step.current_time() < time; });
+    if (it == steps_.end()) --it;
+    return it->state_at(std::max(t, it->previous_time()));
+  }
+
+ private:
+  std::vector<DenseRun<N>> steps_;
+};
+
 // Locates the crossing of g through zero in [a, b] given g(a) and g(b) of opposite signs (or one of them 0),
 // with TOMS 748 until the bracket is narrower than time_tol; returns the bracket's midpoint.
 template <class G>
@@ -87,6 +119,19 @@ double locate_crossing(G&& g, double a, double b, double ga, double gb, double t
   auto close_enough = [time_tol](double lo, double hi) { return std::fabs(hi - lo) <= time_tol; };
   auto [lo, hi] = boost::math::tools::toms748_solve(g, a, b, ga, gb, close_enough, max_iter);
   return 0.5 * (lo + hi);
+}
+
+// The largest value of f on [a, b] (a local maximum inside, found by Brent's method to half the double
+// precision in t, so to full precision in f; or an end value if larger). For peaks of smooth histories, with
+// [a, b] bracketing the largest sampled value: the result no longer depends on where the samples fell.
+template <class F>
+double locate_maximum(F&& f, double a, double b) {
+  const double fa = f(a), fb = f(b);
+  if (!(b > a)) return std::max(fa, fb);
+  auto negated = [&f](double t) { return -f(t); };
+  const auto [t, neg_max] = boost::math::tools::brent_find_minima(negated, a, b, std::numeric_limits<double>::digits / 2);
+  (void)t;
+  return std::max({-neg_max, fa, fb});
 }
 
 }  // namespace seareq::ode

@@ -21,7 +21,11 @@ struct LegSetup {
   leg::ChainModel<3> chain = leg::paper_leg();
   leg::PostureRule posture = leg::Pantograph{};
   control::ImpedanceGains gains{};
-  ode::Tolerances tolerances{};
+  // The ideal leg (stage 3) and the SEA leg (stage 4), chosen by the accuracy study of bench/README.md. The ideal
+  // trajectory is every SEA run's reference, so it is integrated tightly; the SEA run's steps are set by the
+  // SEA's own fast modes, which makes its trajectory accurate at a far looser tolerance.
+  ode::Tolerances tolerances{.abs = 1e-11, .rel = 1e-11};
+  ode::Tolerances sea_tolerances{.abs = 1e-6, .rel = 1e-6};
   double t_max_s = 2.0;  // an ideal stance that has not lifted off by then has failed
   int rmse_points = 200;  // N_pts of Eq. 11: instants uniformly spaced on [0, T], both ends included
 };
@@ -49,7 +53,9 @@ struct LegSample {
 };
 
 struct JointEnvelope {
-  PerJoint peak_torque_nm{};  // max |τ| over the stance (output instants and every integration step)
+  // Peaks over the stance: the largest value at the output instants, refined by Brent's method on the
+  // interpolant between the neighbouring instants (independent of the step sizes).
+  PerJoint peak_torque_nm{};  // max |τ|
   PerJoint rms_torque_nm{};   // over the uniformly spaced output instants
   PerJoint peak_speed_rad_s{};
   PerJoint peak_power_w{};    // max |τ ω|
@@ -82,7 +88,8 @@ struct SeaConfig {
   actuator::SeaParams ankle;
   actuator::SeaParams knee;
   actuator::SeaInitial initial = actuator::SeaInitial::steady;
-  // Diagnostic: run the SEA machinery with ideal knee and ankle (delivered = commanded); RMSE must be 0.
+  // Diagnostic: run the SEA machinery with ideal knee and ankle (delivered = commanded), integrated at the
+  // ideal leg's tolerance (LegSetup::tolerances); RMSE must then be 0 to integration accuracy.
   bool ideal_actuators = false;
 };
 

@@ -29,7 +29,8 @@ struct SlipParams {
 struct StanceOptions {
   double t_max_s = 2.0;             // a stance that has not lifted off by then has failed
   double collapse_fraction = 0.05;  // a leg shorter than this fraction of l0 has collapsed
-  ode::Tolerances tolerances{};
+  // bench/README.md: k_opt changes by < 1e-8 relative against a 100× tighter tolerance.
+  ode::Tolerances tolerances{.abs = 1e-9, .rel = 1e-9};
 };
 
 // State (x, y, ẋ, ẏ) of the CoM relative to the foot.

@@ -32,6 +32,7 @@ struct GridPoint {
   int n_ok = 0;                    // samples whose SEA run completed
   int n_failed = 0;                // samples whose SEA run failed (scored holding their last position)
   std::vector<int> worst_ids;      // up to 3 sample ids, worst first
+  std::vector<double> per_sample_rmse_m;  // in the order of the stage-3 ok samples (ascending id)
 };
 
 struct RoundResult {

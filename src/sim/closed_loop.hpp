@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "seareq/sim/leg_trial.hpp"
 
@@ -30,6 +30,15 @@ struct Evaluation {
   leg::Vec<3> phi_ddot;
 };
 
+// The hip position of the last derivative evaluation. Dormand–Prince is first-same-as-last: the last evaluation
+// of an accepted step is at the step's end state, so the checks made there need no trigonometry of their own.
+template <std::size_t S>
+struct LastHipPosition {
+  std::array<double, S> x{};
+  Eigen::Vector2d hip_m = Eigen::Vector2d::Zero();
+  bool valid = false;
+};
+
 template <class Rule, bool kWithSea>
 struct LegSystem {
   static constexpr std::size_t kSize = kWithSea ? kSeaStateSize : kIdealStateSize;
@@ -43,6 +52,13 @@ struct LegSystem {
   actuator::SeaCoefficients knee{};
   bool* singular_flag = nullptr;  // set when any evaluation meets a singular Jacobian
   bool ideal_knee_and_ankle = false;  // SeaConfig::ideal_actuators
+  LastHipPosition<kSize>* last_hip = nullptr;  // filled by every derivative evaluation when set
+
+  // p_hip at x: from the last evaluation when it was at x, else from the kinematics.
+  Eigen::Vector2d hip_position_at(const State& x) const {
+    if (last_hip != nullptr && last_hip->valid && last_hip->x == x) return last_hip->hip_m;
+    return leg::hip_position(chain, angles(x));
+  }
 
   void evaluate(const State& x, Evaluation& e) const {
     const leg::Vec<3> phi = angles(x), phidot = rates(x);
@@ -57,7 +73,9 @@ struct LegSystem {
       // M φ̈ = Q(τ) − h − G and M φ̈_des = Q(τ_des) − h − G, so φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des).
       const leg::Vec<3> dq =
           leg::generalized_forces_from_joint_torques<3>(e.delivered_nm - e.control.joint_torque_nm);
-      e.phi_ddot = e.control.phi_ddot_des + e.chain.mass.llt().solve(dq);
+      // M is a symmetric positive definite 3×3: Eigen's closed-form (cofactor) inverse costs less than a
+      // factorisation, at the same accuracy relative to M's condition number.
+      e.phi_ddot = e.control.phi_ddot_des + e.chain.mass.inverse() * dq;
     } else {
       e.delivered_nm = e.control.joint_torque_nm;
       e.phi_ddot = e.control.phi_ddot_des;  // ideal actuators deliver Q exactly: the dynamics give φ̈_des
@@ -67,6 +85,7 @@ struct LegSystem {
   void operator()(const State& x, State& dxdt, double /*t*/) const {
     Evaluation e;
     evaluate(x, e);
+    if (last_hip != nullptr) *last_hip = {x, e.chain.hip_position, true};
     if (e.control.singular) {
       if (singular_flag != nullptr) *singular_flag = true;
       dxdt.fill(0.0);

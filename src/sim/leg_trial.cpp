@@ -97,7 +97,7 @@ LegStatus integrate_to_liftoff(const LegSetup& setup, const LegSystem<Rule, fals
     if (status != ode::StepStatus::ok) return LegStatus::integration_failed;
     history.append(run);
     const double t0 = run.previous_time(), t1 = run.current_time();
-    const double lb = leg_length_squared_minus_rest(setup.chain, run.current_state(), l0);
+    const double lb = system.hip_position_at(run.current_state()).squaredNorm() - l0 * l0;
     if (t0 > 0.0 && la < 0.0 && lb >= 0.0) {
       auto lift = [&](double t) { return leg_length_squared_minus_rest(setup.chain, run.state_at(t), l0); };
       out.stance_time_s = ode::locate_crossing(lift, t0, t1, la, lb);
@@ -173,8 +173,9 @@ IdealLegTrial run_ideal_leg(const LegSetup& setup, const slip::SlipParams& p, co
         }
         trial.touchdown_state = *x0;
         bool singular = false;
+        detail::LastHipPosition<detail::kIdealStateSize> last_hip;
         const LegSystem<std::decay_t<decltype(rule)>, false> system{
-            setup.chain, rule, spring_task(setup, record, p), setup.gains, {}, {}, &singular};
+            setup.chain, rule, spring_task(setup, record, p), setup.gains, {}, {}, &singular, false, &last_hip};
         ode::DenseHistory<6> history;
         history.reserve(512);
         trial.status = integrate_to_liftoff(setup, system, singular, p.l0_m, *x0, history, trial);

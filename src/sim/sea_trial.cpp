@@ -18,9 +18,10 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   const auto ankle = actuator::sea_coefficients(sea.ankle);
   const auto knee = actuator::sea_coefficients(sea.knee);
   bool singular = false;
+  detail::LastHipPosition<detail::kSeaStateSize> last_hip;
   const LegSystem<Rule, true> system{setup.chain, rule,  {record.k_opt_n_per_m, p.l0_m, setup.chain.body_mass_kg,
                                      setup.chain.gravity_m_s2}, setup.gains, ankle, knee, &singular,
-                                     sea.ideal_actuators};
+                                     sea.ideal_actuators, &last_hip};
 
   // The same touchdown as the ideal run; the SEAs start from the torque the controller asks for there.
   const LegSample& first = ideal.trajectory.front();
@@ -58,7 +59,7 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
         std::max(out.peak_torque_knee_nm, std::fabs(actuator::sea_output_torque(knee, {x[8], x[9]}, theta[1])));
   };
   auto in_workspace = [&](const std::array<double, detail::kSeaStateSize>& x) {
-    const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
+    const Eigen::Vector2d hip = system.hip_position_at(x);
     const double r = hip.norm();
     return hip[1] > 0.0 && r >= reach.r_min_m && r < reach.r_max_m;
   };
@@ -78,8 +79,12 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
     while (next < n && ideal.trajectory[next].t_s <= t1) {
       const double t = ideal.trajectory[next].t_s;
       const auto x = run.state_at(t);
-      const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
-      take(t, x, hip[0], hip[1]);
+      if (keep_trajectory) {
+        const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
+        take(t, x, hip[0], hip[1]);
+      } else {
+        take(t, x, 0.0, leg::hip_height(setup.chain, detail::angles(x)));  // RMSE needs the height alone
+      }
     }
   }
   if (out.status != SeaStatus::ok) {

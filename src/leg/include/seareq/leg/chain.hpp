@@ -173,6 +173,14 @@ Eigen::Vector2d hip_position(const ChainModel<N>& model, const std::type_identit
   return p;
 }
 
+// The hip's height Σ_i L_i sin φ_i, m: p_hip's y alone, with half the trigonometry.
+template <int N>
+double hip_height(const ChainModel<N>& model, const std::type_identity_t<Vec<N>>& phi) {
+  double y = 0.0;
+  for (int i = 0; i < N; ++i) y += model.length_m[i] * std::sin(phi[i]);
+  return y;
+}
+
 // The joint positions from the ground up, m: [0] the paw (origin), [k] the top of link k (for the paper's
 // leg: [1] ankle, [2] knee, [3] hip).
 template <int N>

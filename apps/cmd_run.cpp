@@ -23,6 +23,7 @@ struct RunArgs {
   std::string output_dir;
   int threads = 0;
   bool quiet = false;
+  bool timings = false;
 };
 
 void setup_run(CLI::App& root) {
@@ -33,6 +34,8 @@ void setup_run(CLI::App& root) {
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "print only errors and the final summary");
+  cmd->add_flag("--timings", args->timings,
+                "add each stage's wall and CPU time and trials per second to the summary (the manifest always has them)");
   cmd->callback([args] {
     if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
     // Validated before anything is created on disk.
@@ -48,14 +51,19 @@ void setup_run(CLI::App& root) {
     io::RunInfo info{SEAREQ_VERSION, SEAREQ_GIT_REVISION, io::utc_now_iso8601(), "",
                      args->threads > 0 ? args->threads : tbb::info::default_concurrency()};
     const auto start = std::chrono::steady_clock::now();
-    const study::StudyResult result = study::run_study(config, options);
-    io::write_results(result, config.output_dir);
+    study::StudyResult result = study::run_study(config, options);
+    auto timed = [&result](const std::string& stage, auto&& write) {
+      const study::StageClock clock(stage);
+      write();
+      result.timings.push_back(clock.stop(0));
+    };
+    timed("write results", [&] { io::write_results(result, config.output_dir); });
+    timed("figure data", [&] { io::write_figure_data(result, config.output_dir); });
+    timed("report", [&] { report::write_report(config.output_dir); });
     info.end_utc = io::utc_now_iso8601();
-    io::write_run_record(result, info, config.output_dir);
-    io::write_figure_data(result, config.output_dir);
-    report::write_report(config.output_dir);
+    io::write_run_record(result, info, config.output_dir);  // last: the record of a finished run
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    io::print_summary(std::cout, result, wall);
+    io::print_summary(std::cout, result, wall, args->timings);
     std::cout << "results: " << config.output_dir << '\n';
   });
 }

@@ -19,8 +19,10 @@ std::string utc_now_iso8601() {
 
 nlohmann::json manifest_json(const study::StudyResult& result, const RunInfo& info, const std::string& config_text) {
   nlohmann::json stages = nlohmann::json::array();
-  for (const study::StageTiming& t : result.timings)
+  for (const study::StageTiming& t : result.timings) {
     stages.push_back({{"stage", t.stage}, {"wall_s", t.wall_s}, {"cpu_s", t.cpu_s}, {"trials", t.trials}});
+    if (t.trials > 0) stages.back()["trials_per_s"] = t.trials_per_s();
+  }
   nlohmann::json rounds = nlohmann::json::object();
   for (const study::RoundResult& r : result.rounds) {
     int failed = 0;

@@ -1,5 +1,6 @@
 #include "seareq/io/results.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -202,7 +203,7 @@ void write_results(const study::StudyResult& result, const std::filesystem::path
   write_file_atomically(dir / "requirements.json", requirements_json(result).dump(2) + "\n");
 }
 
-void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s) {
+void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s, bool timings) {
   out << "samples: " << result.samples.n << '\n';
   out << "  slip:";
   for (const auto& [status, count] : result.slip_counts) out << ' ' << status << ' ' << count;
@@ -221,6 +222,22 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
     out << '\n';
   }
   out << "requirement: " << requirement_statement(result) << '\n';
+  if (timings) {
+    out << "timings (CPU: all threads together):\n";
+    out << "  stage               wall s     CPU s    trials   trials/s   CPU us/trial\n";
+    for (const study::StageTiming& t : result.timings) {
+      std::string name = t.stage;
+      name.resize(std::max<std::size_t>(name.size(), 18), ' ');
+      char line[160];
+      if (t.trials > 0) {
+        std::snprintf(line, sizeof line, "  %s %9.3f %9.3f %9ld %10.0f %14.1f\n", name.c_str(), t.wall_s, t.cpu_s,
+                      t.trials, t.trials_per_s(), 1e6 * t.cpu_s / static_cast<double>(t.trials));
+      } else {
+        std::snprintf(line, sizeof line, "  %s %9.3f %9.3f\n", name.c_str(), t.wall_s, t.cpu_s);
+      }
+      out << line;
+    }
+  }
   out << "wall time: " << fixed_precision(wall_s, 3) << " s\n";
 }
 

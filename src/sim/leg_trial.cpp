@@ -177,7 +177,7 @@ IdealLegTrial run_ideal_leg(const LegSetup& setup, const slip::SlipParams& p, co
         const LegSystem<std::decay_t<decltype(rule)>, false> system{
             setup.chain, rule, spring_task(setup, record, p), setup.gains, {}, {}, &singular, false, &last_hip};
         ode::DenseHistory<6> history;
-        history.reserve(512);
+        history.reserve(256);  // ~150 steps at the default tolerance; more grow the buffer
         trial.status = integrate_to_liftoff(setup, system, singular, p.l0_m, *x0, history, trial);
         if (trial.status == LegStatus::ok) record_histories(setup, system, history, trial);
         if (trial.status == LegStatus::ok) finish_envelope(trial);

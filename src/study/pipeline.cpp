@@ -15,21 +15,6 @@
 namespace seareq::study {
 namespace {
 
-class StageClock {
- public:
-  explicit StageClock(std::string stage) : stage_(std::move(stage)) {}
-  StageTiming stop(long trials) const {
-    const auto wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-    const double cpu = static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
-    return {stage_, wall, cpu, trials};
-  }
-
- private:
-  std::string stage_;
-  std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
-  std::clock_t cpu_start_ = std::clock();
-};
-
 // Runs body(k) for k in [0, n) on oneTBB, reporting progress in fixed chunks from the calling thread.
 template <class Body>
 void parallel_indexed(const std::string& stage, long n, const RunOptions& options, Body&& body) {
@@ -101,6 +86,15 @@ std::string resolve(RoundSpec& spec, const std::vector<RoundResult>& done) {
 }
 
 }  // namespace
+
+StageClock::StageClock(std::string stage)
+    : stage_(std::move(stage)), wall_start_(std::chrono::steady_clock::now()), cpu_start_(std::clock()) {}
+
+StageTiming StageClock::stop(long trials) const {
+  const auto wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const double cpu = static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
+  return {stage_, wall, cpu, trials};
+}
 
 slip::SlipParams slip_params_of(const sampling::SampleSet& s, int i, const sim::LegSetup& leg) {
   return {s.value(i, 0), s.value(i, 1), s.value(i, 2), deg_to_rad(s.value(i, 3)), leg.chain.body_mass_kg,

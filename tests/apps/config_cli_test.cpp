@@ -127,4 +127,55 @@ TEST_F(ConfigCli, RunWritesAResolvedConfigThatReproducesItByteForByte) {
   for (const auto& stage : manifest.at("stages")) EXPECT_GE(stage.at("wall_s").get<double>(), 0.0);
 }
 
+// Issue 7 item 1: the same config into the same directory with 1, 2 and 7 threads gives the same files, byte
+// for byte, the report and the resolved config included; only the manifest's times and thread count differ.
+TEST_F(ConfigCli, EveryResultFileIsByteIdenticalForAnyThreadCount) {
+  const fs::path out = dir_ / "out";
+  std::string config = tiny_config(out);
+  config.replace(config.find("n = 12"), 6, "n = 40");  // enough samples for several leg-ok ones
+  const fs::path file = write("tiny.toml", config);
+  std::vector<fs::path> runs;
+  for (int threads : {1, 2, 7}) {
+    const auto run = run_seareq("run '" + file.string() + "' --quiet --threads " + std::to_string(threads));
+    ASSERT_EQ(run.status, 0) << run.err;
+    runs.push_back(dir_ / ("threads-" + std::to_string(threads)));
+    fs::rename(out, runs.back());
+  }
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(runs[0])) {
+    const std::string name = entry.path().filename().string();
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+      if (name == "manifest.json") {
+        const auto a = nlohmann::json::parse(read(entry.path())), b = nlohmann::json::parse(read(runs[k] / name));
+        EXPECT_EQ(a.at("counts"), b.at("counts"));
+        EXPECT_EQ(a.at("config_fnv1a64"), b.at("config_fnv1a64"));
+      } else {
+        EXPECT_EQ(read(entry.path()), read(runs[k] / name)) << name << " differs with " << runs[k].filename();
+      }
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, 9);  // samples, two rounds, requirements, config, manifest, two figure data, report
+  const auto counts = nlohmann::json::parse(read(runs[0] / "manifest.json")).at("counts");
+  EXPECT_GE(counts.at("leg").value("ok", 0), 3) << counts;
+}
+
+TEST_F(ConfigCli, TimingsAddAStageTableToTheSummary) {
+  const fs::path out = dir_ / "out";
+  const auto run = run_seareq("run '" + write("tiny.toml", tiny_config(out)).string() + "' --quiet --timings");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto table = run.out.find("timings (CPU: all threads together):");
+  ASSERT_NE(table, std::string::npos) << run.out;
+  for (const std::string stage : {"sample", "slip+ideal_leg", "round I", "round II", "write results", "report"}) {
+    EXPECT_NE(run.out.find("\n  " + stage + " ", table), std::string::npos) << stage << " in\n" << run.out;
+  }
+  EXPECT_EQ(run_seareq("run '" + (dir_ / "tiny.toml").string() + "' --quiet").out.find("timings"), std::string::npos);
+  // The manifest always has them, with trials per second for the stages that run trials.
+  const auto manifest = nlohmann::json::parse(read(out / "manifest.json"));
+  for (const auto& stage : manifest.at("stages")) {
+    EXPECT_GE(stage.at("cpu_s").get<double>(), 0.0) << stage;
+    EXPECT_EQ(stage.contains("trials_per_s"), stage.at("trials").get<long>() > 0) << stage;
+  }
+}
+
 }  // namespace

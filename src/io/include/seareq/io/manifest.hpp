@@ -24,7 +24,7 @@ struct RunInfo {
 std::string utc_now_iso8601();
 
 // {"seareq_version", "git_revision", "seed", "config_fnv1a64", "start_utc", "end_utc", "threads",
-//  "stages": [{"stage", "wall_s", "cpu_s", "trials"}], "counts": {"samples", "slip": {...}, "leg": {...},
+//  "stages": [{"stage", "wall_s", "cpu_s", "trials", "trials_per_s" (stages that run trials)}], "counts": {"samples", "slip": {...}, "leg": {...},
 //  "vaulting", "rounds": {"<name>": {"points", "sea_failed"}}}}. config_text is what config.toml holds.
 nlohmann::json manifest_json(const study::StudyResult& result, const RunInfo& info, const std::string& config_text);
 

@@ -37,7 +37,8 @@ void write_results(const study::StudyResult& result, const std::filesystem::path
 // Writes text to path atomically: a temporary file in the same directory, then rename.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
-// Counts per status, the requirement statement, and the wall time.
-void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s);
+// Counts per status, the requirement statement, and the wall time; with `timings`, a table of every stage's
+// wall and CPU time and trials per second (result.timings).
+void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s, bool timings = false);
 
 }  // namespace seareq::io

@@ -5,6 +5,8 @@
 // order, so results do not depend on the thread count.
 
 #include <array>
+#include <chrono>
+#include <ctime>
 #include <functional>
 #include <map>
 #include <string>
@@ -51,8 +53,21 @@ struct JointEnvelopes {  // over all stage-3 ok samples, joints ankle, knee, hip
 
 struct StageTiming {
   std::string stage;
-  double wall_s = 0.0, cpu_s = 0.0;
-  long trials = 0;
+  double wall_s = 0.0, cpu_s = 0.0;  // cpu_s: the process's CPU time, all threads together
+  long trials = 0;                   // samples or SEA trials the stage ran; 0 for the writing stages
+  double trials_per_s() const { return wall_s > 0.0 ? static_cast<double>(trials) / wall_s : 0.0; }
+};
+
+// Measures one stage from construction to stop().
+class StageClock {
+ public:
+  explicit StageClock(std::string stage);
+  StageTiming stop(long trials) const;
+
+ private:
+  std::string stage_;
+  std::chrono::steady_clock::time_point wall_start_;
+  std::clock_t cpu_start_;
 };
 
 struct StudyResult {

@@ -57,8 +57,12 @@ TEST(Pipeline, PooledRmseIsEquation11) {
   EXPECT_EQ(g.worst_ids, (std::vector<int>{8, 7, 10}));
 }
 
+// The SEA machinery with ideal knee and ankle reproduces the ideal run. The two integrate different state
+// vectors (10 and 6 components), so their steps differ and "zero" means integration accuracy: checked at the
+// tight ode::Tolerances{}, where it is below 1e-12 m (at the production 1e-10 it is ~7e-12 m).
 TEST(Pipeline, TheIdealActuatorThroughTheSweepGivesZeroError) {
   StudyConfig c = small_study();
+  c.leg.tolerances = ode::Tolerances{};
   c.ideal_actuators_in_rounds = true;
   c.rounds.resize(1);
   c.rounds[0].criterion = {Criterion::Kind::rmse_max, 1e-12, ""};

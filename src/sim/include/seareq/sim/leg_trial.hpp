@@ -24,7 +24,7 @@ struct LegSetup {
   // The ideal leg (stage 3) and the SEA leg (stage 4), chosen by the accuracy study of bench/README.md. The ideal
   // trajectory is every SEA run's reference, so it is integrated tightly; the SEA run's steps are set by the
   // SEA's own fast modes, which makes its trajectory accurate at a far looser tolerance.
-  ode::Tolerances tolerances{.abs = 1e-11, .rel = 1e-11};
+  ode::Tolerances tolerances{.abs = 1e-10, .rel = 1e-10};
   ode::Tolerances sea_tolerances{.abs = 1e-6, .rel = 1e-6};
   double t_max_s = 2.0;  // an ideal stance that has not lifted off by then has failed
   int rmse_points = 200;  // N_pts of Eq. 11: instants uniformly spaced on [0, T], both ends included

@@ -1,0 +1,46 @@
+// The default study (`seareq run` without a config, issue 7 target: < 1 s wall on this 2-core machine) and
+// its fine-round-I variant (examples/fine-round-I.toml: round I on 21 × 15 points, target < 5 s), run in
+// process without writing files. The argument is the thread count (0: oneTBB's default, all cores); the time
+// to read is the wall time (real time), since the study runs on several threads. Counters: SEA trials per
+// second and the chosen ωn, so that a change of the result shows.
+#include <benchmark/benchmark.h>
+
+#include "seareq/study/config.hpp"
+#include "seareq/study/pipeline.hpp"
+
+namespace {
+
+namespace study = seareq::study;
+
+long sea_trials(const study::StudyResult& result) {
+  long trials = 0;
+  for (const study::StageTiming& t : result.timings)
+    if (t.stage.rfind("round ", 0) == 0) trials += t.trials;
+  return trials;
+}
+
+void run(benchmark::State& state, const study::StudyConfig& config) {
+  study::StudyResult result;
+  for (auto _ : state) {
+    result = study::run_study(config, {static_cast<int>(state.range(0)), {}});
+    benchmark::DoNotOptimize(result);
+  }
+  const auto& first = result.rounds.front().requirement.chosen;
+  if (!first) state.SkipWithError("round I chose no corner");
+  else state.counters["omega_n_hz"] = first->x;
+  state.counters["sea_trials_per_s"] =
+      benchmark::Counter(static_cast<double>(sea_trials(result) * state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_DefaultStudy(benchmark::State& state) { run(state, study::paper_study()); }
+BENCHMARK(BM_DefaultStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+void BM_FineRoundIStudy(benchmark::State& state) {
+  study::StudyConfig config = study::paper_study();
+  config.rounds.front().x.points = 21;  // ωn 10…60 Hz in steps of 2.5 Hz
+  config.rounds.front().y.points = 15;  // ξ 0.3…1.0 in steps of 0.05
+  run(state, config);
+}
+BENCHMARK(BM_FineRoundIStudy)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace

@@ -99,7 +99,7 @@ void setup_trial(CLI::App& root) {
                                     args->sea_initial == "steady" ? actuator::SeaInitial::steady
                                                                   : actuator::SeaInitial::unloaded};
         if (ideal->status == sim::LegStatus::ok) {
-          sea_trial = sim::run_sea_leg(setup, config, params, record, *ideal, !args->trajectory_path.empty());
+          sea_trial = sim::run_sea_leg(setup, config, params, record, *ideal, /*detailed=*/true);
         }
         out["sea"] = sea_json(sea_trial ? &*sea_trial : nullptr, *sea);
       }

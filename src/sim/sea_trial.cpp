@@ -10,9 +10,36 @@ namespace {
 using detail::Evaluation;
 using detail::LegSystem;
 
+// Detailed runs only: each SEA joint's peak |τs|, the largest at the output instants refined by Brent's method
+// on the interpolant between the neighbouring instants (as the ideal leg's envelope), within the run's span.
+template <class System>
+void refine_peaks(const System& system, const ode::DenseHistory<detail::kSeaStateSize>& history, SeaLegTrial& out) {
+  const std::vector<SeaLegSample>& samples = out.trajectory;
+  const std::size_t last = samples.size() - 1;
+  const double t_end = std::min(history.end_time(), samples.back().t_s);
+  Evaluation e;
+  for (int j = 0; j < 2; ++j) {
+    auto sampled = [j](const SeaLegSample& s) { return std::fabs(j == 0 ? s.tau_ankle_nm : s.tau_knee_nm); };
+    std::size_t best = 0;
+    for (std::size_t i = 1; i <= last; ++i)
+      if (sampled(samples[i]) > sampled(samples[best])) best = i;
+    double peak = sampled(samples[best]);
+    const double a = samples[best == 0 ? 0 : best - 1].t_s, b = std::min(samples[std::min(best + 1, last)].t_s, t_end);
+    if (a < b) {
+      peak = std::max(peak, ode::locate_maximum(
+                                [&](double t) {
+                                  system.evaluate(history.state_at(t), e);
+                                  return std::fabs(e.delivered_nm[j]);
+                                },
+                                a, b));
+    }
+    (j == 0 ? out.peak_torque_ankle_nm : out.peak_torque_knee_nm) = peak;
+  }
+}
+
 template <class Rule>
 SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConfig& sea, const slip::SlipParams& p,
-                          const slip::SlipRecord& record, const IdealLegTrial& ideal, bool keep_trajectory) {
+                          const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed) {
   SeaLegTrial out;
   const leg::Reach reach = rule.reach(setup.chain);
   const auto ankle = actuator::sea_coefficients(sea.ankle);
@@ -38,32 +65,29 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   // The ideal-actuator diagnostic compares like with like: it integrates at the ideal leg's tolerance.
   ode::DenseRun<detail::kSeaStateSize> run(sea.ideal_actuators ? setup.tolerances : setup.sea_tolerances);
   run.start(x0, 0.0);
+  ode::DenseHistory<detail::kSeaStateSize> history;  // detailed runs only: for the peaks
   const std::size_t n = ideal.trajectory.size();
+  if (detailed) {
+    out.trajectory.reserve(n);
+    history.reserve(256);
+  }
   std::size_t next = 0;
   double sum_sq = 0.0;
   Evaluation e;
   auto take = [&](double t, const std::array<double, detail::kSeaStateSize>& x, double hip_x, double hip_y) {
     const double dy = hip_y - ideal.trajectory[next].hip_y_m;
     sum_sq += dy * dy;
-    if (keep_trajectory) {
+    if (detailed) {
       system.evaluate(x, e);
       out.trajectory.push_back({t, hip_x, hip_y, e.delivered_nm[0], e.delivered_nm[1]});
     }
     ++next;
-  };
-  auto peaks = [&](const std::array<double, detail::kSeaStateSize>& x) {
-    const auto theta = detail::load_angles(x);
-    out.peak_torque_ankle_nm =
-        std::max(out.peak_torque_ankle_nm, std::fabs(actuator::sea_output_torque(ankle, {x[6], x[7]}, theta[0])));
-    out.peak_torque_knee_nm =
-        std::max(out.peak_torque_knee_nm, std::fabs(actuator::sea_output_torque(knee, {x[8], x[9]}, theta[1])));
   };
   auto in_workspace = [&](const std::array<double, detail::kSeaStateSize>& x) {
     const Eigen::Vector2d hip = system.hip_position_at(x);
     const double r = hip.norm();
     return hip[1] > 0.0 && r >= reach.r_min_m && r < reach.r_max_m;
   };
-  peaks(x0);
 
   out.status = SeaStatus::ok;
   while (next < n) {
@@ -73,13 +97,13 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
     else if (status != ode::StepStatus::ok) out.status = SeaStatus::integration_failed;
     else if (!in_workspace(run.current_state())) out.status = SeaStatus::left_workspace;
     if (out.status != SeaStatus::ok) break;
-    peaks(run.current_state());
+    if (detailed) history.append(run);
     const double t1 = run.current_time();
     // The last instant is the ideal stance time T itself: the loop runs until a step covers it.
     while (next < n && ideal.trajectory[next].t_s <= t1) {
       const double t = ideal.trajectory[next].t_s;
       const auto x = run.state_at(t);
-      if (keep_trajectory) {
+      if (detailed) {
         const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
         take(t, x, hip[0], hip[1]);
       } else {
@@ -95,16 +119,17 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
     while (next < n) take(ideal.trajectory[next].t_s, x, hip[0], hip[1]);
   }
   out.rmse_m = std::sqrt(sum_sq / static_cast<double>(n));
+  if (detailed && history.size() > 0) refine_peaks(system, history, out);
   return out;
 }
 
 }  // namespace
 
 SeaLegTrial run_sea_leg(const LegSetup& setup, const SeaConfig& sea, const slip::SlipParams& params,
-                        const slip::SlipRecord& record, const IdealLegTrial& ideal, bool keep_trajectory) {
+                        const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed) {
   if (ideal.status != LegStatus::ok || ideal.trajectory.empty()) return SeaLegTrial{};
   return std::visit(
-      [&](const auto& rule) { return integrate_sea(setup, rule, sea, params, record, ideal, keep_trajectory); },
+      [&](const auto& rule) { return integrate_sea(setup, rule, sea, params, record, ideal, detailed); },
       setup.posture);
 }
 

@@ -151,5 +151,41 @@ TEST(SeaLeg, UnloadedStartIsWorseThanSteady) {
   EXPECT_GT(unloaded.rmse_m, steady.rmse_m);
 }
 
+// Peaks are properties of the motion, not of where the steps fell: the ideal leg's envelope and the SEA
+// trial's peak torques agree across tolerances whose step counts differ by 2–4× (sampled peaks did not: their
+// step-to-step spacing moved them by ~4e-4 relative), and are never below the largest sampled value.
+TEST(Peaks, DoNotDependOnTheStepSizes) {
+  const slip::SlipRecord record = slip::shoot_k(kWorked4);
+  LegSetup coarse, fine;
+  fine.tolerances.abs = fine.tolerances.rel = 1e-12;
+  fine.sea_tolerances.abs = fine.sea_tolerances.rel = 1e-9;
+  const IdealLegTrial a = run_ideal_leg(coarse, kWorked4, record);
+  const IdealLegTrial b = run_ideal_leg(fine, kWorked4, record);
+  ASSERT_EQ(a.status, LegStatus::ok);
+  ASSERT_GT(b.steps, 2 * a.steps);
+  for (int j = 0; j < 3; ++j) {
+    SCOPED_TRACE(std::string(kJointNames[j]));
+    EXPECT_NEAR(a.envelope.peak_torque_nm[j], b.envelope.peak_torque_nm[j], 1e-8 * b.envelope.peak_torque_nm[j]);
+    EXPECT_NEAR(a.envelope.peak_speed_rad_s[j], b.envelope.peak_speed_rad_s[j], 1e-8 * b.envelope.peak_speed_rad_s[j]);
+    EXPECT_NEAR(a.envelope.peak_power_w[j], b.envelope.peak_power_w[j], 1e-8 * b.envelope.peak_power_w[j]);
+    double sampled = 0.0;
+    for (const LegSample& s : a.trajectory) sampled = std::max(sampled, std::fabs(s.torque_nm[j]));
+    EXPECT_GE(a.envelope.peak_torque_nm[j], sampled);
+  }
+  const auto sea = sea_at(35.0, 0.65);
+  const SeaLegTrial sa = run_sea_leg(coarse, {sea, sea}, kWorked4, record, a, /*detailed=*/true);
+  const SeaLegTrial sb = run_sea_leg(fine, {sea, sea}, kWorked4, record, b, /*detailed=*/true);
+  ASSERT_EQ(sa.status, SeaStatus::ok);
+  ASSERT_GT(sb.steps, 2 * sa.steps);
+  // τs = x1 − Ks θl cancels: θl ≈ −2.4 rad at the ankle, so |x1| ≈ 240 N·m against |τs| ≈ 5 N·m, and at the
+  // SEA's 1e-6 tolerance τs is good to ~1e-6 relative (measured 6e-7 at the ankle); sampled peaks moved ~1e-4.
+  EXPECT_NEAR(sa.peak_torque_ankle_nm, sb.peak_torque_ankle_nm, 1e-5 * sb.peak_torque_ankle_nm);
+  EXPECT_NEAR(sa.peak_torque_knee_nm, sb.peak_torque_knee_nm, 1e-5 * sb.peak_torque_knee_nm);
+  double sampled_knee = 0.0;
+  for (const SeaLegSample& s : sa.trajectory) sampled_knee = std::max(sampled_knee, std::fabs(s.tau_knee_nm));
+  EXPECT_GE(sa.peak_torque_knee_nm, sampled_knee);
+  EXPECT_EQ(run_sea_leg(coarse, {sea, sea}, kWorked4, record, a).peak_torque_knee_nm, 0.0);  // RMSE only
+}
+
 }  // namespace
 }  // namespace seareq::sim

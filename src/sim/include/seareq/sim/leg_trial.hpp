@@ -104,14 +104,17 @@ struct SeaLegTrial {
   SeaStatus status = SeaStatus::integration_failed;
   double t_failed_s = 0.0;  // when a failed run stopped; later instants hold its last position
   double rmse_m = 0.0;      // RMSE of the hip's height against the ideal run over the ideal's output instants
+  // Detailed runs only (else 0): the largest |τs| at the output instants, refined by Brent's method on the
+  // interpolant between the neighbouring instants, within the span the run covered.
   double peak_torque_ankle_nm = 0.0, peak_torque_knee_nm = 0.0;
-  std::vector<SeaLegSample> trajectory;  // filled only when asked
+  std::vector<SeaLegSample> trajectory;  // detailed runs only: at the ideal's output instants
   int steps = 0;
 };
 
 // Runs the SEA leg for the ideal trial's stance time T (whatever the SEA leg does), from the same touchdown.
+// A study needs the RMSE alone, which allocates nothing; `detailed` adds the trajectory and the peak torques.
 SeaLegTrial run_sea_leg(const LegSetup& setup, const SeaConfig& sea, const slip::SlipParams& params,
-                        const slip::SlipRecord& record, const IdealLegTrial& ideal, bool keep_trajectory = false);
+                        const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed = false);
 
 // The N_pts instants of Eq. 11 on [0, T].
 std::vector<double> output_instants(double stance_time_s, int points);

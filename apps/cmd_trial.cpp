@@ -103,6 +103,10 @@ void setup_trial(CLI::App& root) {
         }
         out["sea"] = sea_json(sea_trial ? &*sea_trial : nullptr, *sea);
       }
+    } else {  // no gait to perform: the later stages are there, marked as not run (as in samples.csv)
+      const sim::IdealLegTrial not_run = sim::run_ideal_leg(setup, params, record);  // returns at once, with the reach
+      out["leg"] = {{"status", "not_run"}, {"r_reach_min", not_run.r_reach_min_m}};
+      if (sea) out["sea"] = sea_json(nullptr, *sea);
     }
     if (!args->trajectory_path.empty()) {
       std::ofstream file(args->trajectory_path);

@@ -1,6 +1,8 @@
 // seareq: derives the dynamic requirements of the series-elastic actuators of a running leg.
 #include <algorithm>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "command.hpp"
 #include "seareq/core/error.hpp"
@@ -32,7 +34,9 @@ int main(int argc, char** argv) {
     std::cerr << "seareq: " << e.what() << '\n';
     return 2;
   } catch (const seareq::InputError& e) {
-    std::cerr << "seareq: " << e.what() << '\n';
+    // A config error lists every problem, one per line: each line gets the prefix.
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) std::cerr << "seareq: " << line << '\n';
     return 2;
   }
   return 0;

@@ -79,7 +79,7 @@ TEST_F(ConfigCli, BadConfigExitsTwoWithOneLinePerProblemAndCreatesNothing) {
     EXPECT_EQ(run.out, "");
     const auto lines = lines_of(run.err);
     ASSERT_EQ(lines.size(), 4u) << run.err;
-    const std::regex format("(seareq: )?" + file.string() + ":[0-9]+:[0-9]+: key '[a-z_.0-9\\[\\]]+': .+; expected .+");
+    const std::regex format("seareq: " + file.string() + ":[0-9]+:[0-9]+: key '[a-z_.0-9\\[\\]]+': .+; expected .+");
     for (const std::string& line : lines) EXPECT_TRUE(std::regex_match(line, format)) << line;
     EXPECT_NE(run.err.find(file.string() + ":2:16: key 'robot.body_mass_kg'"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find(file.string() + ":3:1: key 'robot.wings': unknown key"), std::string::npos) << run.err;

@@ -244,6 +244,9 @@ TEST(TrialCli, NoSymmetricKSampleHasNoKOpt) {
   EXPECT_EQ(out.at("slip").at("status"), "no_symmetric_k");
   EXPECT_FALSE(out.at("slip").contains("k_opt"));
   EXPECT_EQ(out.at("slip").at("roots"), 0);
+  EXPECT_EQ(out.at("leg").at("status"), "not_run");  // the later stages say they did not run
+  EXPECT_FALSE(out.at("leg").contains("peak_torque_nm"));
+  EXPECT_EQ(out.at("sea").at("status"), "not_run");
 }
 
 TEST(TrialCli, TrajectoryCsvHasUnitsAndTheRmsePoints) {

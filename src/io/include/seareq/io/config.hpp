@@ -12,8 +12,9 @@
 //   [sampling]        method, n, seed, duplication, jitter                   (DESIGN §2)
 //   [shooting]        k_dimless_min, k_dimless_max, scan_points, k_rel_tol, symmetry_tol, t_max_s,
 //                     collapse_fraction; [shooting.integration] abs_tol, rel_tol, initial_step_s, max_step_s
-//   [integration]     the leg trials (stages 3–4): abs_tol, rel_tol, initial_step_s, max_step_s, t_max_s
-//   [sea]             initial, rmse_points, ideal_actuators                 (DESIGN §5)
+//   [integration]     the ideal leg (stage 3): abs_tol, rel_tol, initial_step_s, max_step_s, t_max_s
+//   [sea]             initial, rmse_points, ideal_actuators                 (DESIGN §5); [sea.integration]
+//                     the SEA leg trials (stage 4): abs_tol, rel_tol, initial_step_s, max_step_s
 //   [[rounds]]        name, x = {param, min, max, points}, y = {...}, fixed = {<param> = value, ...},
 //                     criterion = {kind, value, round}; a min, max or fixed value may be the name of an
 //                     earlier round (its requirement on that parameter). Present rounds replace the paper's.

@@ -96,6 +96,9 @@ t_max_s = 1.0
 [sea]
 initial = "unloaded"
 rmse_points = 50
+[sea.integration]
+rel_tol = 1e-7
+max_step_s = 0.002
 [[rounds]]
 name = "A"
 x = { param = "ks", min = 10, max = 400, points = 3 }
@@ -135,6 +138,9 @@ dir = "out/x \"y\""
   EXPECT_EQ(c.leg.t_max_s, 1.0);
   EXPECT_EQ(c.sea_initial, actuator::SeaInitial::unloaded);
   EXPECT_EQ(c.leg.rmse_points, 50);
+  EXPECT_EQ(c.leg.sea_tolerances.rel, 1e-7);
+  EXPECT_EQ(c.leg.sea_tolerances.max_step_s, 0.002);
+  EXPECT_EQ(c.leg.sea_tolerances.abs, sim::LegSetup{}.sea_tolerances.abs);  // absent: the SEA stage's default
   ASSERT_EQ(c.rounds.size(), 2u);
   EXPECT_EQ(c.rounds[0].criterion.kind, study::Criterion::Kind::rmse_max);
   EXPECT_EQ(c.rounds[0].x.points, 3);
@@ -181,6 +187,13 @@ TEST(ConfigErrors, CollectsEveryProblemOneLineEach) {
   EXPECT_EQ(lines, 3) << e;
   EXPECT_NE(e.find("t.toml:2:16: key 'robot.body_mass_kg': -1 is out of range; expected a finite number > 0"),
             std::string::npos) << e;
+}
+
+TEST(ConfigErrors, SeaIntegration) {
+  const std::string e = error_of("[sea.integration]\nrel_tol = -1e-6\nrtol = 1\n");
+  EXPECT_NE(e.find("t.toml:2:11: key 'sea.integration.rel_tol': -1e-06 is out of range; expected a finite number > 0"),
+            std::string::npos) << e;
+  EXPECT_NE(e.find("t.toml:3:1: key 'sea.integration.rtol': unknown key"), std::string::npos) << e;
 }
 
 TEST(ConfigErrors, MinAboveMax) {

@@ -1,0 +1,43 @@
+// Issue 7's tolerance rule as a regression test: on a small paper study, the production tolerances change
+// k_opt and every per-sample RMSE by less than 1e-6 relative against 100× tighter ones, with the same
+// statuses and requirements (bench/README.md has the full study's figures).
+#include "seareq/study/accuracy.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/small_study.hpp"
+
+namespace seareq::study {
+namespace {
+
+TEST(Accuracy, ProductionTolerancesMeetTheOnePpmRule) {
+  const StudyConfig config = test::small_paper_study(40, 3);
+  const StudyResult production = run_study(config);
+  const StudyResult tight = run_study(with_scaled_tolerances(config, 0.01));
+  int ok = 0;
+  for (const SampleOutcome& o : production.outcomes) ok += o.leg.status == sim::LegStatus::ok;
+  ASSERT_GE(ok, 5);  // enough SEA runs for the rule to mean something
+  const ResultChanges c = compare_results(production, tight);
+  EXPECT_TRUE(c.same_statuses);
+  EXPECT_TRUE(c.same_requirements);
+  EXPECT_LT(c.k_opt, 1e-6);
+  EXPECT_LT(c.rmse, 1e-6) << c.worst_rmse_where << ", RMSE " << c.worst_rmse_m << " m";
+  EXPECT_GT(c.rmse, 0.0);  // the two runs did integrate differently
+}
+
+TEST(Accuracy, CompareSeesAChangedResult) {
+  const StudyConfig config = test::small_paper_study(20, 2);
+  const StudyResult a = run_study(config);
+  StudyResult b = a;
+  EXPECT_EQ(compare_results(a, b).rmse, 0.0);
+  for (SampleOutcome& o : b.outcomes)
+    if (o.slip.status == slip::SlipStatus::ok) o.slip.k_opt_n_per_m *= 1.0 + 1e-3;
+  b.rounds.front().grid.front().per_sample_rmse_m.front() *= 2.0;
+  const ResultChanges c = compare_results(b, a);
+  EXPECT_NEAR(c.k_opt, 1e-3, 1e-12);
+  EXPECT_NEAR(c.rmse, 1.0, 1e-12);
+  EXPECT_NE(c.worst_rmse_where.find("round I"), std::string::npos) << c.worst_rmse_where;
+}
+
+}  // namespace
+}  // namespace seareq::study

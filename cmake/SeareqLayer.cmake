@@ -24,6 +24,11 @@ function(seareq_warnings target)
   if(SEAREQ_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # The sanitizers' instrumentation makes GCC's -Wmaybe-uninitialized report false positives inside the
+  # standard library (std::regex's std::function members, GCC 12); the release build keeps the warning.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # seareq_tests(LAYER DEPS <targets...>): one GoogleTest executable per layer from tests/<LAYER>/*_test.cpp.

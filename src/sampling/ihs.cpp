@@ -2,12 +2,49 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
 #include "validate.hpp"
 
 namespace seareq::sampling {
+
+namespace {
+
+// The candidate whose distance to the nearest chosen point is closest to d_opt; the lowest index among ties
+// (strict <), as the reference does. chosen_by_dim[d·n + j] is dimension d of the j-th chosen point (j < m).
+// Levels are integers, so the squared distances are exact in Int arithmetic (Int wide enough for
+// dims·(n−1)²), and sqrt is monotone and correctly rounded: the square root of the smallest squared
+// distance is exactly the reference's smallest distance. Dimension-major, so the inner loop vectorises.
+template <class Int>
+int closest_to_optimal(const std::vector<int>& candidates, int n_candidates, int dims,
+                       const std::vector<Int>& chosen_by_dim, int n, int m, double d_opt,
+                       std::vector<Int>& sum_sq) {
+  double best_gap = std::numeric_limits<double>::infinity();
+  int best = 0;
+  for (int k = 0; k < n_candidates; ++k) {
+    std::fill(sum_sq.begin(), sum_sq.begin() + m, Int{0});
+    for (int d = 0; d < dims; ++d) {
+      const Int c = static_cast<Int>(candidates[static_cast<std::size_t>(k) * dims + d]);
+      const Int* column = &chosen_by_dim[static_cast<std::size_t>(d) * n];
+      for (int j = 0; j < m; ++j) {
+        const Int delta = c - column[j];
+        sum_sq[j] += delta * delta;
+      }
+    }
+    Int min_sum_sq = sum_sq[0];
+    for (int j = 1; j < m; ++j) min_sum_sq = std::min(min_sum_sq, sum_sq[j]);
+    const double gap = std::abs(std::sqrt(static_cast<double>(min_sum_sq)) - d_opt);
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = k;
+    }
+  }
+  return best;
+}
+
+}  // namespace
 
 std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng) {
   detail::require_at_least_one("dims", dims);
@@ -35,6 +72,16 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
   const std::size_t max_candidates = static_cast<std::size_t>(duplication) * (n > 1 ? n - 1 : 1);
   std::vector<int> pool(max_candidates);
   std::vector<int> candidates(max_candidates * dims);
+  // The chosen points dimension-major, in the order chosen (slot n first), in 32-bit integers when
+  // dims·(n−1)² fits (every practical design), else 64-bit.
+  const bool narrow = static_cast<double>(dims) * (n - 1.0) * (n - 1.0) < 2147483647.0;
+  std::vector<std::int32_t> chosen32(narrow ? static_cast<std::size_t>(dims) * n : 0), sum32(narrow ? n : 0);
+  std::vector<std::int64_t> chosen64(narrow ? 0 : static_cast<std::size_t>(dims) * n), sum64(narrow ? 0 : n);
+  auto record_chosen = [&](int d, int j, int level) {
+    if (narrow) chosen32[static_cast<std::size_t>(d) * n + j] = level;
+    else chosen64[static_cast<std::size_t>(d) * n + j] = level;
+  };
+  for (int d = 0; d < dims; ++d) record_chosen(d, 0, x[cell(n, d)]);
 
   for (int count = n - 1; count >= 2; --count) {
     const int n_candidates = duplication * count;
@@ -51,29 +98,14 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
       }
     }
 
-    // Strict < keeps the lowest-index candidate among ties, as the reference does.
-    double best_gap = std::numeric_limits<double>::infinity();
-    int best = 0;
-    for (int k = 0; k < n_candidates; ++k) {
-      double min_dist = std::numeric_limits<double>::infinity();
-      for (int slot = count + 1; slot <= n; ++slot) {
-        double sum_sq = 0.0;
-        for (int d = 0; d < dims; ++d) {
-          const double delta = candidates[static_cast<std::size_t>(k) * dims + d] - x[cell(slot, d)];
-          sum_sq += delta * delta;
-        }
-        min_dist = std::min(min_dist, std::sqrt(sum_sq));
-      }
-      const double gap = std::abs(min_dist - d_opt);
-      if (gap < best_gap) {
-        best_gap = gap;
-        best = k;
-      }
-    }
+    const int m = n - count;  // points chosen so far: slots count + 1 … n
+    const int best = narrow ? closest_to_optimal(candidates, n_candidates, dims, chosen32, n, m, d_opt, sum32)
+                            : closest_to_optimal(candidates, n_candidates, dims, chosen64, n, m, d_opt, sum64);
 
     for (int d = 0; d < dims; ++d) {
       const int chosen = candidates[static_cast<std::size_t>(best) * dims + d];
       x[cell(count, d)] = chosen;
+      record_chosen(d, n - count, chosen);
       // Every copy of the chosen level is overwritten by the last unused one, shrinking the prefix by one.
       int* row = &avail[static_cast<std::size_t>(d) * n];
       const int last_unused = row[count - 1];

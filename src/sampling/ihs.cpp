@@ -14,27 +14,25 @@ namespace {
 
 // The candidate whose distance to the nearest chosen point is closest to d_opt; the lowest index among ties
 // (strict <), as the reference does. chosen_by_dim[d·n + j] is dimension d of the j-th chosen point (j < m).
-// Levels are integers, so the squared distances are exact in Int arithmetic (Int wide enough for
-// dims·(n−1)²), and sqrt is monotone and correctly rounded: the square root of the smallest squared
+// Levels are integers, so the squared distances are exact in 32-bit arithmetic (ihs_levels checks that
+// dims·(n−1)² fits), and sqrt is monotone and correctly rounded: the square root of the smallest squared
 // distance is exactly the reference's smallest distance. Dimension-major, so the inner loop vectorises.
-template <class Int>
 int closest_to_optimal(const std::vector<int>& candidates, int n_candidates, int dims,
-                       const std::vector<Int>& chosen_by_dim, int n, int m, double d_opt,
-                       std::vector<Int>& sum_sq) {
+                       const std::vector<std::int32_t>& chosen_by_dim, int n, int m, double d_opt,
+                       std::vector<std::int32_t>& sum_sq) {
   double best_gap = std::numeric_limits<double>::infinity();
   int best = 0;
   for (int k = 0; k < n_candidates; ++k) {
-    std::fill(sum_sq.begin(), sum_sq.begin() + m, Int{0});
+    std::fill(sum_sq.begin(), sum_sq.begin() + m, 0);
     for (int d = 0; d < dims; ++d) {
-      const Int c = static_cast<Int>(candidates[static_cast<std::size_t>(k) * dims + d]);
-      const Int* column = &chosen_by_dim[static_cast<std::size_t>(d) * n];
+      const std::int32_t c = candidates[static_cast<std::size_t>(k) * dims + d];
+      const std::int32_t* column = &chosen_by_dim[static_cast<std::size_t>(d) * n];
       for (int j = 0; j < m; ++j) {
-        const Int delta = c - column[j];
+        const std::int32_t delta = c - column[j];
         sum_sq[j] += delta * delta;
       }
     }
-    Int min_sum_sq = sum_sq[0];
-    for (int j = 1; j < m; ++j) min_sum_sq = std::min(min_sum_sq, sum_sq[j]);
+    const std::int32_t min_sum_sq = *std::min_element(sum_sq.begin(), sum_sq.begin() + m);
     const double gap = std::abs(std::sqrt(static_cast<double>(min_sum_sq)) - d_opt);
     if (gap < best_gap) {
       best_gap = gap;
@@ -55,6 +53,14 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
                      "an integer in [1, " + std::to_string(std::numeric_limits<int>::max() / n) + "] for n = " +
                          std::to_string(n) + " (duplication * n must fit in an int)");
   }
+  // Squared distances between levels are summed in 32 bits. IHS costs O(dims·n³), so this bound (n ≤ 23 171
+  // for 4 dimensions) lies far beyond any design it can draw in reasonable time.
+  if (static_cast<double>(dims) * (n - 1.0) * (n - 1.0) > 2147483647.0) {
+    throw InputError("n", std::to_string(n),
+                     "dims * (n - 1)^2 <= 2147483647 for IHS (n <= " +
+                         std::to_string(static_cast<long>(std::sqrt(2147483647.0 / dims)) + 1) + " for dims = " +
+                         std::to_string(dims) + ")");
+  }
   const auto cell = [dims](int slot, int d) { return static_cast<std::size_t>(slot - 1) * dims + d; };
   const double d_opt = static_cast<double>(n) / std::pow(static_cast<double>(n), 1.0 / dims);
 
@@ -72,15 +78,9 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
   const std::size_t max_candidates = static_cast<std::size_t>(duplication) * (n > 1 ? n - 1 : 1);
   std::vector<int> pool(max_candidates);
   std::vector<int> candidates(max_candidates * dims);
-  // The chosen points dimension-major, in the order chosen (slot n first), in 32-bit integers when
-  // dims·(n−1)² fits (every practical design), else 64-bit.
-  const bool narrow = static_cast<double>(dims) * (n - 1.0) * (n - 1.0) < 2147483647.0;
-  std::vector<std::int32_t> chosen32(narrow ? static_cast<std::size_t>(dims) * n : 0), sum32(narrow ? n : 0);
-  std::vector<std::int64_t> chosen64(narrow ? 0 : static_cast<std::size_t>(dims) * n), sum64(narrow ? 0 : n);
-  auto record_chosen = [&](int d, int j, int level) {
-    if (narrow) chosen32[static_cast<std::size_t>(d) * n + j] = level;
-    else chosen64[static_cast<std::size_t>(d) * n + j] = level;
-  };
+  // The chosen points dimension-major, in the order chosen (slot n first).
+  std::vector<std::int32_t> chosen_by_dim(static_cast<std::size_t>(dims) * n), sum_sq(n);
+  auto record_chosen = [&](int d, int j, int level) { chosen_by_dim[static_cast<std::size_t>(d) * n + j] = level; };
   for (int d = 0; d < dims; ++d) record_chosen(d, 0, x[cell(n, d)]);
 
   for (int count = n - 1; count >= 2; --count) {
@@ -99,8 +99,7 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
     }
 
     const int m = n - count;  // points chosen so far: slots count + 1 … n
-    const int best = narrow ? closest_to_optimal(candidates, n_candidates, dims, chosen32, n, m, d_opt, sum32)
-                            : closest_to_optimal(candidates, n_candidates, dims, chosen64, n, m, d_opt, sum64);
+    const int best = closest_to_optimal(candidates, n_candidates, dims, chosen_by_dim, n, m, d_opt, sum_sq);
 
     for (int d = 0; d < dims; ++d) {
       const int chosen = candidates[static_cast<std::size_t>(best) * dims + d];

@@ -119,6 +119,7 @@ TEST(IhsLevels, RejectsBadArgumentsNamingTheKey) {
   EXPECT_EQ(key_of(2, 0, 5), "n");
   EXPECT_EQ(key_of(2, 10, 0), "duplication");
   EXPECT_EQ(key_of(2, 1 << 20, 1 << 12), "duplication");
+  EXPECT_EQ(key_of(4, 23172, 1), "n");  // squared distances would overflow 32 bits (checked before any work)
 }
 
 }  // namespace

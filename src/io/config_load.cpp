@@ -13,6 +13,7 @@
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
 #include "seareq/io/config.hpp"
+#include "seareq/sampling/ihs.hpp"
 
 namespace seareq::io {
 namespace {
@@ -306,6 +307,12 @@ void load_sections(Loader& L, const toml::table& root, study::StudyConfig& c) {
     s.seed = L.integer(*t, p, "seed", s.seed, 1, 2147483646);
     s.duplication = static_cast<int>(L.integer(*t, p, "duplication", s.duplication, 1, 1000));
     s.jitter = L.boolean(*t, p, "jitter", s.jitter);
+    if (s.method == sampling::SamplingMethod::ihs && s.n > sampling::ihs_max_n(c.box.dims())) {
+      L.error(t->get("n") ? t->get("n")->source() : t->source(), "sampling.n",
+              std::to_string(s.n) + " is too large for IHS",
+              "at most " + std::to_string(sampling::ihs_max_n(c.box.dims())) +
+                  " with method = \"ihs\" (or method = \"lhs\")");
+    }
   }
   if (const toml::table* t = L.table(root, "", "shooting")) {
     const std::string p = "shooting";

@@ -44,6 +44,12 @@ int closest_to_optimal(const std::vector<int>& candidates, int n_candidates, int
 
 }  // namespace
 
+int ihs_max_n(int dims) {
+  // The largest n with dims·(n−1)² ≤ 2³¹ − 1.
+  const double limit = std::floor(std::sqrt(2147483647.0 / std::max(dims, 1))) + 1.0;
+  return static_cast<int>(std::min(limit, 2147483647.0));
+}
+
 std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng) {
   detail::require_at_least_one("dims", dims);
   detail::require_at_least_one("n", n);
@@ -53,13 +59,10 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
                      "an integer in [1, " + std::to_string(std::numeric_limits<int>::max() / n) + "] for n = " +
                          std::to_string(n) + " (duplication * n must fit in an int)");
   }
-  // Squared distances between levels are summed in 32 bits. IHS costs O(dims·n³), so this bound (n ≤ 23 171
-  // for 4 dimensions) lies far beyond any design it can draw in reasonable time.
-  if (static_cast<double>(dims) * (n - 1.0) * (n - 1.0) > 2147483647.0) {
+  if (n > ihs_max_n(dims)) {
     throw InputError("n", std::to_string(n),
-                     "dims * (n - 1)^2 <= 2147483647 for IHS (n <= " +
-                         std::to_string(static_cast<long>(std::sqrt(2147483647.0 / dims)) + 1) + " for dims = " +
-                         std::to_string(dims) + ")");
+                     "an integer in [1, " + std::to_string(ihs_max_n(dims)) + "] for IHS in " + std::to_string(dims) +
+                         " dimensions (squared distances are summed in 32 bits)");
   }
   const auto cell = [dims](int slot, int d) { return static_cast<std::size_t>(slot - 1) * dims + d; };
   const double d_opt = static_cast<double>(n) / std::pow(static_cast<double>(n), 1.0 / dims);

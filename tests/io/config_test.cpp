@@ -189,6 +189,13 @@ TEST(ConfigErrors, CollectsEveryProblemOneLineEach) {
             std::string::npos) << e;
 }
 
+TEST(ConfigErrors, IhsSampleCountBound) {
+  const std::string e = error_of("[sampling]\nn = 30000\n");
+  EXPECT_NE(e.find("t.toml:2:5: key 'sampling.n': 30000 is too large for IHS; expected at most 23171"),
+            std::string::npos) << e;
+  EXPECT_EQ(error_of("[sampling]\nmethod = \"lhs\"\nn = 30000\n"), "");  // LHS has no such bound
+}
+
 TEST(ConfigErrors, SeaIntegration) {
   const std::string e = error_of("[sea.integration]\nrel_tol = -1e-6\nrtol = 1\n");
   EXPECT_NE(e.find("t.toml:2:11: key 'sea.integration.rel_tol': -1e-06 is out of range; expected a finite number > 0"),

@@ -177,8 +177,9 @@ TEST(Peaks, DoNotDependOnTheStepSizes) {
   const SeaLegTrial sb = run_sea_leg(fine, {sea, sea}, kWorked4, record, b, /*detailed=*/true);
   ASSERT_EQ(sa.status, SeaStatus::ok);
   ASSERT_GT(sb.steps, 2 * sa.steps);
-  // τs = x1 − Ks θl cancels: θl ≈ −2.4 rad at the ankle, so |x1| ≈ 240 N·m against |τs| ≈ 5 N·m, and at the
-  // SEA's 1e-6 tolerance τs is good to ~1e-6 relative (measured 6e-7 at the ankle); sampled peaks moved ~1e-4.
+  // τs = x1 − Ks θl cancels: θl ≈ −2.4 rad at the ankle, so |x1| ≈ 240 N·m against |τs| ≈ 5 N·m, and
+  // at the SEA's 1e-6 tolerance τs is good to ~1e-6 relative (measured 6e-7 at the ankle); sampled peaks
+  // moved by ~1e-4.
   EXPECT_NEAR(sa.peak_torque_ankle_nm, sb.peak_torque_ankle_nm, 1e-5 * sb.peak_torque_ankle_nm);
   EXPECT_NEAR(sa.peak_torque_knee_nm, sb.peak_torque_knee_nm, 1e-5 * sb.peak_torque_knee_nm);
   double sampled_knee = 0.0;

@@ -129,8 +129,8 @@ double locate_maximum(F&& f, double a, double b) {
   const double fa = f(a), fb = f(b);
   if (!(b > a)) return std::max(fa, fb);
   auto negated = [&f](double t) { return -f(t); };
-  const auto [t, neg_max] = boost::math::tools::brent_find_minima(negated, a, b, std::numeric_limits<double>::digits / 2);
-  (void)t;
+  const int bits = std::numeric_limits<double>::digits / 2;
+  const double neg_max = boost::math::tools::brent_find_minima(negated, a, b, bits).second;
   return std::max({-neg_max, fa, fb});
 }
 

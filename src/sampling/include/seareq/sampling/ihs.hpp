@@ -24,8 +24,12 @@ namespace seareq::sampling {
 // Draws come from `rng`, which is left at the final seed (the reference's "seed out").
 // Cost: O(duplication · dims · n³) operations, O(duplication · dims · n) memory.
 //
-// Throws seareq::InputError naming the key ("dims", "n", "duplication") unless dims ≥ 1, n ≥ 1,
+// Throws seareq::InputError naming the key ("dims", "n", "duplication") unless dims ≥ 1, 1 ≤ n ≤ ihs_max_n(dims),
 // duplication ≥ 1 and duplication · n fits in an int.
 std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng);
+
+// The largest n whose squared level distances dims·(n−1)² fit the 32 bits IHS sums them in (23 171 for 4
+// dimensions; IHS costs O(n³), so no design near it can be drawn in reasonable time anyway).
+int ihs_max_n(int dims);
 
 }  // namespace seareq::sampling

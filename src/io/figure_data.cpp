@@ -20,7 +20,8 @@ actuator::SeaParams sea_params(const std::array<double, 4>& v) { return {hz_to_r
 sim::SeaLegTrial run_at(const study::StudyResult& result, const study::SampleOutcome& o,
                         const std::array<double, 4>& v, bool keep) {
   const actuator::SeaParams sea = sea_params(v);
-  return sim::run_sea_leg(result.config.leg, {sea, sea, result.config.sea_initial}, o.params, o.slip, o.leg, keep);
+  const sim::SeaConfig config{sea, sea, result.config.sea_initial, result.config.ideal_actuators_in_rounds};
+  return sim::run_sea_leg(result.config.leg, config, o.params, o.slip, o.leg, keep);
 }
 
 // Up to `count` evenly spread entries of values, both ends included, in order.

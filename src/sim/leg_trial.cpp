@@ -114,8 +114,8 @@ double abs_torque(const LegSample& s, int j) { return std::fabs(s.torque_nm[j]);
 double abs_speed(const LegSample& s, int j) { return std::fabs(s.joint_rate_rad_s[j]); }
 double abs_power(const LegSample& s, int j) { return std::fabs(s.power_w[j]); }
 
-// The histories at the output instants of [0, T]; each peak of the envelope is the largest value there,
-// refined on the interpolant between the neighbouring instants, so it does not depend on the step sizes.
+// The histories at the output instants of [0, T]; each peak of the envelope is refined on the interpolant
+// around the sampled maxima (ode::refined_maximum), so it does not depend on the step sizes.
 template <class Rule>
 void record_histories(const LegSetup& setup, const LegSystem<Rule, false>& system,
                       const ode::DenseHistory<6>& history, IdealLegTrial& out) {
@@ -129,13 +129,10 @@ void record_histories(const LegSetup& setup, const LegSystem<Rule, false>& syste
   out.trajectory.reserve(instants.size());
   for (double t : instants) out.trajectory.push_back(sample_at(t));
 
-  const std::size_t last = instants.size() - 1;
+  std::vector<double> sampled(instants.size());
   auto peak = [&](PeakQuantity q, int j) {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i <= last; ++i)
-      if (q(out.trajectory[i], j) > q(out.trajectory[best], j)) best = i;
-    const double a = instants[best == 0 ? 0 : best - 1], b = instants[std::min(best + 1, last)];
-    return ode::locate_maximum([&](double t) { return q(sample_at(t), j); }, a, b);
+    for (std::size_t i = 0; i < instants.size(); ++i) sampled[i] = q(out.trajectory[i], j);
+    return ode::refined_maximum(instants, sampled, [&](double t) { return q(sample_at(t), j); });
   };
   for (int j = 0; j < 3; ++j) {
     out.envelope.peak_torque_nm[j] = peak(abs_torque, j);
@@ -177,7 +174,7 @@ IdealLegTrial run_ideal_leg(const LegSetup& setup, const slip::SlipParams& p, co
         const LegSystem<std::decay_t<decltype(rule)>, false> system{
             setup.chain, rule, spring_task(setup, record, p), setup.gains, {}, {}, &singular, false, &last_hip};
         ode::DenseHistory<6> history;
-        history.reserve(256);  // ~150 steps at the default tolerance; more grow the buffer
+        history.reserve(256);  // ~95 steps at the default tolerance; more grow the buffer
         trial.status = integrate_to_liftoff(setup, system, singular, p.l0_m, *x0, history, trial);
         if (trial.status == LegStatus::ok) record_histories(setup, system, history, trial);
         if (trial.status == LegStatus::ok) finish_envelope(trial);

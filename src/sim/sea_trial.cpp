@@ -10,28 +10,30 @@ namespace {
 using detail::Evaluation;
 using detail::LegSystem;
 
-// Detailed runs only: each SEA joint's peak |τs|, the largest at the output instants refined by Brent's method
-// on the interpolant between the neighbouring instants (as the ideal leg's envelope), within the run's span.
+// Detailed runs only: each SEA joint's peak |τs|, refined on the interpolant around the sampled maxima at the
+// output instants (ode::refined_maximum, as the ideal leg's envelope), within the span the run covered.
 template <class System>
 void refine_peaks(const System& system, const ode::DenseHistory<detail::kSeaStateSize>& history, SeaLegTrial& out) {
-  const std::vector<SeaLegSample>& samples = out.trajectory;
-  const std::size_t last = samples.size() - 1;
-  const double t_end = std::min(history.end_time(), samples.back().t_s);
+  const double t_end = history.end_time();
+  std::vector<double> t, sampled;
+  for (const SeaLegSample& s : out.trajectory) {
+    if (s.t_s > t_end) break;  // held samples of a failed run: covered by the run's last instant
+    t.push_back(s.t_s);
+  }
   Evaluation e;
   for (int j = 0; j < 2; ++j) {
-    auto sampled = [j](const SeaLegSample& s) { return std::fabs(j == 0 ? s.tau_ankle_nm : s.tau_knee_nm); };
-    std::size_t best = 0;
-    for (std::size_t i = 1; i <= last; ++i)
-      if (sampled(samples[i]) > sampled(samples[best])) best = i;
-    double peak = sampled(samples[best]);
-    const double a = samples[best == 0 ? 0 : best - 1].t_s, b = std::min(samples[std::min(best + 1, last)].t_s, t_end);
-    if (a < b) {
-      peak = std::max(peak, ode::locate_maximum(
-                                [&](double t) {
-                                  system.evaluate(history.state_at(t), e);
-                                  return std::fabs(e.delivered_nm[j]);
-                                },
-                                a, b));
+    sampled.clear();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const SeaLegSample& s = out.trajectory[i];
+      sampled.push_back(std::fabs(j == 0 ? s.tau_ankle_nm : s.tau_knee_nm));
+    }
+    double peak = ode::refined_maximum(t, sampled, [&](double time) {
+      system.evaluate(history.state_at(time), e);
+      return std::fabs(e.delivered_nm[j]);
+    });
+    for (std::size_t i = t.size(); i < out.trajectory.size(); ++i) {  // the held position's torque
+      const SeaLegSample& s = out.trajectory[i];
+      peak = std::max(peak, std::fabs(j == 0 ? s.tau_ankle_nm : s.tau_knee_nm));
     }
     (j == 0 ? out.peak_torque_ankle_nm : out.peak_torque_knee_nm) = peak;
   }
@@ -90,8 +92,9 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   };
 
   out.status = SeaStatus::ok;
+  ode::StepStatus status = ode::StepStatus::ok;
   while (next < n) {
-    const ode::StepStatus status = run.step(system);
+    status = run.step(system);
     ++out.steps;
     if (singular) out.status = SeaStatus::singular;
     else if (status != ode::StepStatus::ok) out.status = SeaStatus::integration_failed;
@@ -112,9 +115,12 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
     }
   }
   if (out.status != SeaStatus::ok) {
-    // A failed leg is scored as if it had stopped where it last was: hold the last good position.
-    out.t_failed_s = run.previous_time();
-    const auto x = run.previous_state();
+    // A failed leg is scored as if it had stopped where it last was: hold the last good position. A step that
+    // ended (non-finite, outside the workspace, singular) leaves the good state as the previous one; a step
+    // size underflow never ends its step, and odeint's previous-state buffer then holds a rejected attempt.
+    const bool step_ended = status != ode::StepStatus::step_size_underflow;
+    out.t_failed_s = step_ended ? run.previous_time() : run.current_time();
+    const auto x = step_ended ? run.previous_state() : run.current_state();
     const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));
     while (next < n) take(ideal.trajectory[next].t_s, x, hip[0], hip[1]);
   }

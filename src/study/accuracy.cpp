@@ -43,7 +43,15 @@ void compare_samples(const StudyResult& a, const StudyResult& ref, ResultChanges
   }
 }
 
-void compare_round(const RoundResult& a, const RoundResult& ref, ResultChanges& c) {
+// The ids of the samples that are ok at stage 3, in the order of GridPoint::per_sample_rmse_m.
+std::vector<int> stage3_ok_ids(const StudyResult& result) {
+  std::vector<int> ids;
+  for (const SampleOutcome& o : result.outcomes)
+    if (o.slip.status == slip::SlipStatus::ok && o.leg.status == sim::LegStatus::ok) ids.push_back(o.id);
+  return ids;
+}
+
+void compare_round(const RoundResult& a, const RoundResult& ref, const std::vector<int>& ids, ResultChanges& c) {
   const auto& qa = a.requirement.chosen;
   const auto& qr = ref.requirement.chosen;
   if (a.ran != ref.ran || qa.has_value() != qr.has_value() || (qa && (qa->x != qr->x || qa->y != qr->y)))
@@ -68,7 +76,8 @@ void compare_round(const RoundResult& a, const RoundResult& ref, ResultChanges& 
       c.worst_rmse_m = reference;
       c.worst_rmse_where = "round " + a.spec.name + ", ωn " + format_number(g.values[0]) + " Hz, ξ " +
                            format_number(g.values[1]) + ", Ks " + format_number(g.values[2]) + ", ρ " +
-                           format_number(g.values[3]) + ", stage-3 ok sample " + std::to_string(s + 1);
+                           format_number(g.values[3]) + ", sample id " +
+                           (s < ids.size() ? std::to_string(ids[s]) : "?");
     }
   }
 }
@@ -102,7 +111,9 @@ ResultChanges compare_results(const StudyResult& result, const StudyResult& refe
     changes.same_requirements = false;
     return changes;
   }
-  for (std::size_t r = 0; r < result.rounds.size(); ++r) compare_round(result.rounds[r], reference.rounds[r], changes);
+  const std::vector<int> ids = stage3_ok_ids(result);
+  for (std::size_t r = 0; r < result.rounds.size(); ++r)
+    compare_round(result.rounds[r], reference.rounds[r], ids, changes);
   return changes;
 }
 

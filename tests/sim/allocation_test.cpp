@@ -97,6 +97,8 @@ TEST(Allocation, TheIdealLegAllocatesTheSameWhateverItsStepCount) {
   EXPECT_GT(steps[1], 2 * steps[0]);  // the two runs differ in step count ...
   EXPECT_EQ(counts[0], counts[1]);    // ... not in allocations: the step history, the instants, the trajectory
   EXPECT_LE(counts[0], 4);
+  // The step history is reserved for 256 steps (a longer run grows it, logarithmically in its steps).
+  EXPECT_LT(steps[1], 256);
 }
 
 }  // namespace

@@ -152,8 +152,8 @@ TEST(SeaLeg, UnloadedStartIsWorseThanSteady) {
 }
 
 // Peaks are properties of the motion, not of where the steps fell: the ideal leg's envelope and the SEA
-// trial's peak torques agree across tolerances whose step counts differ by 2–4× (sampled peaks did not: their
-// step-to-step spacing moved them by ~4e-4 relative), and are never below the largest sampled value.
+// trial's peak torques agree across tolerances whose step counts differ by 2–4× (sampled at step ends and
+// instants they moved by ~4e-4 relative).
 TEST(Peaks, DoNotDependOnTheStepSizes) {
   const slip::SlipRecord record = slip::shoot_k(kWorked4);
   LegSetup coarse, fine;
@@ -168,9 +168,6 @@ TEST(Peaks, DoNotDependOnTheStepSizes) {
     EXPECT_NEAR(a.envelope.peak_torque_nm[j], b.envelope.peak_torque_nm[j], 1e-8 * b.envelope.peak_torque_nm[j]);
     EXPECT_NEAR(a.envelope.peak_speed_rad_s[j], b.envelope.peak_speed_rad_s[j], 1e-8 * b.envelope.peak_speed_rad_s[j]);
     EXPECT_NEAR(a.envelope.peak_power_w[j], b.envelope.peak_power_w[j], 1e-8 * b.envelope.peak_power_w[j]);
-    double sampled = 0.0;
-    for (const LegSample& s : a.trajectory) sampled = std::max(sampled, std::fabs(s.torque_nm[j]));
-    EXPECT_GE(a.envelope.peak_torque_nm[j], sampled);
   }
   const auto sea = sea_at(35.0, 0.65);
   const SeaLegTrial sa = run_sea_leg(coarse, {sea, sea}, kWorked4, record, a, /*detailed=*/true);
@@ -178,14 +175,46 @@ TEST(Peaks, DoNotDependOnTheStepSizes) {
   ASSERT_EQ(sa.status, SeaStatus::ok);
   ASSERT_GT(sb.steps, 2 * sa.steps);
   // τs = x1 − Ks θl cancels: θl ≈ −2.4 rad at the ankle, so |x1| ≈ 240 N·m against |τs| ≈ 5 N·m, and
-  // at the SEA's 1e-6 tolerance τs is good to ~1e-6 relative (measured 6e-7 at the ankle); sampled peaks
-  // moved by ~1e-4.
+  // at the SEA's 1e-6 tolerance τs is good to ~1e-6 relative (measured 6e-7 at the ankle).
   EXPECT_NEAR(sa.peak_torque_ankle_nm, sb.peak_torque_ankle_nm, 1e-5 * sb.peak_torque_ankle_nm);
   EXPECT_NEAR(sa.peak_torque_knee_nm, sb.peak_torque_knee_nm, 1e-5 * sb.peak_torque_knee_nm);
-  double sampled_knee = 0.0;
-  for (const SeaLegSample& s : sa.trajectory) sampled_knee = std::max(sampled_knee, std::fabs(s.tau_knee_nm));
-  EXPECT_GE(sa.peak_torque_knee_nm, sampled_knee);
   EXPECT_EQ(run_sea_leg(coarse, {sea, sea}, kWorked4, record, a).peak_torque_knee_nm, 0.0);  // RMSE only
+}
+
+// The refined peak from 200 instants is the true one: the largest of 20 001 samples of the same run lies just
+// below it. Sample id 206 of the paper study at ωn = 35 Hz, ξ = 0.3 has three nearly equal maxima of the ankle's
+// |τs| (3.2111 N·m at 7 ms, 3.149 at 39 ms, 3.2100 at 65 ms); 200 instants favour the wrong one.
+TEST(Peaks, TheRefinedPeakIsTheLargestOfADenseSampling) {
+  const slip::SlipParams id206{0.3730833333333333, 2.8775, 0.4437500000000001, deg_to_rad(38.71666666666667)};
+  for (const slip::SlipParams& p : {kWorked4, id206}) {
+    SCOPED_TRACE("l0 = " + std::to_string(p.l0_m));
+    const slip::SlipRecord record = slip::shoot_k(p);
+    LegSetup sparse, dense;
+    dense.rmse_points = 20001;
+    const IdealLegTrial a = run_ideal_leg(sparse, p, record);
+    const IdealLegTrial b = run_ideal_leg(dense, p, record);
+    ASSERT_EQ(a.status, LegStatus::ok);
+    ASSERT_EQ(a.steps, b.steps);  // the same run, sampled 200 and 20 001 times
+    for (int j = 0; j < 3; ++j) {
+      double densest = 0.0;
+      for (const LegSample& s : b.trajectory) densest = std::max(densest, std::fabs(s.torque_nm[j]));
+      EXPECT_GE(a.envelope.peak_torque_nm[j], densest * (1.0 - 1e-12)) << kJointNames[j];
+      EXPECT_LT(a.envelope.peak_torque_nm[j], densest * (1.0 + 1e-6)) << kJointNames[j];
+    }
+    const auto sea = sea_at(35.0, 0.3);
+    const SeaLegTrial sa = run_sea_leg(sparse, {sea, sea}, p, record, a, /*detailed=*/true);
+    const SeaLegTrial sb = run_sea_leg(dense, {sea, sea}, p, record, b, /*detailed=*/true);
+    ASSERT_EQ(sa.status, SeaStatus::ok);
+    double ankle = 0.0, knee = 0.0;
+    for (const SeaLegSample& s : sb.trajectory) {
+      ankle = std::max(ankle, std::fabs(s.tau_ankle_nm));
+      knee = std::max(knee, std::fabs(s.tau_knee_nm));
+    }
+    EXPECT_GE(sa.peak_torque_ankle_nm, ankle * (1.0 - 1e-12));
+    EXPECT_LT(sa.peak_torque_ankle_nm, ankle * (1.0 + 1e-6));
+    EXPECT_GE(sa.peak_torque_knee_nm, knee * (1.0 - 1e-12));
+    EXPECT_LT(sa.peak_torque_knee_nm, knee * (1.0 + 1e-6));
+  }
 }
 
 }  // namespace

@@ -97,8 +97,10 @@ class DenseHistory {
   double start_time() const { return steps_.front().previous_time(); }
   double end_time() const { return steps_.back().current_time(); }
 
-  // The interpolant of the step that covers t, t in [start_time(), end_time()] (clamped outside).
+  // The interpolant of the step that covers t, t clamped to [start_time(), end_time()]. On a step boundary,
+  // the step that ends there (as the live run interpolated it).
   State state_at(double t) const {
+    t = std::clamp(t, start_time(), end_time());
     auto it = std::lower_bound(steps_.begin(), steps_.end(), t,
                                [](const DenseRun<N>& step, double time) { return step.current_time() < time; });
     if (it == steps_.end()) --it;
@@ -132,6 +134,25 @@ double locate_maximum(F&& f, double a, double b) {
   const int bits = std::numeric_limits<double>::digits / 2;
   const double neg_max = boost::math::tools::brent_find_minima(negated, a, b, bits).second;
   return std::max({-neg_max, fa, fb});
+}
+
+// The largest value of a smooth f over [t.front(), t.back()] from its samples f_at[i] = f(t[i]) (t ascending):
+// every sampled local maximum within `margin` (relative) of the largest sample is refined by locate_maximum
+// between its neighbouring instants, and the largest result is returned (never below the largest sample). A
+// function with several nearly equal maxima (an underdamped response) is then not judged by the one the samples
+// happened to favour.
+template <class F>
+double refined_maximum(const std::vector<double>& t, const std::vector<double>& f_at, F&& f, double margin = 0.01) {
+  const std::size_t n = f_at.size();
+  if (n == 0) return 0.0;
+  const double largest = *std::max_element(f_at.begin(), f_at.end());
+  double peak = largest;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool local_max = (i == 0 || f_at[i] >= f_at[i - 1]) && (i + 1 == n || f_at[i] >= f_at[i + 1]);
+    if (!local_max || f_at[i] < (1.0 - margin) * largest) continue;
+    peak = std::max(peak, locate_maximum(f, t[i == 0 ? 0 : i - 1], t[std::min(i + 1, n - 1)]));
+  }
+  return peak;
 }
 
 }  // namespace seareq::ode

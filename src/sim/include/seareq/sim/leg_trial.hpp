@@ -53,8 +53,8 @@ struct LegSample {
 };
 
 struct JointEnvelope {
-  // Peaks over the stance: the largest value at the output instants, refined by Brent's method on the
-  // interpolant between the neighbouring instants (independent of the step sizes).
+  // Peaks over the stance: every sampled maximum at the output instants within 1 % of the largest, refined by
+  // Brent's method on the interpolant between its neighbouring instants (ode::refined_maximum); the largest.
   PerJoint peak_torque_nm{};  // max |τ|
   PerJoint rms_torque_nm{};   // over the uniformly spaced output instants
   PerJoint peak_speed_rad_s{};
@@ -104,8 +104,8 @@ struct SeaLegTrial {
   SeaStatus status = SeaStatus::integration_failed;
   double t_failed_s = 0.0;  // when a failed run stopped; later instants hold its last position
   double rmse_m = 0.0;      // RMSE of the hip's height against the ideal run over the ideal's output instants
-  // Detailed runs only (else 0): the largest |τs| at the output instants, refined by Brent's method on the
-  // interpolant between the neighbouring instants, within the span the run covered.
+  // Detailed runs only (else 0): the largest |τs|, refined around the sampled maxima at the output instants as
+  // JointEnvelope's peaks, within the span the run covered (a failed run's held position counts as sampled).
   double peak_torque_ankle_nm = 0.0, peak_torque_knee_nm = 0.0;
   std::vector<SeaLegSample> trajectory;  // detailed runs only: at the ideal's output instants
   int steps = 0;

@@ -20,21 +20,17 @@ void refine_peaks(const System& system, const ode::DenseHistory<detail::kSeaStat
     if (s.t_s > t_end) break;  // held samples of a failed run: covered by the run's last instant
     t.push_back(s.t_s);
   }
+  auto abs_torque = [](const SeaLegSample& s, int j) { return std::fabs(j == 0 ? s.tau_ankle_nm : s.tau_knee_nm); };
   Evaluation e;
   for (int j = 0; j < 2; ++j) {
     sampled.clear();
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      const SeaLegSample& s = out.trajectory[i];
-      sampled.push_back(std::fabs(j == 0 ? s.tau_ankle_nm : s.tau_knee_nm));
-    }
+    for (std::size_t i = 0; i < t.size(); ++i) sampled.push_back(abs_torque(out.trajectory[i], j));
     double peak = ode::refined_maximum(t, sampled, [&](double time) {
       system.evaluate(history.state_at(time), e);
       return std::fabs(e.delivered_nm[j]);
     });
-    for (std::size_t i = t.size(); i < out.trajectory.size(); ++i) {  // the held position's torque
-      const SeaLegSample& s = out.trajectory[i];
-      peak = std::max(peak, std::fabs(j == 0 ? s.tau_ankle_nm : s.tau_knee_nm));
-    }
+    for (std::size_t i = t.size(); i < out.trajectory.size(); ++i)  // the held position's torque
+      peak = std::max(peak, abs_torque(out.trajectory[i], j));
     (j == 0 ? out.peak_torque_ankle_nm : out.peak_torque_knee_nm) = peak;
   }
 }

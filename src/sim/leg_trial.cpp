@@ -88,7 +88,7 @@ LegStatus integrate_to_liftoff(const LegSetup& setup, const LegSystem<Rule, fals
                                IdealLegTrial& out) {
   ode::DenseRun<6> run(setup.tolerances);
   run.start(x0, 0.0);
-  double la = leg_length_squared_minus_rest(setup.chain, x0, l0);  // at the start of the step; its end's next
+  double la = leg_length_squared_minus_rest(setup.chain, x0, l0);  // at the step's start: the last one's end
   out.steps = 0;
   while (true) {
     const ode::StepStatus status = run.step(system);

@@ -91,7 +91,6 @@ class DenseHistory {
   using State = std::array<double, N>;
 
   void reserve(std::size_t steps) { steps_.reserve(steps); }
-  void clear() { steps_.clear(); }
   void append(const DenseRun<N>& run) { steps_.push_back(run); }
   std::size_t size() const { return steps_.size(); }
   double start_time() const { return steps_.front().previous_time(); }
@@ -124,8 +123,8 @@ double locate_crossing(G&& g, double a, double b, double ga, double gb, double t
 }
 
 // The largest value of f on [a, b] (a local maximum inside, found by Brent's method to half the double
-// precision in t, so to full precision in f; or an end value if larger). For peaks of smooth histories, with
-// [a, b] bracketing the largest sampled value: the result no longer depends on where the samples fell.
+// precision in t, so to full precision in f; or an end value if larger). For one peak of a smooth history,
+// with [a, b] bracketing a sampled maximum (see refined_maximum).
 template <class F>
 double locate_maximum(F&& f, double a, double b) {
   const double fa = f(a), fb = f(b);
@@ -148,7 +147,8 @@ double refined_maximum(const std::vector<double>& t, const std::vector<double>& 
   const double largest = *std::max_element(f_at.begin(), f_at.end());
   double peak = largest;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool local_max = (i == 0 || f_at[i] >= f_at[i - 1]) && (i + 1 == n || f_at[i] >= f_at[i + 1]);
+    // A plateau counts once, at its start (a flat history needs no refinement at every sample).
+    const bool local_max = (i == 0 || f_at[i] > f_at[i - 1]) && (i + 1 == n || f_at[i] >= f_at[i + 1]);
     if (!local_max || f_at[i] < (1.0 - margin) * largest) continue;
     peak = std::max(peak, locate_maximum(f, t[i == 0 ? 0 : i - 1], t[std::min(i + 1, n - 1)]));
   }

@@ -61,11 +61,6 @@ std::optional<std::array<double, 6>> touchdown(const LegSetup& setup, const Rule
 }
 
 template <std::size_t S>
-double leg_length_squared_minus_rest(const leg::ChainModel<3>& chain, const std::array<double, S>& x, double l0) {
-  return leg::hip_position(chain, detail::angles(x)).squaredNorm() - l0 * l0;
-}
-
-template <std::size_t S>
 LegSample make_sample(double t, const std::array<double, S>& x, const Evaluation& e) {
   LegSample s{};
   s.t_s = t;
@@ -88,7 +83,10 @@ LegStatus integrate_to_liftoff(const LegSetup& setup, const LegSystem<Rule, fals
                                IdealLegTrial& out) {
   ode::DenseRun<6> run(setup.tolerances);
   run.start(x0, 0.0);
-  double la = leg_length_squared_minus_rest(setup.chain, x0, l0);  // at the step's start: the last one's end
+  auto length_squared_minus_rest = [&](const std::array<double, 6>& x) {
+    return system.hip_position_at(x).squaredNorm() - l0 * l0;
+  };
+  double la = length_squared_minus_rest(x0);  // at the step's start: the last one's end
   out.steps = 0;
   while (true) {
     const ode::StepStatus status = run.step(system);
@@ -97,9 +95,9 @@ LegStatus integrate_to_liftoff(const LegSetup& setup, const LegSystem<Rule, fals
     if (status != ode::StepStatus::ok) return LegStatus::integration_failed;
     history.append(run);
     const double t0 = run.previous_time(), t1 = run.current_time();
-    const double lb = system.hip_position_at(run.current_state()).squaredNorm() - l0 * l0;
+    const double lb = length_squared_minus_rest(run.current_state());
     if (t0 > 0.0 && la < 0.0 && lb >= 0.0) {
-      auto lift = [&](double t) { return leg_length_squared_minus_rest(setup.chain, run.state_at(t), l0); };
+      auto lift = [&](double t) { return length_squared_minus_rest(run.state_at(t)); };
       out.stance_time_s = ode::locate_crossing(lift, t0, t1, la, lb);
       return LegStatus::ok;
     }
@@ -176,8 +174,10 @@ IdealLegTrial run_ideal_leg(const LegSetup& setup, const slip::SlipParams& p, co
         ode::DenseHistory<6> history;
         history.reserve(256);  // ~95 steps at the default tolerance; more grow the buffer
         trial.status = integrate_to_liftoff(setup, system, singular, p.l0_m, *x0, history, trial);
-        if (trial.status == LegStatus::ok) record_histories(setup, system, history, trial);
-        if (trial.status == LegStatus::ok) finish_envelope(trial);
+        if (trial.status == LegStatus::ok) {
+          record_histories(setup, system, history, trial);
+          finish_envelope(trial);
+        }
         return trial;
       },
       setup.posture);

@@ -20,7 +20,7 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 
 include(cmake/SeareqLayer.cmake)
 
-# The layers of DESIGN.md §8, in dependency order: each links only the ones above it.
+# The layers of docs/method.md §8, in dependency order: each links only the ones above it.
 add_subdirectory(src)
 add_subdirectory(apps)
 

@@ -1,4 +1,4 @@
-// seareq converge: the convergence test of DESIGN §7 (how many gait samples the study needs).
+// seareq converge: the convergence test of docs/method.md §7 (how many gait samples the study needs).
 #include <cstdio>
 #include <iostream>
 
@@ -37,7 +37,7 @@ void print_table(const study::ConvergenceResult& r) {
 void setup_converge(CLI::App& root) {
   auto args = std::make_shared<ConvergeArgs>();
   CLI::App* cmd = root.add_subcommand(
-      "converge", "Convergence test (DESIGN §7): metrics of the paper study against the number of samples N");
+      "converge", "Convergence test (docs/method.md §7): metrics of the paper study against the number of samples N");
   cmd->add_option("--n", args->counts, "sample counts, comma separated")->delimiter(',')->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance, "relative change below which a metric has converged")
       ->capture_default_str();

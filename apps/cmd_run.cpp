@@ -1,4 +1,4 @@
-// seareq run [CONFIG]: the whole study (DESIGN §1), by default the paper's (embedded), into a results directory.
+// seareq run [CONFIG]: the whole study (docs/method.md §1), by default the paper's (embedded), into a results directory.
 #include <chrono>
 #include <iostream>
 #include <unistd.h>

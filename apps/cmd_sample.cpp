@@ -133,7 +133,7 @@ void run_sample(const SampleOptions& options) {
 void setup_sample(CLI::App& root) {
   auto options = std::make_shared<SampleOptions>();
   CLI::App* cmd = root.add_subcommand(
-      "sample", "Draw a sample design of the SLIP parameter box (DESIGN.md section 2) and print it");
+      "sample", "Draw a sample design of the SLIP parameter box (docs/method.md section 2) and print it");
   cmd->add_option("--method", options->method, "Sampling method: ihs (improved distributed hypercube), lhs (plain "
                                                 "Latin hypercube) or random (independent uniform points)")
       ->type_name("ihs|lhs|random")->required();

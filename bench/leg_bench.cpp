@@ -41,7 +41,7 @@ void BM_LegPantographIk(benchmark::State& state) {
 BENCHMARK(BM_LegPantographIk);
 
 // What one derivative evaluation of the ideal closed loop costs: chain terms, then the impedance controller
-// (task Jacobian, its inverse, M φ̈_des + h + G), at the touchdown of DESIGN §4's worked example.
+// (task Jacobian, its inverse, M φ̈_des + h + G), at the touchdown of docs/method.md §4's worked example.
 void BM_LegChainTermsAndImpedanceControl(benchmark::State& state) {
   const auto leg = seareq::leg::paper_leg();
   const seareq::leg::Pantograph rule;

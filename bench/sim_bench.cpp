@@ -1,4 +1,4 @@
-// Stages 3 and 4 on the worked example of DESIGN §4 (l0 = 0.363 m, u = 1.95 m/s, v = 0.08 m/s, θ0 = 35.9°):
+// Stages 3 and 4 on the worked example of docs/method.md §4 (l0 = 0.363 m, u = 1.95 m/s, v = 0.08 m/s, θ0 = 35.9°):
 // one ideal-leg stance (issue 3 target: < 100 µs) and one SEA-leg trial at ωn = 2π·35 rad/s, ξ = 0.65,
 // Ks = 100 N·m/rad, ρ = 5 1/s (issue 4 target: < 150 µs). The stages before the one measured run once, outside
 // the loop. Counters: integration steps of the measured run, and the result, so a change in it shows.

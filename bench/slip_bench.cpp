@@ -1,4 +1,4 @@
-// Stage 2: one Shooting K (scan and refinement) of DESIGN §3's worked example. Issue 2 target: < 2 ms.
+// Stage 2: one Shooting K (scan and refinement) of docs/method.md §3's worked example. Issue 2 target: < 2 ms.
 #include <benchmark/benchmark.h>
 
 #include "seareq/slip/shooting.hpp"

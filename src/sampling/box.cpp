@@ -48,7 +48,7 @@ std::vector<double> map_levels(std::span<const int> levels, int n, const Paramet
   std::vector<double> values(levels.size());
   for (std::size_t i = 0; i < levels.size(); ++i) {
     const ParameterRange& range = box.ranges[i % m];
-    // Evaluated as written in DESIGN.md §2, lo + (k − 0.5)(hi − lo)/n, so centres match it to the last bit.
+    // Evaluated as written in docs/method.md §2, lo + (k − 0.5)(hi − lo)/n, so centres match it to the last bit.
     values[i] = range.lo + (static_cast<double>(levels[i] - 1) + offset()) * (range.hi - range.lo) / n;
   }
   return values;

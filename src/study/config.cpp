@@ -38,7 +38,7 @@ StudyConfig paper_study() {
   const auto literal = [](double v) { return ValueSource{v, ""}; };
   const auto from = [](const char* round) { return ValueSource{0.0, round}; };
   const Criterion paper_reduction{Criterion::Kind::reduction_min, 0.939, ""};
-  // Round I (Table 3): ωn ∈ 2π·[10, 60] rad/s × ξ ∈ [0.3, 1.0], Ks = 100 N·m/rad, ρ = 5 1/s [choice, DESIGN §5].
+  // Round I (Table 3): ωn ∈ 2π·[10, 60] rad/s × ξ ∈ [0.3, 1.0], Ks = 100 N·m/rad, ρ = 5 1/s [choice, docs/method.md §5].
   c.rounds.push_back({"I",
                       {SeaParam::omega_n, literal(10.0), literal(60.0), 5},
                       {SeaParam::xi, literal(0.3), literal(1.0), 5},

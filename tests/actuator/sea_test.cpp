@@ -1,4 +1,4 @@
-// The parametric SEA (paper Eq. 10, DESIGN.md §5) alone: closed forms of the transfer functions, the step
+// The parametric SEA (paper Eq. 10, docs/method.md §5) alone: closed forms of the transfer functions, the step
 // response, the steady start, the bandwidth, and the two-state realisation against a direct simulation of the
 // transfer function's differential equation and against its own state-space frequency response.
 
@@ -29,7 +29,7 @@ namespace odeint = boost::numeric::odeint;
 using Pair = std::array<double, 2>;
 using std::numbers::pi;
 
-// The DESIGN §5 worked example at 35 Hz and at 10 Hz, plus an overdamped SEA with ρ > 2ξωn (c1 < 0).
+// The docs/method.md §5 worked example at 35 Hz and at 10 Hz, plus an overdamped SEA with ρ > 2ξωn (c1 < 0).
 const std::vector<SeaParams> kParamSets = {
     {hz_to_rad_s(35.0), 0.65, 100.0, 5.0},
     {hz_to_rad_s(10.0), 0.3, 100.0, 5.0},
@@ -84,7 +84,7 @@ TEST(SeaTransferFunction, TorqueGainAtNaturalFrequency) {
 }
 
 TEST(SeaBandwidth, RatiosOfDesignNote) {
-  // DESIGN §5: 1.651, 1.986, 2.482 ωn at ξ = 0.3, 0.65, 1.0.
+  // docs/method.md §5: 1.651, 1.986, 2.482 ωn at ξ = 0.3, 0.65, 1.0.
   EXPECT_NEAR(torque_bandwidth_ratio(0.3), 1.651, 1e-3);
   EXPECT_NEAR(torque_bandwidth_ratio(0.65), 1.986, 1e-3);
   EXPECT_NEAR(torque_bandwidth_ratio(1.0), 2.482, 1e-3);

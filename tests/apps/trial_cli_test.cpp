@@ -1,4 +1,4 @@
-// `seareq trial` as a user sees it: runs the built binary (SEAREQ_BINARY) on the worked examples of DESIGN §3–5
+// `seareq trial` as a user sees it: runs the built binary (SEAREQ_BINARY) on the worked examples of docs/method.md §3–5
 // (issue 3 and 4 done-checks), reads the trajectory CSV it writes, and checks that every bad argument exits 2 with
 // one line on stderr naming it and nothing on stdout.
 #include "support/files.hpp"
@@ -21,10 +21,10 @@ using nlohmann::json;
 using seareq::test::lines_of;
 using seareq::test::run_seareq;
 
-const std::string kDesign3 = "--l0 0.375 --u 2.25 --v -0.6 --theta0-deg 40";     // DESIGN §3: SLIP ok, unreachable
-const std::string kDesign4 = "--l0 0.363 --u 1.95 --v 0.08 --theta0-deg 35.9";   // DESIGN §4: leg ok
+const std::string kDesign3 = "--l0 0.375 --u 2.25 --v -0.6 --theta0-deg 40";     // docs/method.md §3: SLIP ok, unreachable
+const std::string kDesign4 = "--l0 0.363 --u 1.95 --v 0.08 --theta0-deg 35.9";   // docs/method.md §4: leg ok
 const std::string kNoSymmetricK = "--l0 0.375 --u 1.5 --v -1.75 --theta0-deg 45";
-const std::string kSea35 = "--sea wn_hz=35,xi=0.65,ks=100,rho=5";                 // DESIGN §5 worked example
+const std::string kSea35 = "--sea wn_hz=35,xi=0.65,ks=100,rho=5";                 // docs/method.md §5 worked example
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kLinkLength = 0.25;  // the paper leg's equal links (Table 2)
@@ -46,7 +46,7 @@ void expect_per_joint(const json& object, const std::string& key, const std::vec
 }
 
 // The contract of the output: a stage's numbers are present exactly when its status is ok. (sea is the exception
-// DESIGN §5 asks for: a failed SEA leg is still scored, with the RMSE of a leg that stopped where it failed.)
+// docs/method.md §5 asks for: a failed SEA leg is still scored, with the RMSE of a leg that stopped where it failed.)
 void check_members(const json& out) {
   ASSERT_TRUE(out.contains("slip"));
   const json& slip = out.at("slip");
@@ -160,7 +160,7 @@ TEST(TrialCli, Design3WorkedExampleIsASlipStanceTheLegCannotReach) {
   EXPECT_EQ(slip.at("status"), "ok");
   EXPECT_NEAR(slip.at("k_opt").get<double>(), 473.45, 0.01);
   EXPECT_NEAR(slip.at("stance_time").get<double>(), 0.2446, 1e-4);
-  EXPECT_NEAR(slip.at("r_min").get<double>(), 0.21, 0.01);  // DESIGN §4: compresses to r_min ≈ 0.21 m
+  EXPECT_NEAR(slip.at("r_min").get<double>(), 0.21, 0.01);  // docs/method.md §4: compresses to r_min ≈ 0.21 m
   EXPECT_EQ(out.at("leg").at("status"), "unreachable");
   EXPECT_LT(slip.at("r_min").get<double>(), out.at("leg").at("r_reach_min").get<double>());
   EXPECT_FALSE(out.contains("sea"));
@@ -258,7 +258,7 @@ TEST(TrialCli, TrajectoryCsvHasUnitsAndTheRmsePoints) {
                                           "rate_hip_rad_s", "tau_ankle_nm",  "tau_knee_nm",     "tau_hip_nm"};
   EXPECT_EQ(csv.header, expected);
   expect_units_in_header(csv);
-  ASSERT_EQ(csv.rows.size(), 200u);  // N_pts of DESIGN §5, both ends of [0, T] included
+  ASSERT_EQ(csv.rows.size(), 200u);  // N_pts of docs/method.md §5, both ends of [0, T] included
   const std::size_t t = csv.column("t_s"), x = csv.column("hip_x_m"), y = csv.column("hip_y_m");
   EXPECT_EQ(csv.rows.front()[t], 0.0);
   EXPECT_NEAR(csv.rows.back()[t], out.at("leg").at("stance_time").get<double>(), 1e-12);

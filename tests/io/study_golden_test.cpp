@@ -113,7 +113,7 @@ TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
   int slip_total = 0;
   for (const auto& [status, count] : req["counts"]["slip"].items()) slip_total += count.get<int>();
   EXPECT_EQ(slip_total, 300);
-  // DESIGN §3–4: about 6 % without a symmetric k, a fifth to a third of the box reachable.
+  // docs/method.md §3–4: about 6 % without a symmetric k, a fifth to a third of the box reachable.
   const double no_k = req["counts"]["slip"]["no_symmetric_k"].get<double>() / 300.0;
   EXPECT_GT(no_k, 0.02);
   EXPECT_LT(no_k, 0.12);
@@ -127,7 +127,7 @@ TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
   }
   for (const char* p : {"omega_n_hz", "xi", "ks", "rho"}) EXPECT_TRUE(req["requirements"].contains(p)) << p;
   EXPECT_TRUE(req["requirements"]["omega_n_hz"].contains("bandwidth_hz_min"));
-  // DESIGN §6's expected shape: RMSE(35 Hz)/RMSE(10 Hz) ≈ 0.10 and RMSE(47.5 Hz)/RMSE(10 Hz) ≈ 0.06 at ξ = 0.3.
+  // docs/method.md §6's expected shape: RMSE(35 Hz)/RMSE(10 Hz) ≈ 0.10 and RMSE(47.5 Hz)/RMSE(10 Hz) ≈ 0.06 at ξ = 0.3.
   const auto& grid = result.rounds[0].grid;  // x-major: ωn 10, 22.5, 35, 47.5, 60 × ξ 0.3 … 1.0
   EXPECT_NEAR(grid[10].rmse_m / grid[0].rmse_m, 0.10, 0.02);
   EXPECT_NEAR(grid[15].rmse_m / grid[0].rmse_m, 0.06, 0.01);

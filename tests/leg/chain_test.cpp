@@ -283,7 +283,7 @@ TEST(ChainTest, PawMomentOfForceAlongLegIsZero) {
 }
 
 TEST(ChainTest, JointTorquesAndGeneralizedForces) {
-  // DESIGN.md §4: Q = (−τa, τa − τk, τk − τh) for (τa, τk, τh).
+  // docs/method.md §4: Q = (−τa, τa − τk, τk − τh) for (τa, τk, τh).
   const Vec<3> tau(1.5, -2.0, 4.0);
   const Vec<3> q = generalized_forces_from_joint_torques<3>(tau);
   EXPECT_EQ(q, Vec<3>(-1.5, 1.5 + 2.0, -2.0 - 4.0));

@@ -1,4 +1,4 @@
-// IHS against the published outputs of Burkardt's reference implementation (DESIGN.md §2), exactly, and the
+// IHS against the published outputs of Burkardt's reference implementation (docs/method.md §2), exactly, and the
 // Latin-hypercube property over many (dims, n, duplication, seed).
 #include "seareq/sampling/ihs.hpp"
 

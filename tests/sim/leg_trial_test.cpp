@@ -1,4 +1,4 @@
-// The leg with ideal actuators (stage 3) and with SEAs (stage 4) against DESIGN §4–5 and the SLIP stage.
+// The leg with ideal actuators (stage 3) and with SEAs (stage 4) against docs/method.md §4–5 and the SLIP stage.
 #include "seareq/sim/leg_trial.hpp"
 
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 namespace seareq::sim {
 namespace {
 
-const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};  // DESIGN §4 worked example
-const slip::SlipParams kWorked3{0.375, 2.25, -0.6, deg_to_rad(40.0)};  // DESIGN §3 worked example
+const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};  // docs/method.md §4 worked example
+const slip::SlipParams kWorked3{0.375, 2.25, -0.6, deg_to_rad(40.0)};  // docs/method.md §3 worked example
 
 actuator::SeaParams sea_at(double omega_n_hz, double xi, double ks = 100.0, double rho = 5.0) {
   return {hz_to_rad_s(omega_n_hz), xi, ks, rho};
@@ -54,7 +54,7 @@ TEST(IdealLeg, AStricterFoldLimitMakesDesign4Unreachable) {
   EXPECT_NEAR(trial.r_reach_min_m, 0.25 * std::sqrt(5.0 - 4.0 * std::cos(deg_to_rad(30.0))), 1e-12);
 }
 
-// The first test of the whole chain (DESIGN §4): with ideal actuators the shoulder follows the SLIP stance.
+// The first test of the whole chain (docs/method.md §4): with ideal actuators the shoulder follows the SLIP stance.
 TEST(IdealLeg, ShoulderFollowsTheSlipStanceOverThePaperBox) {
   const std::uint64_t seed = 20261214;
   SCOPED_TRACE("seed " + std::to_string(seed));

@@ -1,4 +1,4 @@
-// Shooting K against DESIGN §3's worked example, the symmetry it promises and its root selection.
+// Shooting K against docs/method.md §3's worked example, the symmetry it promises and its root selection.
 #include "seareq/slip/shooting.hpp"
 
 #include <gtest/gtest.h>

@@ -8,7 +8,7 @@
 namespace seareq::slip {
 namespace {
 
-const SlipParams kWorked{0.375, 2.25, -0.6, deg_to_rad(40.0)};  // DESIGN §3 worked example
+const SlipParams kWorked{0.375, 2.25, -0.6, deg_to_rad(40.0)};  // docs/method.md §3 worked example
 constexpr double kWorkedK = 473.45;                               // close to its k_opt
 
 std::vector<double> uniform_times(double t_end, int n) {

@@ -1,4 +1,4 @@
-// The convergence test's bookkeeping (DESIGN §7).
+// The convergence test's bookkeeping (docs/method.md §7).
 #include "seareq/study/converge.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Stage 5 on synthetic grids with known answers (DESIGN §6).
+// Stage 5 on synthetic grids with known answers (docs/method.md §6).
 #include "seareq/study/requirements.hpp"
 
 #include <gtest/gtest.h>

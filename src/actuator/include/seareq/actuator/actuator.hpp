@@ -1,5 +1,5 @@
 #pragma once
-// The actuator layer (DESIGN.md §5, §8): the ideal actuator and the parametric SEA of paper Eq. 10, with the
+// The actuator layer (docs/method.md §5, §8): the ideal actuator and the parametric SEA of paper Eq. 10, with the
 // physical parameters of Eqs. 4–9.
 
 #include "seareq/actuator/ideal.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The ideal actuator (DESIGN.md stage 3, and the hip in stage 4): it delivers exactly the torque it is asked
+// The ideal actuator (docs/method.md §4, and the hip in stage 4): it delivers exactly the torque it is asked
 // for, τ = τd, at every instant. It has no state and no parameters, so a leg with ideal actuators integrates
 // only the joint coordinates; it is also the limit of the SEA of sea.hpp as ωn → ∞ with Ks → 0.
 

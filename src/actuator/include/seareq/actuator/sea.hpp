@@ -1,5 +1,5 @@
 #pragma once
-// The parametric series-elastic actuator of paper Eq. 10 (DESIGN.md §5), one per SEA joint (knee, ankle):
+// The parametric series-elastic actuator of paper Eq. 10 (docs/method.md §5), one per SEA joint (knee, ankle):
 //
 //     τs(s) = [ (2ξωn s + ωn²) τd(s) − (Ks s² + ρ Ks s) θl(s) ] / (s² + 2ξωn s + ωn²)
 //
@@ -59,7 +59,7 @@ struct SeaState {
 };
 inline constexpr int kSeaStateSize = 2;  // states per SEA joint
 
-// DESIGN §5 [choice] sea_initial.
+// docs/method.md §5 [choice] sea_initial.
 enum class SeaInitial {
   // The equilibrium for the touchdown inputs held constant: x1 = τd0 + Ks θl0, x2 = ρ Ks θl0, so τs(0) = τd0
   // and τs stays equal to τd while τd and θl stay constant. The default.

@@ -1,6 +1,6 @@
 #pragma once
 // The impedance controller of the leg (paper Eq. 3, Hogan's impedance control with full dynamic
-// compensation; DESIGN.md §4). It makes the body point mass at the hip feel the SLIP leg: a spring of
+// compensation; docs/method.md §4). It makes the body point mass at the hip feel the SLIP leg: a spring of
 // stiffness k and rest length l0 along the paw→hip line, plus gravity, while a PD holds the posture rule's
 // constraint c at zero. Task coordinates X = (x_hip, y_hip, c):
 //
@@ -19,7 +19,7 @@
 
 namespace seareq::control {
 
-// Posture PD gains (DESIGN §4): kp in 1/s², kd in 1/s.
+// Posture PD gains (docs/method.md §4): kp in 1/s², kd in 1/s.
 struct ImpedanceGains {
   double kp_per_s2 = 400.0;
   double kd_per_s = 40.0;

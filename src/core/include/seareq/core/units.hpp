@@ -6,7 +6,7 @@
 
 namespace seareq {
 
-inline constexpr double kStandardGravity = 9.81;  // m/s², DESIGN.md default
+inline constexpr double kStandardGravity = 9.81;  // m/s², docs/method.md default
 
 constexpr double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }

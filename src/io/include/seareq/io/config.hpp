@@ -1,5 +1,5 @@
 #pragma once
-// The study's config file (TOML, issue 6 items 1–2): every parameter of DESIGN.md has a key, named with its
+// The study's config file (TOML, issue 6 items 1–2): every parameter of the method (docs/method.md) has a key, named with its
 // unit; a key that is absent takes the paper study's value (study::paper_study()), so an empty file is the
 // paper study. docs/config.md lists every key with its unit, default and allowed range.
 //
@@ -9,16 +9,16 @@
 //                     com_offset_m and inertia_kg_m2 default to what mass_model gives)
 //   [controller]      kp_per_s2, kd_per_s                                    (Eq. 3)
 //   [slip.box]        l0_m, u_m_s, v_m_s, theta0_deg = [min, max]            (Table 1)
-//   [sampling]        method, n, seed, duplication, jitter                   (DESIGN §2)
+//   [sampling]        method, n, seed, duplication, jitter                   (docs/method.md §2)
 //   [shooting]        k_dimless_min, k_dimless_max, scan_points, k_rel_tol, symmetry_tol, t_max_s,
 //                     collapse_fraction; [shooting.integration] abs_tol, rel_tol, initial_step_s, max_step_s
 //   [integration]     the ideal leg (stage 3): abs_tol, rel_tol, initial_step_s, max_step_s, t_max_s
-//   [sea]             initial, rmse_points, ideal_actuators                 (DESIGN §5); [sea.integration]
+//   [sea]             initial, rmse_points, ideal_actuators                 (docs/method.md §5); [sea.integration]
 //                     the SEA leg trials (stage 4): abs_tol, rel_tol, initial_step_s, max_step_s
 //   [[rounds]]        name, x = {param, min, max, points}, y = {...}, fixed = {<param> = value, ...},
 //                     criterion = {kind, value, round}; a min, max or fixed value may be the name of an
 //                     earlier round (its requirement on that parameter). Present rounds replace the paper's.
-//   [requirements]    omega_n_hz, xi, ks, rho = "higher" | "lower" (which way is harder to build, DESIGN §6)
+//   [requirements]    omega_n_hz, xi, ks, rho = "higher" | "lower" (which way is harder to build, docs/method.md §6)
 //   [output]          dir
 //
 // Errors: every problem in the file is collected and thrown as one seareq::InputError whose message has one

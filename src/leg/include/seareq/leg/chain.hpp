@@ -1,5 +1,5 @@
 #pragma once
-// The planar serial chain of DESIGN.md §4: N rigid links pinned at the paw (the origin), numbered from the
+// The planar serial chain of docs/method.md §4: N rigid links pinned at the paw (the origin), numbered from the
 // ground up (for the paper's leg: foot = link 1, shin = 2, thigh = 3), with a point-mass body at the top of
 // the last link (the shoulder/hip). Coordinates are ABSOLUTE link angles φ_i from the +x axis (rad), with
 // u(φ) = (cos φ, sin φ); y points up, gravity is −g ŷ.
@@ -33,7 +33,7 @@ namespace seareq::leg {
 template <int N>
 using Vec = Eigen::Matrix<double, N, 1>;
 
-// Where each link's mass sits (DESIGN.md §4 [choice] `mass_model`).
+// Where each link's mass sits (docs/method.md §4 [choice] `mass_model`).
 enum class MassModel {
   // Link mass as a point at the link's upper end: COM offset L, inertia about the COM 0. This is the
   // convention of the paper's Table 2 (I_zz = m L² about the lower joint). The default.
@@ -194,7 +194,7 @@ std::array<Eigen::Vector2d, N + 1> joint_positions(const ChainModel<N>& model,
   return points;
 }
 
-// Actuation (DESIGN.md §4): the paw is a passive pivot; joint j (0-based) sits at the top of link j+1, between
+// Actuation (docs/method.md §4): the paw is a passive pivot; joint j (0-based) sits at the top of link j+1, between
 // link j+1 and link j+2, and the last joint is between link N and the body, whose orientation is held
 // constant. A joint torque τ_j > 0 turns the upper member counter-clockwise relative to the lower one. For the
 // paper's leg the joint torques are ordered (τ_ankle, τ_knee, τ_hip).

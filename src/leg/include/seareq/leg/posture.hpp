@@ -1,5 +1,5 @@
 #pragma once
-// Posture rules for the three-link leg (DESIGN.md §4): the leg has three joints for a 2-D shoulder position,
+// Posture rules for the three-link leg (docs/method.md §4): the leg has three joints for a 2-D shoulder position,
 // so a rule fixes the remaining degree of freedom with a third task coordinate c(φ) held at 0 by the
 // controller. Task coordinates X = (x_hip, y_hip, c), task Jacobian J = [hip_jacobian; dc/dφ] (3×3) and
 // J̇φ̇ = [hip_jdot_phidot; (d/dt dc/dφ) φ̇] (compute_task_terms).
@@ -43,7 +43,7 @@ inline double interior_angle_rad(double phi_lower, double phi_upper) {
   return std::numbers::pi - std::abs(std::remainder(phi_upper - phi_lower, 2.0 * std::numbers::pi));
 }
 
-// DESIGN.md §4 `posture = "pantograph"`: the foot stays parallel to the thigh, φ1 = φ3, so
+// docs/method.md §4 `posture = "pantograph"`: the foot stays parallel to the thigh, φ1 = φ3, so
 // p_hip = (L1 + L3) u(φ1) + L2 u(φ2): a triangle with sides A = L1 + L3, B = L2 and r = |p_hip|, whose angle
 // opposite r is the interior angle θ at the ankle (and, the foot being parallel to the thigh, at the knee).
 //

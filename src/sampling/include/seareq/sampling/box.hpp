@@ -23,7 +23,7 @@ struct ParameterBox {
   int dims() const { return static_cast<int>(ranges.size()); }
 };
 
-// The paper's SLIP box (Table 1, DESIGN.md §2), in the order
+// The paper's SLIP box (Table 1, docs/method.md §2), in the order
 //   l0 ∈ [0.35, 0.40] m, u ∈ [1.5, 3.0] m/s (forward touch-down speed),
 //   v ∈ [−1.75, 0.5] m/s (vertical touch-down speed, positive up), theta0_deg ∈ [35, 45] deg.
 ParameterBox slip_box();
@@ -38,7 +38,7 @@ void validate_box(const ParameterBox& box);
 // The three mappings expect a validated box and input of box.dims() values per point (row-major); they return
 // the values in the same layout, and nothing for an empty box.
 
-// Cell-centre mapping [choice, DESIGN.md §2]: level k of n in dimension d maps to lo + (k − 0.5)(hi − lo)/n.
+// Cell-centre mapping [choice, docs/method.md §2]: level k of n in dimension d maps to lo + (k − 0.5)(hi − lo)/n.
 std::vector<double> map_levels_to_centres(std::span<const int> levels, int n, const ParameterBox& box);
 
 // Jittered mapping: level k maps to a uniform point of its cell, lo + (k − 1 + r)(hi − lo)/n, r = rng.next_unit().

@@ -1,5 +1,5 @@
 #pragma once
-// The sampling stage's entry point (DESIGN.md §2, pipeline stage 1): one call from a spec and a box to the
+// The sampling stage's entry point (docs/method.md §2, pipeline stage 1): one call from a spec and a box to the
 // sample values, their levels, the generator's final seed and the design's quality metrics.
 
 #include <cstdint>
@@ -24,9 +24,9 @@ SamplingMethod parse_sampling_method(std::string_view text);
 
 struct SamplingSpec {
   SamplingMethod method = SamplingMethod::ihs;
-  int n = 300;                 // number of samples (DESIGN.md §2 default)
+  int n = 300;                 // number of samples (docs/method.md §2 default)
   std::int64_t seed = 17;      // generator seed in [1, 2³¹ − 2]; 17 is the reference tests' seed
-  int duplication = 5;         // IHS candidates per free slot and dimension (DESIGN.md §2 default); ignored otherwise
+  int duplication = 5;         // IHS candidates per free slot and dimension (docs/method.md §2 default); ignored otherwise
   bool jitter = false;         // ihs/lhs: uniform point in each cell instead of its centre; ignored for random
 };
 

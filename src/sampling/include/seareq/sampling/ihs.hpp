@@ -1,6 +1,6 @@
 #pragma once
 // Improved Distributed Hypercube Sampling (Beachkofski & Grandhi, AIAA 2002-1274) with the conventions of
-// John Burkardt's reference implementation (DESIGN.md §2), so that its published outputs are exact tests.
+// John Burkardt's reference implementation (docs/method.md §2), so that its published outputs are exact tests.
 
 #include <vector>
 
@@ -13,7 +13,7 @@ namespace seareq::sampling {
 // is as close as the candidates allow to d_opt = n / n^(1/dims).
 //
 // Returns the levels row-major, n × dims, in slot order 1 … n: element [(slot − 1)·dims + d] is the level of
-// slot `slot` in dimension d (0-based). The construction (DESIGN.md §2 steps 1–4):
+// slot `slot` in dimension d (0-based). The construction (docs/method.md §2 steps 1–4):
 //   1. slot n takes a uniform level in each dimension, dimension 1 first;
 //   2. per dimension, avail = 1 … n with avail[first level − 1] = n, so its first n − 1 entries are unused;
 //   3. for count = n − 1 down to 2: per dimension in turn, draw duplication·count candidate coordinates

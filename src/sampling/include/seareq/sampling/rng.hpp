@@ -1,5 +1,5 @@
 #pragma once
-// The Park–Miller "minimal standard" generator (DESIGN.md §2): s ← 16807·s mod (2³¹ − 1), evaluated with
+// The Park–Miller "minimal standard" generator (docs/method.md §2): s ← 16807·s mod (2³¹ − 1), evaluated with
 // Schrage's method so that it never overflows 32-bit arithmetic and gives the same stream on every platform.
 // It follows the conventions of John Burkardt's IHS reference implementation, so that its published outputs
 // are exact tests. The state is the seed itself; every draw advances it by exactly one step.

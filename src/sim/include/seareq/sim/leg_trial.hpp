@@ -1,5 +1,5 @@
 #pragma once
-// Stages 3 and 4 of the pipeline (DESIGN.md §4–5): the three-link leg performing one SLIP stance under the
+// Stages 3 and 4 of the pipeline (docs/method.md §4–5): the three-link leg performing one SLIP stance under the
 // impedance controller, first with ideal actuators, then with the knee and ankle torques passing through the
 // parametric SEA of Eq. 10 (the hip stays ideal). Failures are statuses, never exceptions or NaNs.
 

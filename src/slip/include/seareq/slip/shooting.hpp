@@ -1,5 +1,5 @@
 #pragma once
-// Shooting K (McMahon & Cheng 1990; DESIGN.md §3): the leg stiffness that makes a SLIP stance symmetric
+// Shooting K (McMahon & Cheng 1990; docs/method.md §3): the leg stiffness that makes a SLIP stance symmetric
 // (θ_lo = −θ0, u_lo = u, v_lo = −v). The stance is symmetric exactly when the CoM's vertical velocity is zero
 // when the leg passes vertical, so the residual is R(k) = ẏ at x = 0 (−∞ if the leg collapses first, +∞ if
 // the CoM bounces back before the leg is vertical). R is scanned on a logarithmic grid of the dimensionless

@@ -1,5 +1,5 @@
 #pragma once
-// Stage 2 of the pipeline (DESIGN.md §3): the stance phase of the spring-loaded inverted pendulum (SLIP).
+// Stage 2 of the pipeline (docs/method.md §3): the stance phase of the spring-loaded inverted pendulum (SLIP).
 //
 // A point mass m on a massless spring leg of stiffness k and rest length l0, foot pinned at the origin:
 //     m r̈ = k (l0 − |r|) r/|r| − m g ŷ,   r = CoM − foot,  y up, running towards +x.

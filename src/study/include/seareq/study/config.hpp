@@ -1,5 +1,5 @@
 #pragma once
-// The study's configuration: every choice of DESIGN.md, with the paper's values as defaults
+// The study's configuration: every choice of the method (docs/method.md), with the paper's values as defaults
 // (paper_study()). The io layer reads and writes it as TOML; this layer only runs it.
 
 #include <array>
@@ -42,7 +42,7 @@ struct FixedValue {
   ValueSource value;
 };
 
-// DESIGN §6. rmse_max: RMSE ≤ value (m). reduction_min: RMSE ≤ (1 − value)·RMSE at the least demanding corner
+// docs/method.md §6. rmse_max: RMSE ≤ value (m). reduction_min: RMSE ≤ (1 − value)·RMSE at the least demanding corner
 // of this round's grid, or of round `round`'s grid when given (a refining round keeps the first round's
 // reference: measured against its own, already good, corner the paper's 93.9 % could never be met).
 // rmse_of_round: RMSE ≤ the pooled RMSE at the chosen corner of round `round` ("no worse than before").
@@ -61,7 +61,7 @@ struct RoundSpec {
   Criterion criterion;
 };
 
-// Which way each parameter is harder to build (DESIGN §6): ωn, ξ higher; Ks, ρ lower.
+// Which way each parameter is harder to build (docs/method.md §6): ωn, ξ higher; Ks, ρ lower.
 enum class Demanding { higher, lower };
 std::string_view to_string(Demanding d);
 
@@ -78,7 +78,7 @@ struct StudyConfig {
   std::string output_dir = "seareq-out/paper";
 };
 
-// The paper's study (DESIGN §5–6): Table 1 box, N = 300 IHS (seed 1, D = 5), rounds I–III.
+// The paper's study (docs/method.md §5–6): Table 1 box, N = 300 IHS (seed 1, D = 5), rounds I–III.
 StudyConfig paper_study();
 
 // Checks what the io layer cannot (round references); throws InputError naming the key.

@@ -1,5 +1,5 @@
 #pragma once
-// The convergence test of DESIGN.md §7 (the paper's choice of N = 300): repeat stages 1–4 for increasing N
+// The convergence test of docs/method.md §7 (the paper's choice of N = 300): repeat stages 1–4 for increasing N
 // with a coarse round I (its first round, reduced to the 2 × 2 corners of its ranges) and watch the metrics
 // settle. The chosen N is the first after which every metric's relative change stays below the tolerance.
 

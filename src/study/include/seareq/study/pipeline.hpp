@@ -1,5 +1,5 @@
 #pragma once
-// The staged pipeline of DESIGN.md §1: sample → slip → ideal leg → SEA rounds → requirements.
+// The staged pipeline of docs/method.md §1: sample → slip → ideal leg → SEA rounds → requirements.
 // Stage 3 runs once per sample; every grid point of every round reuses its trajectories. Every sample keeps
 // its status through every stage. Work runs on oneTBB and is written by index and reduced in a fixed
 // order, so results do not depend on the thread count.

@@ -1,5 +1,5 @@
 #pragma once
-// Stage 5 (DESIGN.md §6): from a round's grid of pooled RMSE to a requirement on its two parameters.
+// Stage 5 (docs/method.md §6): from a round's grid of pooled RMSE to a requirement on its two parameters.
 //
 // A corner (p*, q*) of the grid is admissible when the largest RMSE over every grid point at least as
 // demanding in both parameters meets the threshold: an actuator at least that good in both is good enough.

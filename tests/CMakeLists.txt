@@ -11,3 +11,13 @@ seareq_tests(study    DEPS seareq::study)
 seareq_tests(io       DEPS seareq::io)
 seareq_tests(report   DEPS seareq::report)
 seareq_tests(apps     DEPS nlohmann_json::nlohmann_json)
+
+# No file a user reads names the private specification (README.md, docs/, examples/, apps/); the second test
+# runs the same check on a tree with a planted reference and must fail, so the check is known to bite.
+add_test(NAME docs.no_private_references
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_private_references.cmake)
+add_test(NAME docs.no_private_references_detects_a_planted_one
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/private_reference
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_private_references.cmake)
+set_tests_properties(docs.no_private_references_detects_a_planted_one PROPERTIES
+                     PASS_REGULAR_EXPRESSION "docs/planted.md:1: names 'design.md'")

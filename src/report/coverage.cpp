@@ -3,6 +3,9 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
+#include <string_view>
+#include <vector>
 
 #include "seareq/report/figures.hpp"
 #include "seareq/report/svg.hpp"
@@ -10,8 +13,49 @@
 namespace seareq::report {
 namespace {
 
-// Okabe–Ito: distinguishable with colour-vision deficiencies; "ok" is always blue.
-constexpr std::array<const char*, 7> kPalette{"#e69f00", "#d55e00", "#cc79a7", "#009e73", "#56b4e9", "#999999", "#f0e442"};
+// Each status has a colour and a marker shape, so the figure stays legible in greyscale and for colour-vision
+// deficiencies: Okabe–Ito colours of well separated lightness (one orange only), and a different shape each.
+struct Marker {
+  const char* fill = "#0072b2";
+  const char* shape = "circle";  // circle | triangle | square | diamond | cross | star
+};
+constexpr std::array<std::pair<const char*, Marker>, 5> kKnown{{{"ok", {"#0072b2", "circle"}},
+                                                               {"unreachable", {"#e69f00", "triangle"}},
+                                                               {"slip no_symmetric_k", {"#000000", "square"}},
+                                                               {"singular", {"#cc79a7", "diamond"}},
+                                                               {"integration_failed", {"#009e73", "cross"}}}};
+// Statuses not listed above, in order of appearance.
+constexpr std::array<Marker, 3> kOther{{{"#56b4e9", "star"}, {"#999999", "diamond"}, {"#d55e00", "star"}}};
+
+// A marker of the given shape centred at (x, y) with "radius" r, as SVG; extra is raw attribute text.
+std::string marker(const Marker& m, double x, double y, double r, const std::string& extra) {
+  std::string s;
+  const std::string tail = std::string(" data-shape=\"") + m.shape + "\" fill=\"" + m.fill + "\"/>";
+  const auto pt = [](double px, double py) { return attr(std::round(px * 10) / 10) + "," + attr(std::round(py * 10) / 10); };
+  if (std::string_view(m.shape) == "circle") {
+    s = "<circle " + extra + " cx=\"" + attr(std::round(x * 10) / 10) + "\" cy=\"" + attr(std::round(y * 10) / 10) +
+        "\" r=\"" + attr(r) + "\"" + tail;
+    return s;
+  }
+  std::vector<std::array<double, 2>> v;
+  const std::string_view shape = m.shape;
+  if (shape == "triangle") v = {{x, y - 1.25 * r}, {x + 1.1 * r, y + 0.75 * r}, {x - 1.1 * r, y + 0.75 * r}};
+  else if (shape == "square") v = {{x - 0.85 * r, y - 0.85 * r}, {x + 0.85 * r, y - 0.85 * r}, {x + 0.85 * r, y + 0.85 * r}, {x - 0.85 * r, y + 0.85 * r}};
+  else if (shape == "diamond") v = {{x, y - 1.2 * r}, {x + 1.2 * r, y}, {x, y + 1.2 * r}, {x - 1.2 * r, y}};
+  else if (shape == "cross") {
+    const double a = 1.1 * r, b = 0.4 * r;
+    v = {{x - a, y - b}, {x - b, y - b}, {x - b, y - a}, {x + b, y - a}, {x + b, y - b}, {x + a, y - b},
+         {x + a, y + b}, {x + b, y + b}, {x + b, y + a}, {x - b, y + a}, {x - b, y + b}, {x - a, y + b}};
+  } else {  // star: five points
+    for (int k = 0; k < 10; ++k) {
+      const double angle = -std::numbers::pi / 2 + k * std::numbers::pi / 5, rr = (k % 2 ? 0.55 : 1.35) * r;
+      v.push_back({x + rr * std::cos(angle), y + rr * std::sin(angle)});
+    }
+  }
+  s = "<polygon " + extra + " points=\"";
+  for (std::size_t k = 0; k < v.size(); ++k) s.append(k ? " " : "").append(pt(v[k][0], v[k][1]));
+  return s.append("\"").append(tail);
+}
 
 std::string status_of(const CsvTable& s, std::size_t r, std::size_t c_slip, std::size_t c_leg) {
   const std::string& slip = s.field(r, c_slip);
@@ -42,9 +86,12 @@ std::string coverage_figure(const ResultsData& data, int figure_number) {
   std::map<std::string, int> counts;
   std::vector<std::string> status(s.rows.size());
   for (std::size_t r = 0; r < s.rows.size(); ++r) ++counts[status[r] = status_of(s, r, c_slip, c_leg)];
-  std::map<std::string, std::string> colour;
+  std::map<std::string, Marker> style;
   std::size_t next = 0;
-  for (const auto& [name, n] : counts) colour[name] = name == "ok" ? "#0072b2" : kPalette[next++ % kPalette.size()];
+  for (const auto& [name, n] : counts) {
+    const auto known = std::find_if(kKnown.begin(), kKnown.end(), [&](const auto& k) { return name == k.first; });
+    style[name] = known != kKnown.end() ? known->second : kOther[next++ % kOther.size()];
+  }
   // Draw "ok" first so the rarer failures stay visible on top.
   std::vector<std::size_t> order(s.rows.size());
   for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
@@ -64,10 +111,9 @@ std::string coverage_figure(const ResultsData& data, int figure_number) {
       body.append(axes(f, nice_ticks(range[a][0], range[a][1], 4), nice_ticks(range[b][0], range[b][1], 4),
                        params[a].second, params[b].second));
       for (std::size_t r : order) {
-        body.append("<circle class=\"sample\" data-id=\"").append(escape(s.field(r, 0))).append("\" data-status=\"");
-        body.append(escape(status[r])).append("\" cx=\"").append(attr(std::round(f.x(s.number(r, col[a])) * 10) / 10));
-        body.append("\" cy=\"").append(attr(std::round(f.y(s.number(r, col[b])) * 10) / 10)).append("\" r=\"2.6\" fill=\"");
-        body.append(colour[status[r]]).append("\"/>");
+        std::string extra = "class=\"sample\" data-id=\"";
+        extra.append(escape(s.field(r, 0))).append("\" data-status=\"").append(escape(status[r])).append("\"");
+        body.append(marker(style[status[r]], f.x(s.number(r, col[a])), f.y(s.number(r, col[b])), 2.6, extra));
       }
       body.append("</g>");
     }
@@ -78,9 +124,9 @@ std::string coverage_figure(const ResultsData& data, int figure_number) {
   for (const auto& [name, n] : counts) {
     std::string lbl = name;
     lbl.append(" (").append(std::to_string(n)).append(")");
-    body.append("<circle class=\"legend-swatch\" data-status=\"").append(escape(name)).append("\" cx=\"").append(attr(lx));
-    body.append("\" cy=\"").append(attr(ly - 4)).append("\" r=\"5\" fill=\"").append(colour[name]).append("\"/>");
-    body.append(text(lx + 10, ly, lbl, "start", "legend"));
+    body.append("<g class=\"legend-item\">");
+    body.append(marker(style[name], lx, ly - 4, 5, "class=\"legend-swatch\" data-status=\"" + escape(name) + "\""));
+    body.append(text(lx + 10, ly, lbl, "start", "legend")).append("</g>");
     lx += 40 + 7.5 * static_cast<double>(lbl.size());
   }
   body.append("</g>");
@@ -88,7 +134,7 @@ std::string coverage_figure(const ResultsData& data, int figure_number) {
   std::string caption = "<figcaption><b>Fig. ";
   caption.append(std::to_string(figure_number)).append(".</b> Coverage of the SLIP box by the ");
   caption.append(std::to_string(s.rows.size())).append(" samples: touchdown leg length l0, horizontal and vertical "
-                 "speed u, v and touchdown angle θ0, pairwise, coloured by the first stage at which a sample failed "
+                 "speed u, v and touchdown angle θ0, pairwise, coloured and shaped by the first stage at which a sample failed "
                  "(\"ok\": completed the ideal-actuator stance).</figcaption>");
   return out.append(caption).append("</figure>");
 }

@@ -106,12 +106,14 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
   }
   body.append(text(bx + bw / 2, f.top - 10, log_scale ? "RMSE [mm] (log)" : "RMSE [mm]", "middle", "axis-title"));
 
-  // Legend of the marks.
+  // Legend of the marks, under the plot (outside the frame); the second entry starts clear of the first's text
+  // (12 px text is at most ~7.5 px per character).
   const double ly = height - 22;
-  body.append("<rect class=\"chosen legend-mark\" x=\"80\" y=\"").append(attr(ly - 10)).append("\" width=\"16\" height=\"14\"/>");
-  body.append(text(102, ly + 2, "chosen corner (least demanding admissible)", "start", "legend"));
-  body.append("<circle class=\"pareto legend-mark\" cx=\"388\" cy=\"").append(attr(ly - 3)).append("\" r=\"6\"/>");
-  body.append(text(400, ly + 2, "Pareto corners", "start", "legend"));
+  body.append("<g class=\"legend-item\"><rect class=\"chosen legend-mark\" x=\"80\" y=\"").append(attr(ly - 10));
+  body.append("\" width=\"16\" height=\"14\"/>");
+  body.append(text(102, ly + 2, "chosen corner (least demanding admissible)", "start", "legend")).append("</g>");
+  body.append("<g class=\"legend-item\"><circle class=\"pareto legend-mark\" cx=\"438\" cy=\"").append(attr(ly - 3));
+  body.append("\" r=\"6\"/>").append(text(450, ly + 2, "Pareto corners", "start", "legend")).append("</g>");
 
   std::string aria = "Pooled RMSE of round ";
   aria.append(round.name);

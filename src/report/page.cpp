@@ -32,6 +32,7 @@ svg .cell-label.dark { fill: #111; }
 svg .chosen { fill: none; stroke: #e4002b; stroke-width: 3; } svg .pareto { fill: #fff; stroke: #111; stroke-width: 1.5; }
 svg .trajectory { fill: none; stroke-width: 1.6; } svg .trajectory.ideal { stroke: #000; stroke-width: 2.2;
      stroke-dasharray: 6 4; }
+svg .error { fill: none; stroke-width: 1.6; } svg .zero { stroke: #888; stroke-width: 1; }
 svg .legend-ideal { stroke: #000; stroke-width: 2.2; stroke-dasharray: 6 4; } svg .legend-sea { stroke-width: 2.5; }
 svg .sample { stroke: none; fill-opacity: 0.8; }
 svg .point, svg .legend-point { fill: #0072b2; fill-opacity: 0.25; }
@@ -48,15 +49,17 @@ std::string report_html(const ResultsData& data) {
   html.append(escape(data.dir.string())).append("</code>: ").append(std::to_string(data.samples.rows.size()));
   html.append(" samples of the SLIP box, ").append(std::to_string(data.rounds.size())).append(" SEA rounds.</p>");
   html.append(requirement_tables(data));
+  html.append(studied_table(data));
   int figure = 1;
-  html.append("<section id=\"rounds\"><h2>2 Pooled RMSE per round (paper Figs. 5, 7, 8)</h2>");
+  html.append("<section id=\"rounds\"><h2>3 Pooled RMSE per round (paper Figs. 5, 7, 8)</h2>");
   if (data.rounds.empty()) html.append("<p class=\"empty\">No round ran.</p>");
   for (const RoundTable& r : data.rounds) html.append(heatmap_figure(data, r, figure++));
-  html.append("</section><section id=\"trajectory-section\"><h2>3 Ideal versus SEA trajectories (paper Fig. 6)</h2>");
+  html.append("</section><section id=\"trajectory-section\"><h2>4 Ideal versus SEA trajectories (paper Fig. 6)</h2>");
   html.append(trajectory_figure(data, figure++));
-  html.append("</section><section id=\"coverage-section\"><h2>4 Sampling coverage of the SLIP box</h2>");
+  html.append(tracking_error_figure(data, figure++));
+  html.append("</section><section id=\"coverage-section\"><h2>5 Sampling coverage of the SLIP box</h2>");
   html.append(coverage_figure(data, figure++));
-  html.append("</section><section id=\"torque-speed-section\"><h2>5 Joint torque–speed envelopes</h2>");
+  html.append("</section><section id=\"torque-speed-section\"><h2>6 Joint torque–speed envelopes</h2>");
   html.append(torque_speed_figure(data, figure++));
   html.append("</section></body></html>\n");
   return html;
@@ -65,7 +68,9 @@ std::string report_html(const ResultsData& data) {
 std::filesystem::path write_report(const std::filesystem::path& dir) {
   std::string html;
   try {
-    html = report_html(read_results_dir(dir));
+    ResultsData data = read_results_dir(dir);
+    data.config = load_studied_config(dir);
+    html = report_html(data);
   } catch (const nlohmann::json::exception& e) {
     std::string what = (dir / "requirements.json").string();
     what.append(": unexpected content (").append(e.what()).append("); expected requirements.json as written by `seareq run`");

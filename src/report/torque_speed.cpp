@@ -55,10 +55,10 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
     ++k;
   }
   const double ly = panel_h - 14;
-  body.append("<circle class=\"legend-point\" cx=\"86\" cy=\"").append(attr(ly - 4)).append("\" r=\"3\"/>");
-  body.append(text(96, ly, "ideal-actuator stance, one point per output instant", "start", "legend"));
-  body.append(rect("envelope legend-mark", 470, ly - 11, 20, 12, ""));
-  body.append(text(496, ly, "envelope: ±peak torque × ±peak speed over all samples", "start", "legend"));
+  body.append("<g class=\"legend-item\"><circle class=\"legend-point\" cx=\"86\" cy=\"").append(attr(ly - 4));
+  body.append("\" r=\"3\"/>").append(text(96, ly, "ideal-actuator stance, one point per output instant", "start", "legend"));
+  body.append("</g><g class=\"legend-item\">").append(rect("envelope legend-mark", 520, ly - 11, 20, 12, ""));
+  body.append(text(546, ly, "envelope: ±peak torque × ±peak speed over all samples", "start", "legend")).append("</g>");
   out.append(svg_element("torque-speed", "plot", 3 * panel_w, panel_h, body, "Joint torque against speed"));
   std::string caption = "<figcaption><b>Fig. ";
   caption.append(std::to_string(figure_number)).append(".</b> Torque against relative joint speed of the ideal "

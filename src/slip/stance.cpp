@@ -124,7 +124,7 @@ StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions&
       return result;
     }
     emit_outputs_up_to(t1, [&run](double t) { return run.state_at(t); });
-    // A CoM at or below the foot's level is a collapsed leg too (docs/method.md §3 names only the 5 % rule).
+    // A CoM at or below the foot's level is a collapsed leg too (docs/method.md §3).
     if (std::hypot(xb[0], xb[1]) < collapse_length || xb[1] <= 0.0) {
       result.end = StanceEnd::collapsed;
       result.t_end_s = t1;

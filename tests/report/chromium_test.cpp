@@ -1,16 +1,20 @@
-// The report as a user sees it (issue 6, item 6): a tiny study's results rendered by headless Chromium. The
-// rendered DOM must hold every figure with all its data (counted against the result files), and the
-// screenshot must be a PNG.
+// The report as a user sees it (issue 6, item 6; issue 13): a tiny study's results rendered by headless Chromium.
+// The rendered DOM must hold every figure with all its data (counted against the result files), the layout must
+// keep every legend entry clear of the others, of the plot frames and of its figure's edge (boxes measured by
+// the browser), and the screenshot must be a PNG.
 #include "support/files.hpp"
 #include "support/small_study.hpp"
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "seareq/io/config.hpp"
 #include "seareq/io/figure_data.hpp"
 #include "seareq/io/results.hpp"
 #include "seareq/report/report.hpp"
@@ -30,13 +34,84 @@ std::size_t count(const std::string& s, const std::string& what) {
 
 std::size_t data_rows(const fs::path& csv) { return count(test::read_file(csv), "\n") - 1; }
 
-// The paper's study made tiny: N = 20 samples, 3 × 3 grids.
+// The paper's study made tiny: N = 20 samples, 3 × 3 grids, with the resolved config as `seareq run` writes it.
 fs::path tiny_results(const fs::path& dir) {
-  const study::StudyResult result = study::run_study(test::small_paper_study(20));
+  const study::StudyConfig config = test::small_paper_study(20);
+  const study::StudyResult result = study::run_study(config);
   io::write_results(result, dir);
   io::write_figure_data(result, dir);
+  io::write_file_atomically(dir / "config.toml", io::to_toml(config));
   write_report(dir);
   return dir;
+}
+
+// Measures, in the rendered page, the box of every figure, plot frame, legend entry and curve, and appends them
+// to the page as lines "<svg id> <kind> left top right bottom" inside <pre id="probe"> for --dump-dom.
+constexpr const char* kProbe = R"js(<script>
+(function () {
+  const lines = [];
+  const box = (e) => { const r = e.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom].join(' '); };
+  document.querySelectorAll('svg.plot').forEach((svg) => {
+    lines.push(svg.id + ' svg ' + box(svg));
+    svg.querySelectorAll('rect.frame').forEach((e) => lines.push(svg.id + ' frame ' + box(e)));
+    svg.querySelectorAll('.legend-item').forEach((e) => lines.push(svg.id + ' legend ' + box(e)));
+    svg.querySelectorAll('polyline').forEach((e) => lines.push(svg.id + ' curve ' + box(e)));
+  });
+  const pre = document.createElement('pre');
+  pre.id = 'probe';
+  pre.textContent = lines.join('\n');
+  document.body.appendChild(pre);
+})();
+</script>)js";
+
+struct Box {
+  double left, top, right, bottom;
+  bool overlaps(const Box& o, double slack) const {
+    return left < o.right - slack && o.left < right - slack && top < o.bottom - slack && o.top < bottom - slack;
+  }
+  bool inside(const Box& o, double slack) const {
+    return left >= o.left - slack && right <= o.right + slack && top >= o.top - slack && bottom <= o.bottom + slack;
+  }
+};
+std::ostream& operator<<(std::ostream& out, const Box& b) {
+  return out << "[" << b.left << ", " << b.top << ", " << b.right << ", " << b.bottom << "]";
+}
+
+struct Measured {
+  Box svg{};
+  std::vector<Box> frames, legends, curves;
+};
+
+std::map<std::string, Measured> parse_probe(const std::string& dom) {
+  std::map<std::string, Measured> out;
+  const std::size_t begin = dom.find("<pre id=\"probe\">");
+  if (begin == std::string::npos) return out;
+  const std::size_t end = dom.find("</pre>", begin);
+  std::istringstream in(dom.substr(begin + 16, end - begin - 16));
+  std::string id, kind;
+  Box b{};
+  while (in >> id >> kind >> b.left >> b.top >> b.right >> b.bottom) {
+    Measured& m = out[id];
+    if (kind == "svg") m.svg = b;
+    else if (kind == "frame") m.frames.push_back(b);
+    else if (kind == "legend") m.legends.push_back(b);
+    else if (kind == "curve") m.curves.push_back(b);
+  }
+  return out;
+}
+
+// The values of attribute `name` on the elements whose start tag contains `marker`, in document order.
+std::vector<std::string> attribute_values(const std::string& dom, const std::string& marker, const std::string& name) {
+  std::vector<std::string> values;
+  for (std::size_t p = dom.find(marker); p != std::string::npos; p = dom.find(marker, p + 1)) {
+    const std::size_t open = dom.rfind('<', p), close = dom.find('>', p);
+    const std::string tag = dom.substr(open, close - open);
+    const std::size_t a = tag.find(" " + name + "=\"");
+    if (a == std::string::npos) continue;
+    const std::size_t v = a + name.size() + 3;
+    values.push_back(tag.substr(v, tag.find('"', v) - v));
+  }
+  return values;
 }
 
 // Runs chromium with a fresh profile; returns its exit status.
@@ -90,14 +165,43 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   EXPECT_EQ(samples, 20u);
   EXPECT_NE(dom.find("id=\"coverage\""), std::string::npos);
   EXPECT_EQ(count(dom, "class=\"sample\""), 6 * samples);
+  // Every status its own colour and its own marker shape (legible in greyscale).
+  {
+    const std::vector<std::string> fills = attribute_values(dom, "class=\"legend-swatch\"", "fill");
+    const std::vector<std::string> shapes = attribute_values(dom, "class=\"legend-swatch\"", "data-shape");
+    ASSERT_GE(fills.size(), 2u);
+    ASSERT_EQ(shapes.size(), fills.size());
+    for (std::size_t a = 0; a < fills.size(); ++a)
+      for (std::size_t b = a + 1; b < fills.size(); ++b) {
+        EXPECT_NE(fills[a], fills[b]);
+        EXPECT_NE(shapes[a], shapes[b]);
+      }
+  }
 
   // Trajectories: an ideal and several SEA polylines for the typical and the worst sample.
   EXPECT_NE(dom.find("id=\"trajectories\""), std::string::npos);
   const std::size_t sea = count(dom, "class=\"trajectory sea\"");
   EXPECT_EQ(count(dom, "class=\"trajectory ideal\""), 2u);
   EXPECT_EQ(sea, 2u * 3u);  // three ωn of the 3 × 3 round I, per sample
-  EXPECT_EQ(count(dom, "data-role=\"typical\""), 1u + sea / 2 + 1u);  // panel, SEA lines, ideal line
-  EXPECT_EQ(count(dom, "data-role=\"worst\""), 1u + sea / 2 + 1u);
+  // Tracking error: the same panels, one error line per SEA line.
+  EXPECT_NE(dom.find("id=\"tracking-error\""), std::string::npos);
+  EXPECT_EQ(count(dom, "class=\"error sea\""), sea);
+  // Per role: in each figure a panel and its SEA lines, and the ideal line in the first.
+  EXPECT_EQ(count(dom, "data-role=\"typical\""), 2u * (1u + sea / 2) + 1u);
+  EXPECT_EQ(count(dom, "data-role=\"worst\""), 2u * (1u + sea / 2) + 1u);
+  // Each panel's time axis ends at its sample's stance time, the last instant of trajectories.csv.
+  {
+    const CsvTable tr = parse_csv(test::read_file(dir / "trajectories.csv"), "trajectories.csv", {"role", "t_s"});
+    std::map<std::string, double> t_end_ms;
+    for (std::size_t r = 0; r < tr.rows.size(); ++r)
+      t_end_ms[tr.field(r, tr.column("role"))] =
+          std::max(t_end_ms[tr.field(r, tr.column("role"))], tr.number(r, tr.column("t_s")) * 1e3);
+    const std::vector<std::string> roles = attribute_values(dom, "class=\"panel\" data-role=", "data-role");
+    const std::vector<std::string> ends = attribute_values(dom, "class=\"panel\" data-role=", "data-t-end-ms");
+    ASSERT_EQ(roles.size(), 4u);  // typical and worst, in both figures
+    ASSERT_EQ(ends.size(), 4u);
+    for (std::size_t k = 0; k < roles.size(); ++k) EXPECT_DOUBLE_EQ(std::stod(ends[k]), t_end_ms.at(roles[k])) << roles[k];
+  }
 
   // Torque–speed: per joint one point per row of joints.csv, and the envelope.
   const std::size_t instants = data_rows(dir / "joints.csv");
@@ -107,6 +211,51 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   }
   EXPECT_EQ(count(dom, "class=\"envelope\" x="), 3u);
   EXPECT_EQ(dom.find("<script"), std::string::npos);
+  // One offline file: the only URL is the SVG namespace.
+  EXPECT_EQ(count(dom, "http"), count(dom, "xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_EQ(count(dom, "<link"), 0u);
+  EXPECT_EQ(count(dom, "<img"), 0u);
+
+  // What was studied: the robot, the gaits and the criteria of the run's config.
+  ASSERT_NE(dom.find("id=\"studied-table\""), std::string::npos);
+  EXPECT_NE(dom.find("data-key=\"robot.body_mass_kg\"><td>robot</td><td>body mass"), std::string::npos);
+  EXPECT_NE(dom.find("3 kg; g = 9.81 m/s²"), std::string::npos);
+  EXPECT_NE(dom.find("10°: reachable leg length 0.2575 m"), std::string::npos);
+  EXPECT_NE(dom.find("ihs, N = 20, seed 1, duplication D = 5, cell centres"), std::string::npos);
+  EXPECT_EQ(count(dom, "data-key=\"rounds\""), 3u);  // one row per round with its criterion
+
+  // Layout as rendered: every legend entry inside its figure, clear of every plot frame (so of every curve, which
+  // stay inside their frames) and of every other entry.
+  {
+    std::string page = test::read_file(dir / "report.html");
+    page.insert(page.rfind("</body>"), kProbe);
+    { std::ofstream(work / "probe.html") << page; }
+    ASSERT_EQ(chromium(work / "profile-probe", "--window-size=1400,4000 --dump-dom file://" +
+                                                   fs::absolute(work / "probe.html").string(),
+                       work / "probe-dom.html"),
+              0);
+    const std::map<std::string, Measured> figures = parse_probe(test::read_file(work / "probe-dom.html"));
+    ASSERT_GE(figures.size(), 6u) << "the probe measured no figures";
+    std::size_t legends = 0;
+    for (const auto& [id, m] : figures) {
+      legends += m.legends.size();
+      for (std::size_t a = 0; a < m.legends.size(); ++a) {
+        EXPECT_TRUE(m.legends[a].inside(m.svg, 0.5)) << id << " legend " << m.legends[a] << " cut by the figure " << m.svg;
+        for (const Box& frame : m.frames)
+          EXPECT_FALSE(m.legends[a].overlaps(frame, 0.5)) << id << " legend " << m.legends[a] << " on a plot " << frame;
+        for (std::size_t b = a + 1; b < m.legends.size(); ++b)
+          EXPECT_FALSE(m.legends[a].overlaps(m.legends[b], 0.5)) << id << " legends " << m.legends[a] << " and " << m.legends[b];
+      }
+      for (const Box& curve : m.curves) {
+        bool in_a_frame = false;
+        for (const Box& frame : m.frames) in_a_frame = in_a_frame || curve.inside(frame, 2.0);
+        EXPECT_TRUE(in_a_frame) << id << " curve " << curve << " outside every frame";
+      }
+    }
+    EXPECT_GE(figures.at("trajectories").legends.size(), 2u * 4u);  // ideal + 3 SEA per panel
+    EXPECT_GE(figures.at("tracking-error").legends.size(), 2u * 3u);
+    EXPECT_GE(legends, 20u);
+  }
 
   // Screenshot: a non-empty PNG.
   const fs::path png = work / "report.png";

@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/files.hpp"
+
 #include "seareq/core/error.hpp"
+#include "seareq/io/config.hpp"
 #include "seareq/report/report.hpp"
 
 namespace seareq::report {
@@ -74,12 +77,18 @@ TEST(Report, DrawsEveryDataElementOfTheFiles) {
   EXPECT_EQ(count(html, "<circle class=\"pareto\" "), 2u);
   EXPECT_EQ(count(html, "<rect class=\"chosen\" "), 1u);
   EXPECT_EQ(count(html, "class=\"colorbar-step\""), 64u);
-  EXPECT_EQ(count(html, "<circle class=\"sample\" "), 6u * 3u);  // six pairwise panels × three samples
+  EXPECT_EQ(count(html, "class=\"sample\" "), 6u * 3u);  // six pairwise panels × three samples
+  EXPECT_EQ(count(html, "<circle class=\"sample\" "), 6u);  // the ok sample; the failed ones have other shapes
   EXPECT_EQ(count(html, "data-status=\"slip no_symmetric_k\""), 6u + 1u);  // points and the legend swatch
   EXPECT_EQ(count(html, "<circle class=\"point\" "), 3u * 4u);   // three joints × four instants
   EXPECT_EQ(count(html, "<rect class=\"envelope\" "), 3u);
   EXPECT_EQ(count(html, "class=\"trajectory sea\""), 4u);
   EXPECT_EQ(count(html, "class=\"trajectory ideal\""), 2u);
+  EXPECT_EQ(count(html, "class=\"error sea\""), 4u);  // the tracking error of each SEA line
+  // Time axes end at the stance time (the last instant, 0.15 s).
+  EXPECT_EQ(count(html, "data-t-end-ms=\"150"), 4u);
+  // Without config.toml the studied table is a note, not an error.
+  EXPECT_NE(html.find("config.toml is absent"), std::string::npos);
   EXPECT_EQ(count(html, "<tr class=\"requirement\""), 4u);
   EXPECT_NE(html.find("skipped: test"), std::string::npos);
   // Self-contained: nothing is fetched.
@@ -87,6 +96,40 @@ TEST(Report, DrawsEveryDataElementOfTheFiles) {
   EXPECT_EQ(html.find("http://", html.find("<body")), html.find("http://www.w3.org/2000/svg", html.find("<body")));
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_EQ(html.find("@import"), std::string::npos);
+}
+
+TEST(Report, StudiedTableShowsTheRunsConfig) {
+  const fs::path dir = synthetic_dir("studied");
+  write(dir / "config.toml", io::to_toml(study::paper_study()));
+  write_report(dir);
+  const std::string html = test::read_file(dir / "report.html");
+  ASSERT_NE(html.find("<table id=\"studied-table\""), std::string::npos);
+  EXPECT_EQ(html.find("config.toml is absent"), std::string::npos);
+  EXPECT_NE(html.find("foot, shin, thigh: L = 0.25, 0.25, 0.25 m; m = 0.5, 0.5, 0.5 kg"), std::string::npos);
+  EXPECT_NE(html.find("pantograph (foot parallel to thigh), knee forward"), std::string::npos);
+  EXPECT_NE(html.find("10°: reachable leg length 0.2575 m ≤ r &lt; 0.75 m"), std::string::npos);
+  EXPECT_NE(html.find("kp = 400 1/s², kd = 40 1/s"), std::string::npos);
+  EXPECT_NE(html.find("l0 ∈ [0.35, 0.4] m; u ∈ [1.5, 3] m/s; v ∈ [−1.75, 0.5] m/s; θ0 ∈ [35, 45] deg"),
+            std::string::npos);
+  EXPECT_NE(html.find("ihs, N = 300, seed 1, duplication D = 5, cell centres"), std::string::npos);
+  EXPECT_NE(html.find("criterion: pooled RMSE ≤ (1 − 0.939) × the RMSE at the least demanding corner of round I"),
+            std::string::npos);
+  EXPECT_NE(html.find("criterion: pooled RMSE ≤ the pooled RMSE at round II&#39;s chosen corner"), std::string::npos);
+  EXPECT_EQ(count(html, "<tr class=\"studied\" data-group=\"criteria\" data-key=\"rounds\""), 3u);
+}
+
+TEST(Report, MalformedConfigIsOneInputErrorNamingIt) {
+  const fs::path dir = synthetic_dir("bad_config");
+  write(dir / "config.toml", "[robot]\nbody_mass_kg = -3\n");
+  std::string e;
+  try {
+    write_report(dir);
+  } catch (const InputError& error) {
+    e = error.what();
+  }
+  EXPECT_NE(e.find("config.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("body_mass_kg"), std::string::npos) << e;
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
 }
 
 TEST(Report, WriteReportCreatesTheFile) {

@@ -6,16 +6,26 @@
 //   heatmap_figure       <svg id="heatmap-<round>">: one <rect class="cell" data-round data-x data-y
 //                        data-rmse-m> per grid point; <rect class="colorbar-step">; <path class="chosen">
 //                        at the chosen corner; <circle class="pareto"> per Pareto corner.
-//   trajectory_figure    <svg id="trajectories">: per shown sample one panel <g class="panel" data-role>
-//                        with <polyline class="trajectory ideal"> and <polyline class="trajectory sea"
-//                        data-omega-n-hz data-xi> per ωn.
+//   trajectory_figure    <svg id="trajectories">: per shown sample one panel <g class="panel" data-role
+//                        data-t-end-ms> with <polyline class="trajectory ideal"> and <polyline class="trajectory
+//                        sea" data-omega-n-hz data-xi> per ωn; its time axis ends at the sample's stance time.
+//   tracking_error_figure <svg id="tracking-error">: the same panels with one <polyline class="error sea"
+//                        data-omega-n-hz data-xi> per ωn, y_SEA − y_ideal in mm.
 //   coverage_figure      <svg id="coverage">: 6 panels <g class="panel" data-x data-y>, each one <circle
 //                        class="sample" data-id data-status> per row of samples.csv.
 //   torque_speed_figure  <svg id="torque-speed">: per joint a panel <g class="panel" data-joint> with one
 //                        <circle class="point"> per row of joints.csv and <rect class="envelope">.
 //
+//   studied_table        <table id="studied-table">: one <tr class="studied" data-group data-key> per item of the
+//                        run's config (robot, controller, gaits, SEA, criteria).
+//
+// Every legend entry is a <g class="legend-item">, placed outside the plot frames (<rect class="frame">), so that a
+// test can check from the rendered boxes that no entry overlaps another, a frame, or the edge of its figure.
+//
 // A figure whose data is absent (no rounds, no ok sample) says so in a paragraph instead of plotting.
 
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "seareq/report/results_dir.hpp"
@@ -23,10 +33,15 @@
 namespace seareq::report {
 
 std::string requirement_tables(const ResultsData& data);
+std::string studied_table(const ResultsData& data);  // a note instead when data.config is empty
 std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int figure_number);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
+std::string tracking_error_figure(const ResultsData& data, int figure_number);
 std::string coverage_figure(const ResultsData& data, int figure_number);
 std::string torque_speed_figure(const ResultsData& data, int figure_number);
+
+// dir/config.toml loaded (std::nullopt when absent); throws InputError (one line per problem) when malformed.
+std::optional<study::StudyConfig> load_studied_config(const std::filesystem::path& dir);
 
 // Display name of a config key with its unit: "ωn [Hz]", "ξ [–]", "Ks [N·m/rad]", "ρ [1/s]".
 std::string axis_title(const std::string& key);

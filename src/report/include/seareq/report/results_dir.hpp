@@ -5,11 +5,14 @@
 // line naming the file (and line) and what was expected.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "seareq/study/config.hpp"
 
 namespace seareq::report {
 
@@ -44,6 +47,7 @@ struct ResultsData {
   std::vector<RoundTable> rounds;     // the rounds that ran, in study order
   CsvTable trajectories;              // trajectories.csv
   CsvTable joints;                    // joints.csv
+  std::optional<study::StudyConfig> config;  // config.toml when present (filled by write_report, figures.hpp)
 };
 
 ResultsData read_results_dir(const std::filesystem::path& dir);

@@ -1,0 +1,137 @@
+// "What was studied": the config a reader needs to judge the result — the robot, the controller, the gaits and
+// how they were sampled, the SEA model and each round's criterion — from the run's resolved config.toml.
+#include <filesystem>
+#include <string>
+#include <variant>
+
+#include "seareq/core/units.hpp"
+#include "seareq/io/config.hpp"
+#include "seareq/report/figures.hpp"
+#include "seareq/report/svg.hpp"
+
+namespace seareq::report {
+namespace {
+
+std::string list(const std::array<leg::Link, 3>& links, double leg::Link::*field, int digits = 4) {
+  std::string s;
+  for (const leg::Link& l : links) s.append(s.empty() ? "" : ", ").append(label(l.*field, digits));
+  return s;
+}
+
+std::string row(const char* group, const char* key, const std::string& item, const std::string& value_html) {
+  std::string s = "<tr class=\"studied\" data-group=\"";
+  s.append(group).append("\" data-key=\"").append(key).append("\"><td>").append(group).append("</td><td>");
+  return s.append(escape(item)).append("</td><td>").append(value_html).append("</td></tr>");
+}
+
+std::string value_of(const study::ValueSource& v) {
+  if (!v.from_round.empty()) return std::string("round ").append(v.from_round).append("'s bound");
+  return label(v.value);
+}
+
+std::string criterion_text(const study::Criterion& c) {
+  switch (c.kind) {
+    case study::Criterion::Kind::rmse_max:
+      return std::string("pooled RMSE ≤ ").append(label(c.value * 1e3)).append(" mm");
+    case study::Criterion::Kind::reduction_min: {
+      std::string s = "pooled RMSE ≤ (1 − ";
+      s.append(label(c.value)).append(") × the RMSE at the least demanding corner of round ");
+      return s.append(c.round.empty() ? std::string("itself") : c.round);
+    }
+    case study::Criterion::Kind::rmse_of_round:
+      return std::string("pooled RMSE ≤ the pooled RMSE at round ").append(c.round).append("'s chosen corner");
+  }
+  return "";
+}
+
+std::string tolerance(const ode::Tolerances& t) {
+  return std::string("abs ").append(label(t.abs)).append(", rel ").append(label(t.rel));
+}
+
+}  // namespace
+
+std::optional<study::StudyConfig> load_studied_config(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "config.toml";
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  return io::load_config_file(file);
+}
+
+std::string studied_table(const ResultsData& data) {
+  std::string s = "<section id=\"studied\"><h2>2 What was studied</h2>";
+  if (!data.config) {
+    return s.append("<p class=\"empty\">config.toml is absent from the results directory, so the robot, the "
+                    "gaits and the criteria cannot be shown; <code>seareq run</code> writes it.</p></section>");
+  }
+  const study::StudyConfig& c = *data.config;
+  const leg::ChainModel<3>& chain = c.leg.chain;
+  const auto& pantograph = std::get<leg::Pantograph>(c.leg.posture);
+  const leg::Reach reach = leg::reach(c.leg.posture, chain);
+  s.append("<table id=\"studied-table\" class=\"data\"><caption>Table 5. What was studied (the run's config.toml; "
+           "docs/method.md explains every entry).</caption><thead><tr><th>Part</th><th>Item</th><th>Value</th></tr>"
+           "</thead><tbody>");
+  const std::string links = std::string("foot, shin, thigh: L = ") + list(chain.links, &leg::Link::length_m) + " m; m = " +
+                            list(chain.links, &leg::Link::mass_kg) + " kg; COM " +
+                            list(chain.links, &leg::Link::com_offset_m) + " m above the lower joint; I = " +
+                            list(chain.links, &leg::Link::inertia_com_kg_m2) + " kg·m² about the COM";
+  s.append(row("robot", "robot.links", "links (paw pivot passive; ankle, knee SEAs; hip ideal)", escape(links)));
+  s.append(row("robot", "robot.body_mass_kg", "body mass (point mass at the hip; also the SLIP mass)",
+               label(chain.body_mass_kg) + " kg; g = " + label(chain.gravity_m_s2) + " m/s²"));
+  s.append(row("robot", "robot.mass_model", "mass model",
+               c.mass_model == leg::MassModel::distal_point ? "distal_point (link mass at its upper joint)"
+                                                           : "uniform_rod (COM mid-link, I = mL²/12)"));
+  s.append(row("robot", "robot.posture", "posture rule",
+               std::string("pantograph (foot parallel to thigh), knee ") +
+                   (pantograph.knee == leg::KneeBranch::forward ? "forward" : "backward")));
+  s.append(row("robot", "robot.min_fold_deg", "fold margin (smallest interior angle at ankle and knee)",
+               label(rad_to_deg(pantograph.min_fold_rad)) + "°: reachable leg length " + label(reach.r_min_m) +
+                   " m ≤ r &lt; " + label(reach.r_max_m) + " m"));
+  s.append(row("controller", "controller", "impedance control (Eq. 3): posture PD",
+               "kp = " + label(c.leg.gains.kp_per_s2) + " 1/s², kd = " + label(c.leg.gains.kd_per_s) +
+                   " 1/s; leg stiffness k_opt per gait from Shooting K"));
+  std::string box;
+  for (const sampling::ParameterRange& r : c.box.ranges) {
+    if (!box.empty()) box.append("; ");
+    box.append(r.name == "theta0_deg" ? std::string("θ0") : escape(r.name)).append(" ∈ [").append(label(r.lo)).append(", ").append(label(r.hi)).append("]");
+    if (!r.unit.empty()) box.append(" ").append(escape(r.unit));
+  }
+  s.append(row("gaits", "slip.box", "SLIP box (touchdown l0, u, v, θ0)", box));
+  s.append(row("gaits", "sampling", "sampling",
+               std::string(sampling::to_string(c.sampling.method)) + ", N = " + std::to_string(c.sampling.n) +
+                   ", seed " + std::to_string(c.sampling.seed) +
+                   (c.sampling.method == sampling::SamplingMethod::ihs
+                        ? ", duplication D = " + std::to_string(c.sampling.duplication)
+                        : std::string()) +
+                   (c.sampling.jitter ? ", jittered in each cell" : ", cell centres")));
+  s.append(row("gaits", "shooting", "Shooting K scan",
+               "k l0/(m g) ∈ [" + label(c.shooting.k_dimless_min) + ", " + label(c.shooting.k_dimless_max) + "], " +
+                   std::to_string(c.shooting.scan_points) + " points, relative tolerance " +
+                   label(c.shooting.k_rel_tol)));
+  s.append(row("SEA", "sea", "SEA model (Eq. 10) at knee and ankle",
+               std::string("initial state ") + (c.sea_initial == actuator::SeaInitial::steady ? "steady (τs(0) = τd(0))"
+                                                                                             : "unloaded (τs(0) = 0)") +
+                   "; RMSE over N_pts = " + std::to_string(c.leg.rmse_points) + " instants per stance" +
+                   (c.ideal_actuators_in_rounds ? "; DIAGNOSTIC: ideal actuators in every round" : "")));
+  s.append(row("SEA", "integration", "integration tolerances",
+               "SLIP " + tolerance(c.shooting.stance.tolerances) + "; ideal leg " + tolerance(c.leg.tolerances) +
+                   "; SEA leg " + tolerance(c.leg.sea_tolerances)));
+  for (const study::RoundSpec& r : c.rounds) {
+    std::string what = escape(std::string(study::key_of(r.x.param))) + " ∈ [" + escape(value_of(r.x.min)) + ", " +
+                       escape(value_of(r.x.max)) + "] × " + escape(std::string(study::key_of(r.y.param))) + " ∈ [" +
+                       escape(value_of(r.y.min)) + ", " + escape(value_of(r.y.max)) + "], " +
+                       std::to_string(r.x.points) + " × " + std::to_string(r.y.points) + " points; fixed " +
+                       escape(std::string(study::key_of(r.fixed[0].param))) + " = " + escape(value_of(r.fixed[0].value)) +
+                       ", " + escape(std::string(study::key_of(r.fixed[1].param))) + " = " +
+                       escape(value_of(r.fixed[1].value)) + "; criterion: " + escape(criterion_text(r.criterion));
+    s.append(row("criteria", "rounds", "round " + r.name, what));
+  }
+  std::string demanding;
+  for (study::SeaParam p : study::kSeaParams) {
+    if (!demanding.empty()) demanding.append(", ");
+    demanding.append(symbol(std::string(study::key_of(p)))).append(" ");
+    demanding.append(c.demanding[static_cast<int>(p)] == study::Demanding::higher ? "higher" : "lower");
+  }
+  s.append(row("criteria", "requirements", "harder to build when", escape(demanding)));
+  return s.append("</tbody></table></section>");
+}
+
+}  // namespace seareq::report

@@ -10,9 +10,9 @@
 #include "command.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
+#include "seareq/io/trial.hpp"
 #include "seareq/sim/leg_trial.hpp"
 #include "seareq/slip/shooting.hpp"
-#include "trial_output.hpp"
 
 namespace seareq::app {
 namespace {
@@ -33,11 +33,7 @@ void require(bool ok, const char* key, double value, const char* allowed) {
 }
 
 void validate(const TrialArgs& a) {
-  require(std::isfinite(a.l0_m) && a.l0_m > 0.0, "--l0", a.l0_m, "a leg length > 0 m");
-  require(std::isfinite(a.u_m_s), "--u", a.u_m_s, "a finite speed in m/s");
-  require(std::isfinite(a.v_m_s), "--v", a.v_m_s, "a finite speed in m/s");
-  require(std::isfinite(a.theta0_deg) && std::fabs(a.theta0_deg) < 90.0, "--theta0-deg", a.theta0_deg,
-          "an angle from the vertical with |theta0| < 90 deg");
+  io::validate_touchdown(a.l0_m, a.u_m_s, a.v_m_s, a.theta0_deg, {"--l0", "--u", "--v", "--theta0-deg"});
   require(std::isfinite(a.mass_kg) && a.mass_kg > 0.0, "--mass", a.mass_kg, "a body mass > 0 kg");
   require(std::isfinite(a.gravity_m_s2) && a.gravity_m_s2 > 0.0, "--g", a.gravity_m_s2, "gravity > 0 m/s^2");
   require(std::isfinite(a.min_fold_deg) && a.min_fold_deg > 0.0 && a.min_fold_deg < 180.0, "--min-fold-deg",
@@ -83,35 +79,19 @@ void setup_trial(CLI::App& root) {
     const slip::SlipParams params{args->l0_m, args->u_m_s, args->v_m_s, deg_to_rad(args->theta0_deg),
                                   args->mass_kg, args->gravity_m_s2};
     const std::optional<actuator::SeaParams> sea =
-        sea_option->count() == 0 ? std::nullopt : std::optional(parse_sea_spec(args->sea_spec));
-    const sim::LegSetup setup = leg_setup(*args);
-
-    const slip::SlipRecord record = slip::shoot_k(params);
-    nlohmann::json out;
-    out["slip"] = slip_json(record);
-    std::optional<sim::IdealLegTrial> ideal;
-    std::optional<sim::SeaLegTrial> sea_trial;
-    if (record.status == slip::SlipStatus::ok) {
-      ideal = sim::run_ideal_leg(setup, params, record);
-      out["leg"] = leg_json(*ideal);
-      if (sea) {
-        const sim::SeaConfig config{*sea, *sea,
-                                    args->sea_initial == "steady" ? actuator::SeaInitial::steady
-                                                                  : actuator::SeaInitial::unloaded};
-        if (ideal->status == sim::LegStatus::ok) {
-          sea_trial = sim::run_sea_leg(setup, config, params, record, *ideal, /*detailed=*/true);
-        }
-        out["sea"] = sea_json(sea_trial ? &*sea_trial : nullptr, *sea);
-      }
-    } else {  // no gait to perform: the later stages are there, marked as not run (as in samples.csv)
-      const sim::IdealLegTrial not_run = sim::run_ideal_leg(setup, params, record);  // returns at once, with the reach
-      out["leg"] = {{"status", "not_run"}, {"r_reach_min", not_run.r_reach_min_m}};
-      if (sea) out["sea"] = sea_json(nullptr, *sea);
+        sea_option->count() == 0 ? std::nullopt : std::optional(io::parse_sea_spec(args->sea_spec));
+    std::optional<sim::SeaConfig> sea_config;
+    if (sea) {
+      sea_config = sim::SeaConfig{*sea, *sea,
+                                  args->sea_initial == "steady" ? actuator::SeaInitial::steady
+                                                                : actuator::SeaInitial::unloaded};
     }
+    const io::TrialRun run = io::run_trial(leg_setup(*args), slip::ShootingOptions{}, params, sea_config);
+    const nlohmann::json out = io::trial_json(run);
     if (!args->trajectory_path.empty()) {
       std::ofstream file(args->trajectory_path);
       if (!file) throw InputError("--trajectory", args->trajectory_path, "a writable file path");
-      write_trajectory_csv(file, ideal ? &*ideal : nullptr, sea_trial ? &*sea_trial : nullptr);
+      io::write_trajectory_csv(file, run);
     }
     std::cout << out.dump(2) << '\n';
   });

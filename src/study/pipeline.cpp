@@ -21,7 +21,10 @@ void parallel_indexed(const std::string& stage, long n, const RunOptions& option
   const long chunk = std::max<long>(1, std::min<long>(n, 2048));
   for (long start = 0; start < n; start += chunk) {
     const long end = std::min(n, start + chunk);
-    tbb::parallel_for(start, end, [&](long k) { body(k); });
+    tbb::parallel_for(start, end, [&](long k) {
+      if (!options.stop.stop_requested()) body(k);
+    });
+    if (options.stop.stop_requested()) throw Cancelled();
     if (options.progress) options.progress(stage, end, n);
   }
 }

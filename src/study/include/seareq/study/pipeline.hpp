@@ -9,6 +9,8 @@
 #include <ctime>
 #include <functional>
 #include <map>
+#include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -85,6 +87,15 @@ struct RunOptions {
   int threads = 0;  // 0: oneTBB's default (all cores)
   // Called from the calling thread between chunks of work: stage name, done, total.
   std::function<void(const std::string&, long, long)> progress;
+  // Once stop is requested (from any thread), the trials not yet started are skipped and run_study throws
+  // Cancelled after the trials in flight, so a caller can stop a run within one trial's time.
+  std::stop_token stop{};  // default: never requested (the braces keep {threads, progress} warning-free)
+};
+
+// What run_study throws when RunOptions::stop was requested; the partial run is discarded.
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("the study was cancelled") {}
 };
 
 StudyResult run_study(const StudyConfig& config, const RunOptions& options = {});

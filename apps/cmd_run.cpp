@@ -8,11 +8,10 @@
 #include "command.hpp"
 #include "progress.hpp"
 #include "seareq/core/error.hpp"
-#include "seareq/io/figure_data.hpp"
 #include "seareq/io/config.hpp"
 #include "seareq/io/manifest.hpp"
 #include "seareq/io/results.hpp"
-#include "seareq/report/report.hpp"
+#include "seareq/report/run_files.hpp"
 #include "seareq/study/pipeline.hpp"
 
 namespace seareq::app {
@@ -52,16 +51,7 @@ void setup_run(CLI::App& root) {
                      args->threads > 0 ? args->threads : tbb::info::default_concurrency()};
     const auto start = std::chrono::steady_clock::now();
     study::StudyResult result = study::run_study(config, options);
-    auto timed = [&result](const std::string& stage, auto&& write) {
-      const study::StageClock clock(stage);
-      write();
-      result.timings.push_back(clock.stop(0));
-    };
-    timed("write results", [&] { io::write_results(result, config.output_dir); });
-    timed("figure data", [&] { io::write_figure_data(result, config.output_dir); });
-    timed("report", [&] { report::write_report(config.output_dir); });
-    info.end_utc = io::utc_now_iso8601();
-    io::write_run_record(result, info, config.output_dir);  // last: the record of a finished run
+    report::write_run_files(result, info, config.output_dir);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     io::print_summary(std::cout, result, wall, args->timings);
     std::cout << "results: " << config.output_dir << '\n';

@@ -10,6 +10,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SEAREQ_WERROR "Treat compiler warnings as errors" OFF)
 option(SEAREQ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SEAREQ_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(SEAREQ_PYTHON "AUTO" CACHE STRING
+    "Build the Python module (python/): ON, OFF, or AUTO (when Python 3 and pybind11 are found)")
+set_property(CACHE SEAREQ_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Odeint, Math
@@ -19,6 +22,15 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 
 include(cmake/SeareqLayer.cmake)
+include(cmake/SeareqPython.cmake)  # before the layers: with the module, they are built position-independent
+
+# The source revision for manifest.json, taken at configure time ("unknown" outside a git checkout).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                OUTPUT_VARIABLE seareq_git_revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET
+                RESULT_VARIABLE seareq_git_result)
+if(NOT seareq_git_result EQUAL 0 OR seareq_git_revision STREQUAL "")
+  set(seareq_git_revision "unknown")
+endif()
 
 # The layers of docs/method.md §8, in dependency order: each links only the ones above it.
 add_subdirectory(src)
@@ -32,4 +44,7 @@ endif()
 if(SEAREQ_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)
   add_subdirectory(bench)
+endif()
+if(SEAREQ_PYTHON_ENABLED)
+  add_subdirectory(python)
 endif()

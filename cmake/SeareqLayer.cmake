@@ -11,6 +11,13 @@ function(seareq_layer name)
     target_include_directories(${target} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/${name}/include")
     target_link_libraries(${target} PUBLIC ${ARG_DEPS})
     seareq_warnings(${target})
+    if(SEAREQ_PYTHON_ENABLED)
+      # Linked into the Python extension module (a shared object), so position-independent. -fPIC alone would
+      # also keep calls between global functions interposable, which stops GCC inlining them; nothing here
+      # relies on interposition, so the code is as an executable's (-fPIE, Debian's default) would be.
+      set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+      target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+    endif()
   else()
     add_library(${target} INTERFACE)
     target_include_directories(${target} INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/${name}/include")

@@ -6,6 +6,8 @@ packages=(
   libeigen3-dev libboost-dev libtbb-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   chromium  # headless rendering of report.html in tests/report/chromium_test.cpp
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the Python module (python/) and its tests and examples, for Debian's /usr/bin/python3
+  python3-dev pybind11-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,94 @@
+# Type stubs of the seareq package (editors complete names from these; the docstrings hold the units).
+import os
+from typing import Any, Callable, Mapping, Optional, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+git_revision: str
+
+ConfigValue = Union[bool, int, float, str, list[Any], dict[str, Any]]
+Table = Any  # a pandas.DataFrame when pandas is importable, else dict[str, np.ndarray]
+
+class InputError(ValueError):
+    """A value the user gave is not allowed; str(e) is the command line's message, one line per problem."""
+
+class Config:
+    """The study's configuration; item access by key path ("sampling.n", "robot.links[0].mass_kg")."""
+    def __init__(self) -> None: ...
+    @staticmethod
+    def default() -> Config:
+        """The paper's study: N = 300 IHS samples of the Table 1 box, rounds I-III."""
+    @staticmethod
+    def load(path: Union[str, os.PathLike[str]]) -> Config:
+        """Reads a TOML config file (docs/config.md); raises InputError listing every problem."""
+    @staticmethod
+    def from_toml(text: str, source: str = "<string>") -> Config:
+        """Parses TOML text; `source` is the name the messages start with."""
+    def to_toml(self) -> str:
+        """The complete config as TOML, every key spelled out."""
+    def __getitem__(self, key: str) -> ConfigValue:
+        """The value at a key path (a copy); KeyError when absent."""
+    def __setitem__(self, key: str, value: ConfigValue) -> None:
+        """Sets the value at a key path; raises InputError (config unchanged) if not allowed."""
+    def __contains__(self, key: str) -> bool: ...
+    def __eq__(self, other: object) -> bool: ...
+    def copy(self) -> Config: ...
+
+class Trial:
+    """One gait sample through the stages; the reports are the members of `seareq trial`'s JSON."""
+    @property
+    def slip(self) -> dict[str, Any]:
+        """Shooting K: status, roots, k_opt [N/m], stance_time [s], r_min [m], ..."""
+    @property
+    def leg(self) -> dict[str, Any]:
+        """Ideal leg: status, r_reach_min [m], stance_time [s], peak/rms torque [N·m], speed [rad/s], power [W]."""
+    @property
+    def sea(self) -> Optional[dict[str, Any]]:
+        """SEA leg (None without sea=): bandwidth_hz [Hz], status, rmse_m [m], t_failed [s], peak_torque_nm."""
+    @property
+    def json(self) -> dict[str, Any]:
+        """{slip, leg, sea}: json.loads of `seareq trial`'s output."""
+    def to_json(self, indent: int = 2) -> str:
+        """What `seareq trial` prints (indent=2), without the final newline."""
+    @property
+    def ideal_trajectory(self) -> Optional[dict[str, npt.NDArray[np.float64]]]:
+        """t_s [s], hip_x_m, hip_y_m [m], phi_rad [rad] (n×3), joint_rate_rad_s [rad/s], torque_nm [N·m],
+        power_w [W] (n×3: ankle, knee, hip); None without a gait."""
+    @property
+    def sea_trajectory(self) -> Optional[dict[str, npt.NDArray[np.float64]]]:
+        """t_s [s], hip_x_m, hip_y_m [m], tau_ankle_nm, tau_knee_nm [N·m]; None unless the SEA leg ran."""
+    def trajectory_csv(self) -> str:
+        """What `seareq trial --trajectory FILE` writes."""
+
+def trial(config: Config, *, l0_m: float, u_m_s: float, v_m_s: float, theta0_deg: float,
+          sea: Optional[Mapping[str, float]] = None) -> Trial:
+    """One gait sample: l0_m [m], u_m_s, v_m_s [m/s], theta0_deg [deg]; sea {wn_hz [Hz], xi, ks [N·m/rad], rho [1/s]}."""
+
+class Study:
+    """The result of run(): the tables and files of `seareq run`."""
+    @property
+    def samples(self) -> Table:
+        """samples.csv: one row per gait sample."""
+    @property
+    def rounds(self) -> dict[str, Table]:
+        """round-<name>.csv per round that ran: one row per grid point."""
+    @property
+    def requirements(self) -> dict[str, Any]:
+        """The dict of requirements.json."""
+    @property
+    def statement(self) -> str:
+        """The requirement statement `seareq run` prints."""
+    @property
+    def timings(self) -> list[dict[str, Any]]:
+        """Per stage: stage, wall_s [s], cpu_s [s], trials."""
+    @property
+    def config(self) -> Config:
+        """The Config that ran (a copy)."""
+    def write(self, dir: Union[str, os.PathLike[str]]) -> Union[str, os.PathLike[str]]:
+        """Writes the files `seareq run -o dir` writes; returns dir."""
+
+def run(config: Config, threads: Optional[int] = None,
+        progress: Optional[Callable[[str, int, int], Any]] = None) -> Study:
+    """Runs the study; threads None for all cores; progress(stage, done, total). Ctrl-C: KeyboardInterrupt."""

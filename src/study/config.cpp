@@ -67,25 +67,24 @@ void validate_rounds(const StudyConfig& config) {
     if (round.name.empty()) throw InputError(key + ".name", "\"\"", "a non-empty round name");
     if (earlier.contains(round.name)) throw InputError(key + ".name", round.name, "a name no other round has");
     std::set<SeaParam> seen{round.x.param, round.y.param, round.fixed[0].param, round.fixed[1].param};
-    if (seen.size() != 4) throw InputError(key, round.name, "two swept and two fixed parameters, all different");
+    if (seen.size() != 4) throw InputError(key + ".fixed", round.name, "two swept and two fixed parameters, all different");
     auto check_source = [&](const ValueSource& s, const std::string& what) {
       if (!s.from_round.empty() && !earlier.contains(s.from_round))
         throw InputError(key + "." + what, s.from_round, "the name of an earlier round");
     };
-    for (const Axis* axis : {&round.x, &round.y}) {
-      const std::string name(key_of(axis->param));
+    for (auto [name, axis] : {std::pair{"x", &round.x}, std::pair{"y", &round.y}}) {
       if (axis->points < 2) throw InputError(key + "." + name + ".points", std::to_string(axis->points), "at least 2");
-      check_source(axis->min, name + ".min");
-      check_source(axis->max, name + ".max");
+      check_source(axis->min, std::string(name) + ".min");
+      check_source(axis->max, std::string(name) + ".max");
     }
-    for (const FixedValue& f : round.fixed) check_source(f.value, std::string(key_of(f.param)));
+    for (const FixedValue& f : round.fixed) check_source(f.value, "fixed." + std::string(key_of(f.param)));
     if (round.criterion.kind != Criterion::Kind::rmse_max && !round.criterion.round.empty()) {
       if (!earlier.contains(round.criterion.round))
         throw InputError(key + ".criterion.round", round.criterion.round, "the name of an earlier round");
     }
     if (round.criterion.kind == Criterion::Kind::rmse_of_round) {
       if (!earlier.contains(round.criterion.round))
-        throw InputError(key + ".criterion.rmse_of_round", round.criterion.round, "the name of an earlier round");
+        throw InputError(key + ".criterion.round", round.criterion.round, "the name of an earlier round");
     }
     earlier.insert(round.name);
   }

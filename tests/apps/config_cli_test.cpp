@@ -178,4 +178,23 @@ TEST_F(ConfigCli, TimingsAddAStageTableToTheSummary) {
   }
 }
 
+// Issue 17: the key reference is printed from the key table and is the checked-in docs/config.md.
+TEST_F(ConfigCli, MarkdownIsTheCheckedInKeyReference) {
+  const auto markdown = run_seareq("config --markdown");
+  ASSERT_EQ(markdown.status, 0) << markdown.err;
+  EXPECT_EQ(markdown.out, read(fs::path(SEAREQ_TEST_DATA_DIR) / "../../docs/config.md"));
+  EXPECT_EQ(run_seareq("config --markdown --defaults").status, 2);
+}
+
+// Issue 12: a directory or a device given as the config is a clear error, exit 2, nothing written.
+TEST_F(ConfigCli, ADirectoryOrDeviceAsConfigExitsTwo) {
+  for (const std::string& path : {dir_.string(), std::string("/dev/zero")}) {
+    const auto run = run_seareq("run '" + path + "' -o '" + (dir_ / "never").string() + "'");
+    EXPECT_EQ(run.status, 2) << path;
+    EXPECT_NE(run.err.find(path + ":1:1: not a regular file; expected a readable TOML file"), std::string::npos)
+        << run.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "never"));
+}
+
 }  // namespace

@@ -281,6 +281,47 @@ TEST(ConfigErrors, UnreadableFile) {
   EXPECT_THROW(load_config_file("/nonexistent/seareq.toml"), InputError);
 }
 
+// Issue 12: inputs that are not configs, unsafe round names, values whose work is unbounded.
+TEST(ConfigFiles, ADirectoryOrADeviceIsNotAConfig) {
+  for (const char* path : {"/tmp", "/dev/zero", "/dev/null"}) {
+    try {
+      load_config_file(path);
+      ADD_FAILURE() << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(path) + ":1:1: not a regular file"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ConfigErrors, RoundNamesAreSafeFileNames) {
+  const std::string head = "[[rounds]]\nname = ";
+  const std::string rest = "\nx = { param = \"omega_n_hz\", min = 10, max = 60 }\ny = { param = \"xi\", min = 0.3, max = 1 }\n"
+                           "fixed = { ks = 100, rho = 5 }\n";
+  EXPECT_EQ(error_of(head + "\"Round_2-b\"" + rest), "");
+  EXPECT_NE(error_of(head + "\"../x\"" + rest).find("t.toml:2:8: key 'rounds[0].name': \"../x\" has a character other"),
+            std::string::npos) << error_of(head + "\"../x\"" + rest);
+  EXPECT_NE(error_of(head + "\"" + std::string(65, 'a') + "\"" + rest).find("key 'rounds[0].name': 65 characters"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "\"\"" + rest).find("key 'rounds[0].name': empty"), std::string::npos);
+  EXPECT_NE(error_of(head + "\"a\\u0001\"" + rest).find("key 'rounds[0].name'"), std::string::npos);
+}
+
+TEST(ConfigErrors, BoundedWork) {
+  // The values of issue 12 that ran for minutes or took gigabytes are refused, with the key and its range.
+  const std::pair<const char*, const char*> cases[] = {
+      {"[integration]\nmax_step_s = 1e-300\n", "key 'integration.max_step_s': 1e-300 is out of range"},
+      {"[shooting]\nk_dimless_max = 1e300\n", "key 'shooting.k_dimless_max': 1e+300 is out of range"},
+      {"[[robot.links]]\nmass_kg = 2147483648.0\n[[robot.links]]\n[[robot.links]]\n",
+       "key 'robot.links[0].mass_kg': 2147483648 is out of range"},
+      {"[sea]\nrmse_points = 1000000\n", "key 'sea.rmse_points': 1000000 is out of range"},
+      {"[shooting]\nscan_points = 100000\n", "key 'shooting.scan_points': 100000 is out of range"},
+      {"[[rounds]]\nname = \"I\"\nx = { param = \"omega_n_hz\", min = 10, max = 1e6 }\n"
+       "y = { param = \"xi\", min = 0.3, max = 1e6 }\nfixed = { ks = 100, rho = 5 }\n",
+       "key 'rounds[0].x.max': 1e+06 is out of range; expected a finite number > 0 and <= 1000"},
+  };
+  for (const auto& [text, message] : cases) EXPECT_NE(error_of(text).find(message), std::string::npos) << error_of(text);
+}
+
 TEST(ConfigHash, Fnv1a64KnownValues) {
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");
   EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");

@@ -81,7 +81,8 @@ struct StudyConfig {
 // The paper's study (docs/method.md §5–6): Table 1 box, N = 300 IHS (seed 1, D = 5), rounds I–III.
 StudyConfig paper_study();
 
-// Checks what the io layer cannot (round references); throws InputError naming the key.
+// Checks the rounds' structure and references (the config loader checks the same, with locations, so a loaded
+// config always passes); throws InputError naming the config key ("rounds[1].x.min", "rounds[0].criterion.round").
 void validate_rounds(const StudyConfig& config);
 
 }  // namespace seareq::study

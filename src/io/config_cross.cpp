@@ -1,0 +1,152 @@
+// The checks that involve several keys, run after every key has passed its own (table) check. They see the
+// config and which keys were given, so the loader and key-path set() report the same problems.
+#include <set>
+
+#include "config_detail.hpp"
+#include "seareq/core/error.hpp"
+#include "seareq/sampling/ihs.hpp"
+
+namespace seareq::io::detail {
+namespace {
+
+using study::StudyConfig;
+
+// Both given (or defaulted) and accepted: their relation can be checked.
+bool usable(const KeyReport& r, const std::string& path) { return !r.failed(path); }
+
+void check_chain(const StudyConfig& c, const KeyReport& r) {
+  for (std::size_t k = 0; k < c.leg.chain.links.size(); ++k) {
+    const std::string p = "robot.links[" + std::to_string(k) + "]";
+    const leg::Link& link = c.leg.chain.links[k];
+    if (r.given(p + ".com_offset_m") && usable(r, p + ".com_offset_m") && usable(r, p + ".length_m") &&
+        link.com_offset_m > link.length_m) {
+      r.error(p + ".com_offset_m", format_number(link.com_offset_m) + " is out of range",
+              "a number in [0, length_m = " + format_number(link.length_m) + "]");
+    }
+  }
+}
+
+void check_numbers(const StudyConfig& c, const KeyReport& r) {
+  const auto& s = c.shooting;
+  if (usable(r, "shooting.k_dimless_min") && usable(r, "shooting.k_dimless_max") &&
+      !(s.k_dimless_min < s.k_dimless_max)) {
+    r.error("shooting.k_dimless_min",
+            "min " + format_number(s.k_dimless_min) + " is not below k_dimless_max = " + format_number(s.k_dimless_max),
+            "k_dimless_min < k_dimless_max");
+  }
+  const std::pair<const char*, const ode::Tolerances*> stages[] = {
+      {"shooting.integration", &s.stance.tolerances}, {"integration", &c.leg.tolerances},
+      {"sea.integration", &c.leg.sea_tolerances}};
+  for (const auto& [p, tol] : stages) {
+    const std::string initial = std::string(p) + ".initial_step_s", max = std::string(p) + ".max_step_s";
+    if (usable(r, initial) && usable(r, max) && tol->initial_step_s > tol->max_step_s) {
+      r.error(initial, format_number(tol->initial_step_s) + " exceeds max_step_s = " + format_number(tol->max_step_s),
+              "initial_step_s <= max_step_s");
+    }
+  }
+  const int ihs_max = sampling::ihs_max_n(c.box.dims());
+  if (usable(r, "sampling.method") && usable(r, "sampling.n") && c.sampling.method == sampling::SamplingMethod::ihs &&
+      c.sampling.n > ihs_max) {
+    r.error("sampling.n", std::to_string(c.sampling.n) + " is too large for IHS",
+            "at most " + std::to_string(ihs_max) + " with method = \"ihs\" (or method = \"lhs\")");
+  }
+}
+
+// The names of the rounds seen so far, and of all rounds, for the references.
+struct RoundNames {
+  std::set<std::string> earlier, all;
+};
+
+void check_source(const study::ValueSource& v, const std::string& path, const std::string& current,
+                  const RoundNames& names, const KeyReport& r) {
+  if (v.from_round.empty() || names.earlier.contains(v.from_round)) return;
+  r.error(path,
+          v.from_round == current           ? "round " + in_quotes(v.from_round) + " refers to itself"
+          : names.all.contains(v.from_round) ? "round " + in_quotes(v.from_round) + " comes later"
+                                             : "no round is named " + in_quotes(v.from_round),
+          "a number or the name of an earlier round");
+}
+
+void check_round(const study::RoundSpec& round, const std::string& p, const RoundNames& names, const KeyReport& r) {
+  if (r.given(p + ".name") && usable(r, p + ".name") && names.earlier.contains(round.name))
+    r.error(p + ".name", "a second round named " + in_quotes(round.name), "a name no other round has");
+
+  const bool x_ok = r.given(p + ".x.param") && usable(r, p + ".x.param");
+  const bool y_ok = r.given(p + ".y.param") && usable(r, p + ".y.param");
+  if (x_ok && y_ok && round.x.param == round.y.param)
+    r.error(p + ".y.param", "parameter swept twice", "two different parameters");
+  const bool params_ok = x_ok && y_ok && round.x.param != round.y.param;
+
+  for (auto [name, axis, ok] : {std::tuple{"x", &round.x, x_ok}, std::tuple{"y", &round.y, y_ok}}) {
+    if (!ok) continue;
+    const std::string ap = p + "." + name;
+    const bool min_ok = r.given(ap + ".min") && usable(r, ap + ".min");
+    const bool max_ok = r.given(ap + ".max") && usable(r, ap + ".max");
+    if (min_ok) check_source(axis->min, ap + ".min", round.name, names, r);
+    if (max_ok) check_source(axis->max, ap + ".max", round.name, names, r);
+    if (min_ok && max_ok && axis->min.from_round.empty() && axis->max.from_round.empty() &&
+        !(axis->min.value < axis->max.value)) {
+      r.error(ap + ".min", "min " + format_number(axis->min.value) + " is not below max " + format_number(axis->max.value),
+              "min < max (a sweep needs two distinct ends)");
+    }
+  }
+
+  if (r.given(p + ".fixed")) {
+    std::set<study::SeaParam> swept;
+    if (x_ok) swept.insert(round.x.param);
+    if (y_ok) swept.insert(round.y.param);
+    int count = 0;
+    for (study::SeaParam param : study::kSeaParams) {
+      const std::string fp = p + ".fixed." + std::string(round_axis(param).key);
+      if (!r.given(fp)) continue;
+      if (swept.contains(param)) {
+        r.error(fp, "the parameter is also swept", "the two parameters not swept");
+        continue;
+      }
+      ++count;
+      if (!usable(r, fp)) continue;
+      for (const study::FixedValue& f : round.fixed)
+        if (f.param == param) check_source(f.value, fp, round.name, names, r);
+    }
+    if (params_ok && count != 2)
+      r.error(p + ".fixed", std::to_string(count) + " fixed parameters", "exactly the two parameters not swept");
+  }
+
+  const std::string cp = p + ".criterion";
+  if (!r.given(cp) || !r.given(cp + ".kind") || !usable(r, cp + ".kind")) return;
+  using Kind = study::Criterion::Kind;
+  const study::Criterion& cr = round.criterion;
+  if (cr.kind == Kind::rmse_max && !r.given(cp + ".value"))
+    r.error(cp + ".value", "missing", "the largest RMSE allowed, m > 0");
+  if (cr.kind == Kind::rmse_of_round && r.given(cp + ".value"))
+    r.error(cp + ".value", "not used by rmse_of_round", "no value (the round's RMSE is the bound)");
+  if (r.given(cp + ".round")) {
+    if (!usable(r, cp + ".round")) return;
+    if (cr.kind == Kind::rmse_max) {
+      r.error(cp + ".round", "not used by rmse_max_m", "no round");
+    } else if (!names.earlier.contains(cr.round)) {
+      r.error(cp + ".round",
+              names.all.contains(cr.round) ? "round " + in_quotes(cr.round) + " comes later"
+                                           : "no round is named " + in_quotes(cr.round),
+              "the name of an earlier round");
+    }
+  } else if (cr.kind == Kind::rmse_of_round) {
+    r.error(cp + ".round", "missing", "the name of an earlier round");
+  }
+}
+
+}  // namespace
+
+void check_across_keys(const StudyConfig& c, const KeyReport& r) {
+  check_chain(c, r);
+  check_numbers(c, r);
+  RoundNames names;
+  for (const study::RoundSpec& round : c.rounds)
+    if (!round.name.empty()) names.all.insert(round.name);
+  for (std::size_t k = 0; k < c.rounds.size(); ++k) {
+    check_round(c.rounds[k], "rounds[" + std::to_string(k) + "]", names, r);
+    if (!c.rounds[k].name.empty()) names.earlier.insert(c.rounds[k].name);
+  }
+}
+
+}  // namespace seareq::io::detail

@@ -1,0 +1,203 @@
+// The table of config keys, continued: the round axes, [[rounds]], [requirements] and [output] (see "Adding a
+// key" in config_keys.cpp). What relates a round's keys to each other (references to earlier rounds, which
+// parameters are fixed, what a criterion kind needs) is checked in config_cross.cpp.
+#include "config_detail.hpp"
+#include "config_keys.hpp"
+
+namespace seareq::io {
+
+using study::Demanding;
+using study::SeaParam;
+using study::StudyConfig;
+
+std::span<const RoundAxis> round_axes() {
+  using detail::in_closed;
+  using detail::in_open_closed;
+  static const std::array<RoundAxis, 4> axes{{
+      {SeaParam::omega_n, "omega_n_hz", "Hz", in_open_closed(0.0, 1000.0), Demanding::higher,
+       "SEA natural frequency ωn/2π (Eq. 10); up to 1 kHz, ten times the fastest series-elastic joints, so a "
+       "trial's fastest mode (2ξωn) stays within about 10⁵ 1/s"},
+      {SeaParam::xi, "xi", "", in_open_closed(0.0, 10.0), Demanding::higher,
+       "SEA damping ratio ξ (Eq. 10); up to 10, far overdamped"},
+      {SeaParam::ks, "ks", "N·m/rad", in_closed(0.0, 1e5), Demanding::lower,
+       "spring stiffness Ks (Eq. 10); up to 10⁵ N·m/rad, stiffer than a rigid hobby servo"},
+      {SeaParam::rho, "rho", "1/s", in_closed(0.0, 1000.0), Demanding::lower,
+       "load-feedback zero ρ (Eq. 10); up to 1000 1/s, the range of ωn"},
+  }};
+  return axes;
+}
+
+const RoundAxis& round_axis(SeaParam param) { return round_axes()[static_cast<std::size_t>(param)]; }
+
+namespace detail {
+namespace {
+
+// Round names become file names (round-<name>.csv) and appear in HTML: a safe alphabet only.
+std::string check_round_name(std::string_view s) {
+  if (s.empty()) return "empty";
+  if (s.size() > 64) return std::to_string(s.size()) + " characters";
+  for (char ch : s) {
+    const bool ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+                    ch == '-';
+    if (!ok) return in_quotes(s) + " has a character other than A-Z, a-z, 0-9, _ and -";
+  }
+  return "";
+}
+
+std::string check_dir(std::string_view s) { return s.empty() ? "the path is empty" : ""; }
+
+// The fixed pair of a round is always "the two parameters not swept", in axis order; keeps the values of the
+// parameters that stay fixed. Does nothing when the swept pair is not two different parameters.
+void realign_fixed(study::RoundSpec& round) {
+  if (round.x.param == round.y.param) return;
+  std::array<study::FixedValue, 2> fixed{};
+  std::size_t n = 0;
+  for (SeaParam p : study::kSeaParams) {
+    if (p == round.x.param || p == round.y.param) continue;
+    fixed[n] = {p, {}};
+    for (const study::FixedValue& old : round.fixed)
+      if (old.param == p) fixed[n].value = old.value;
+    ++n;
+  }
+  round.fixed = fixed;
+}
+
+template <study::Axis study::RoundSpec::*A>
+KeyAccess param_access() {
+  return {[](const StudyConfig& c, int k) { return to_value((c.rounds[k].*A).param); },
+          [](StudyConfig& c, int k, const ConfigValue& v) {
+            from_value(v, (c.rounds[k].*A).param);
+            realign_fixed(c.rounds[k]);
+          }};
+}
+
+template <study::Axis study::RoundSpec::*A>
+std::optional<Bounds> axis_bounds(const StudyConfig& c, int k) {
+  return round_axis((c.rounds[k].*A).param).bounds;
+}
+
+template <SeaParam P>
+KeyAccess fixed_access() {
+  return {[](const StudyConfig& c, int k) -> ConfigValue {
+            for (const study::FixedValue& f : c.rounds[k].fixed)
+              if (f.param == P) return to_value(f.value);
+            return std::monostate{};
+          },
+          [](StudyConfig& c, int k, const ConfigValue& v) {
+            realign_fixed(c.rounds[k]);
+            for (study::FixedValue& f : c.rounds[k].fixed)
+              if (f.param == P) from_value(v, f.value);
+          }};
+}
+
+std::optional<Bounds> criterion_value_bounds(const StudyConfig& c, int k) {
+  switch (c.rounds[k].criterion.kind) {
+    case study::Criterion::Kind::reduction_min: return in_open(0.0, 1.0);
+    case study::Criterion::Kind::rmse_max: return in_open_closed(0.0, 1.0);
+    case study::Criterion::Kind::rmse_of_round: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+template <study::Axis study::RoundSpec::*A>
+void add_axis(std::vector<ConfigKey>& keys, const std::string& name) {
+  const std::string p = "rounds[]." + name;
+  std::vector<std::string_view> params;
+  for (const RoundAxis& a : round_axes()) params.push_back(a.key);
+  keys.push_back({.path = p, .type = KeyType::table, .unit = "",
+                  .doc = "{ param = \"<parameter>\", min = …, max = …, points = 5 }: a swept parameter",
+                  .required = true, .expected = "{param, min, max, points}"});
+  keys.push_back({.path = p + ".param", .type = KeyType::choice, .unit = "", .choices = params,
+                  .doc = "the parameter swept (the two of x and y differ)", .access = param_access<A>(),
+                  .required = true, .choice_noun = "parameter"});
+  for (std::string_view end : {"min", "max"}) {
+    keys.push_back({.path = p + "." + std::string(end), .type = KeyType::number_or_round, .unit = "the parameter's",
+                    .doc = std::string(end == "min" ? "lower" : "upper") +
+                           " end: a number (the two literal ends min < max) or an earlier round's requirement",
+                    .access = end == "min" ? ref([](StudyConfig& c, int k) -> auto& { return (c.rounds[k].*A).min; })
+                                           : ref([](StudyConfig& c, int k) -> auto& { return (c.rounds[k].*A).max; }),
+                    .required = true, .expected = "a number or the name of an earlier round",
+                    .bounds_at = axis_bounds<A>, .needs = "param"});
+  }
+  keys.push_back({.path = p + ".points", .type = KeyType::integer, .unit = "", .bounds = in_closed(2.0, 1000.0),
+                  .doc = "grid points, uniformly spaced, both ends included; each point is one SEA trial per sample",
+                  .access = ref([](StudyConfig& c, int k) -> auto& { return (c.rounds[k].*A).points; })});
+}
+
+}  // namespace
+
+void add_round_keys(std::vector<ConfigKey>& keys) {
+  keys.push_back({.path = "rounds", .type = KeyType::table_array, .unit = "", .bounds = in_closed(1.0, 100.0),
+                  .doc = "the SEA sweeps, run in order; when given they replace the paper's three",
+                  .access = {[](const StudyConfig& c, int) -> ConfigValue {
+                               return static_cast<std::int64_t>(c.rounds.size());
+                             },
+                             [](StudyConfig& c, int, const ConfigValue& v) {
+                               c.rounds.assign(static_cast<std::size_t>(std::get<std::int64_t>(v)), {});
+                             }},
+                  .expected = "1 to 100 [[rounds]] tables", .default_doc = "the paper's rounds I, II, III"});
+  keys.push_back({.path = "rounds[].name", .type = KeyType::string, .unit = "",
+                  .doc = "unique; 1–64 of A-Z a-z 0-9 _ - (it names the file round-<name>.csv)",
+                  .access = ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].name; }), .required = true,
+                  .expected = "a round name of 1 to 64 characters A-Z, a-z, 0-9, _ or -",
+                  .check_string = check_round_name, .default_doc = "required"});
+  add_axis<&study::RoundSpec::x>(keys, "x");
+  add_axis<&study::RoundSpec::y>(keys, "y");
+  keys.push_back({.path = "rounds[].fixed", .type = KeyType::table, .unit = "",
+                  .doc = "{ <parameter> = value, <parameter> = value }: exactly the two parameters not swept",
+                  .required = true, .expected = "the two parameters not swept, with values"});
+  const auto fixed = [&](SeaParam p, KeyAccess access) {
+    keys.push_back({.path = "rounds[].fixed." + std::string(round_axis(p).key), .type = KeyType::number_or_round,
+                    .unit = round_axis(p).unit, .bounds = round_axis(p).bounds,
+                    .doc = "its value when not swept: a number or an earlier round's requirement", .access = access,
+                    .expected = "a number or the name of an earlier round"});
+  };
+  fixed(SeaParam::omega_n, fixed_access<SeaParam::omega_n>());
+  fixed(SeaParam::xi, fixed_access<SeaParam::xi>());
+  fixed(SeaParam::ks, fixed_access<SeaParam::ks>());
+  fixed(SeaParam::rho, fixed_access<SeaParam::rho>());
+  keys.push_back({.path = "rounds[].criterion", .type = KeyType::table, .unit = "",
+                  .doc = "how a grid point passes (below)", .default_doc = "{ kind = \"reduction_min\", value = 0.939 }"});
+  keys.push_back({.path = "rounds[].criterion.kind", .type = KeyType::choice, .unit = "",
+                  .choices = {"rmse_max_m", "reduction_min", "rmse_of_round"}, .doc = "the kind of bound (below)",
+                  .access = {ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].criterion.kind; }).get,
+                             [](StudyConfig& c, int k, const ConfigValue& v) {
+                               from_value(v, c.rounds[k].criterion.kind);
+                               if (c.rounds[k].criterion.kind == study::Criterion::Kind::rmse_of_round)
+                                 c.rounds[k].criterion.value = 0.0;
+                             }},
+                  .required = true});
+  keys.push_back({.path = "rounds[].criterion.value", .type = KeyType::number, .unit = "– or m",
+                  .doc = "reduction_min: the fraction in (0, 1); rmse_max_m: the RMSE in m, up to 1 m (a leg length)",
+                  .access = {[](const StudyConfig& c, int k) -> ConfigValue {
+                               const auto& cr = c.rounds[k].criterion;
+                               if (cr.kind == study::Criterion::Kind::rmse_of_round) return std::monostate{};
+                               return cr.value;
+                             },
+                             ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].criterion.value; }).set},
+                  .bounds_at = criterion_value_bounds, .needs = "kind"});
+  keys.push_back({.path = "rounds[].criterion.round", .type = KeyType::string, .unit = "",
+                  .doc = "an earlier round: reduction_min's reference grid, or rmse_of_round's bound",
+                  .access = {[](const StudyConfig& c, int k) -> ConfigValue {
+                               const auto& r = c.rounds[k].criterion.round;
+                               return r.empty() ? ConfigValue{} : ConfigValue{r};
+                             },
+                             ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].criterion.round; }).set},
+                  .expected = "the name of an earlier round"});
+  const auto requirement = [&](SeaParam p, KeyAccess access) {
+    keys.push_back({.path = "requirements." + std::string(round_axis(p).key), .type = KeyType::choice, .unit = "",
+                    .choices = {"higher", "lower"}, .doc = "which way " + std::string(round_axis(p).key) +
+                                                           " is harder to build", .access = access});
+  };
+  requirement(SeaParam::omega_n, ref([](StudyConfig& c, int) -> auto& { return c.demanding[0]; }));
+  requirement(SeaParam::xi, ref([](StudyConfig& c, int) -> auto& { return c.demanding[1]; }));
+  requirement(SeaParam::ks, ref([](StudyConfig& c, int) -> auto& { return c.demanding[2]; }));
+  requirement(SeaParam::rho, ref([](StudyConfig& c, int) -> auto& { return c.demanding[3]; }));
+  keys.push_back({.path = "output.dir", .type = KeyType::string, .unit = "",
+                  .doc = "where `seareq run` writes; `seareq run -o DIR` overrides it",
+                  .access = ref([](StudyConfig& c, int) -> auto& { return c.output_dir; }),
+                  .expected = "a non-empty path", .check_string = check_dir});
+}
+
+}  // namespace detail
+}  // namespace seareq::io

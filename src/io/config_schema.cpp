@@ -1,0 +1,386 @@
+// The generic functions over the key table: paths, checking one value, TOML values, key-path get/set.
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "config_detail.hpp"
+#include "config_keys.hpp"
+#include "seareq/core/error.hpp"
+
+namespace seareq::io {
+
+std::span<const ConfigKey> config_keys() {
+  static const std::vector<ConfigKey> keys = [] {
+    std::vector<ConfigKey> k;
+    detail::add_robot_keys(k);
+    detail::add_control_keys(k);
+    detail::add_shooting_keys(k);
+    detail::add_sea_keys(k);
+    detail::add_round_keys(k);
+    return k;
+  }();
+  return keys;
+}
+
+const ConfigKey* find_key(std::string_view table_path) {
+  static const std::map<std::string, const ConfigKey*, std::less<>> by_path = [] {
+    std::map<std::string, const ConfigKey*, std::less<>> m;
+    for (const ConfigKey& key : config_keys()) m[key.path] = &key;
+    return m;
+  }();
+  const auto it = by_path.find(table_path);
+  return it == by_path.end() ? nullptr : it->second;
+}
+
+namespace {
+
+// A number as messages print it, and integers without a fraction.
+std::string bound_text(double v) { return format_number(v); }
+
+}  // namespace
+
+std::string expected_number(const Bounds& b) {
+  const bool has_lo = std::isfinite(b.lo), has_hi = std::isfinite(b.hi);
+  std::string s = "a finite number";
+  if (has_lo) s += (b.lo_open ? " > " : " >= ") + bound_text(b.lo);
+  if (has_lo && has_hi) s += " and";
+  if (has_hi) s += (b.hi_open ? " < " : " <= ") + bound_text(b.hi);
+  return s;
+}
+
+namespace detail {
+
+std::string concrete(std::string_view table_path, int index) {
+  std::string s(table_path);
+  if (const auto at = s.find("[]"); at != std::string::npos) s.replace(at, 2, std::string("[").append(std::to_string(index)).append("]"));
+  return s;
+}
+
+std::pair<std::string, int> normalize(std::string_view path) {
+  const auto open = path.find('[');
+  if (open == std::string_view::npos) return {std::string(path), -1};
+  const auto close = path.find(']', open);
+  if (close == std::string_view::npos || close == open + 1) return {std::string(path), -1};
+  int index = 0;
+  for (std::size_t i = open + 1; i < close; ++i) {
+    const char ch = path[i];
+    if (ch < '0' || ch > '9' || index > 100000000) return {std::string(path), -1};
+    index = index * 10 + (ch - '0');
+  }
+  return {std::string(path.substr(0, open + 1)).append(path.substr(close)), index};
+}
+
+std::string_view parent_of(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? std::string_view{} : path.substr(0, dot);
+}
+
+std::string_view leaf_of(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+std::string_view array_of(std::string_view table_path) {
+  const auto at = table_path.find("[]");
+  return at == std::string_view::npos ? std::string_view{} : table_path.substr(0, at);
+}
+
+std::string type_name(const ConfigValue& v) {
+  switch (v.index()) {
+    case 0: return "nothing";
+    case 1: return "a boolean";
+    case 2: return "an integer";
+    case 3: return "a float";
+    case 4: return "a string";
+    default: return "an array";
+  }
+}
+
+std::string in_quotes(std::string_view s) { return std::string("\"").append(s).append("\""); }
+
+namespace {
+
+std::string join_choices(const ConfigKey& key) {
+  std::string out;
+  for (std::size_t k = 0; k < key.choices.size(); ++k) {
+    if (k > 0) out += (k + 1 == key.choices.size()) ? " or " : ", ";
+    out += in_quotes(key.choices[k]);
+  }
+  return out;
+}
+
+std::string integer_text(const Bounds& b) {
+  return "an integer in [" + std::to_string(static_cast<long long>(b.lo)) + ", " +
+         std::to_string(static_cast<long long>(b.hi)) + "]";
+}
+
+// A number within bounds, or what is wrong with it.
+std::optional<Problem> check_number(const Bounds& b, double v, const std::string& expected) {
+  if (!std::isfinite(v) || !b.contains(v)) return Problem{format_number(v) + " is out of range", expected, ""};
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string expected_text(const ConfigKey& key, const std::optional<Bounds>& bounds) {
+  const Bounds b = bounds.value_or(key.bounds);
+  switch (key.type) {
+    case KeyType::number: return expected_number(b);
+    case KeyType::integer: return integer_text(b);
+    case KeyType::boolean: return "true or false";
+    case KeyType::choice: return join_choices(key);
+    case KeyType::range: return "[min, max] with min < max, each " + expected_number(b);
+    case KeyType::number_or_round: return expected_number(b) + " or the name of an earlier round";
+    case KeyType::table: return key.expected.empty() ? "a table" : std::string(key.expected);
+    case KeyType::string:
+    case KeyType::table_array: return std::string(key.expected);
+  }
+  return "";
+}
+
+std::optional<Bounds> bounds_for(const ConfigKey& key, const study::StudyConfig& config, int index) {
+  return key.bounds_at != nullptr ? key.bounds_at(config, index) : std::optional<Bounds>{key.bounds};
+}
+
+std::optional<Problem> accept(const ConfigKey& key, const std::optional<Bounds>& bounds, const ConfigValue& given,
+                              const std::string& given_type, ConfigValue& out) {
+  const Bounds b = bounds.value_or(key.bounds);
+  const std::string expected = expected_text(key, bounds);
+  const auto wrong_type = [&](const std::string& wanted) {
+    return Problem{given_type + " is not " + wanted, expected, ""};
+  };
+  switch (key.type) {
+    case KeyType::number: {
+      double v;
+      if (const auto* d = std::get_if<double>(&given)) v = *d;
+      else if (const auto* i = std::get_if<std::int64_t>(&given)) v = static_cast<double>(*i);
+      else return wrong_type("a number");
+      if (auto p = check_number(b, v, expected)) return p;
+      out = v;
+      return std::nullopt;
+    }
+    case KeyType::integer: {
+      const auto* i = std::get_if<std::int64_t>(&given);
+      if (i == nullptr) return wrong_type("an integer");
+      if (static_cast<double>(*i) < b.lo || static_cast<double>(*i) > b.hi)
+        return Problem{std::to_string(*i) + " is out of range", expected, ""};
+      out = *i;
+      return std::nullopt;
+    }
+    case KeyType::boolean:
+      if (!std::holds_alternative<bool>(given)) return wrong_type("a boolean");
+      out = given;
+      return std::nullopt;
+    case KeyType::choice: {
+      const auto* s = std::get_if<std::string>(&given);
+      if (s == nullptr) return wrong_type("a string");
+      for (std::size_t k = 0; k < key.choices.size(); ++k) {
+        if (*s == key.choices[k]) {
+          out = static_cast<std::int64_t>(k);
+          return std::nullopt;
+        }
+      }
+      return Problem{"unknown " + std::string(key.choice_noun) + " " + in_quotes(*s), expected, ""};
+    }
+    case KeyType::string: {
+      const auto* s = std::get_if<std::string>(&given);
+      if (s == nullptr) return wrong_type("a string");
+      if (key.check_string != nullptr) {
+        if (std::string what = key.check_string(*s); !what.empty()) return Problem{what, expected, ""};
+      }
+      out = *s;
+      return std::nullopt;
+    }
+    case KeyType::range: {
+      const auto* r = std::get_if<std::array<double, 2>>(&given);
+      if (r == nullptr) return wrong_type("an array");
+      for (int end = 0; end < 2; ++end) {
+        if (auto p = check_number(b, (*r)[end], expected_number(b))) {
+          p->suffix = std::string("[").append(std::to_string(end)).append("]");
+          return p;
+        }
+      }
+      if (!((*r)[0] < (*r)[1]))
+        return Problem{"min " + format_number((*r)[0]) + " is not below max " + format_number((*r)[1]), expected, ""};
+      out = *r;
+      return std::nullopt;
+    }
+    case KeyType::number_or_round: {
+      if (const auto* s = std::get_if<std::string>(&given)) {
+        out = *s;
+        return std::nullopt;
+      }
+      double v;
+      if (const auto* d = std::get_if<double>(&given)) v = *d;
+      else if (const auto* i = std::get_if<std::int64_t>(&given)) v = static_cast<double>(*i);
+      else return Problem{given_type + " is not a number or a round name", expected, ""};
+      if (auto p = check_number(b, v, expected_number(b))) return p;
+      out = v;
+      return std::nullopt;
+    }
+    case KeyType::table:
+    case KeyType::table_array: return wrong_type("a table");
+  }
+  return std::nullopt;
+}
+
+void finish(study::StudyConfig& config) {
+  auto& chain = config.leg.chain;
+  chain = leg::make_chain<3>(chain.links, chain.body_mass_kg, chain.gravity_m_s2);
+}
+
+namespace {
+
+// Shortest round-trip form, always with a '.' or exponent so TOML reads it back as a float.
+std::string toml_number(double v) {
+  std::string s = format_number(v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+// A TOML basic string; every control character (U+0000–U+001F and U+007F, which TOML forbids raw) escaped.
+std::string toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20 || u == 0x7f) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(u));
+      out += buffer;
+    } else {
+      out += ch;
+    }
+  }
+  out += '"';
+  return out;
+}
+
+}  // namespace
+
+std::string toml_value(const ConfigKey& key, const ConfigValue& value) {
+  if (key.type == KeyType::choice) return toml_string(key.choices[static_cast<std::size_t>(std::get<std::int64_t>(value))]);
+  switch (value.index()) {
+    case 1: return std::get<bool>(value) ? "true" : "false";
+    case 2: return std::to_string(std::get<std::int64_t>(value));
+    case 3: return toml_number(std::get<double>(value));
+    case 4: return toml_string(std::get<std::string>(value));
+    case 5: {
+      const auto& r = std::get<std::array<double, 2>>(value);
+      return std::string("[").append(toml_number(r[0])).append(", ").append(toml_number(r[1])).append("]");
+    }
+    default: return "";
+  }
+}
+
+}  // namespace detail
+
+namespace {
+
+// The key a concrete path names, with its element index; throws for a path that names no key or element.
+std::pair<const ConfigKey*, int> resolve(const study::StudyConfig& config, std::string_view path) {
+  const auto [table_path, index] = detail::normalize(path);
+  const ConfigKey* key = find_key(table_path);
+  if (key == nullptr || (table_path.find("[]") != std::string::npos) != (index >= 0))
+    throw InputError(std::string(path), "(no such key)", "a key path of docs/config.md, e.g. sampling.n");
+  if (index >= 0) {
+    const ConfigKey* array = find_key(detail::array_of(table_path));
+    const auto count = std::get<std::int64_t>(array->access.get(config, -1));
+    if (index >= count)
+      throw InputError(std::string(path), "(no such element)",
+                       "an index below " + std::to_string(count) + ", the number of " + array->path + " entries");
+  }
+  return {key, index};
+}
+
+}  // namespace
+
+ConfigValue get(const study::StudyConfig& config, std::string_view path) {
+  const auto [key, index] = resolve(config, path);
+  if (key->type == KeyType::table) throw InputError(std::string(path), "(a table)", "a key inside it");
+  ConfigValue v = key->access.get(config, index);
+  if (key->type == KeyType::choice && std::holds_alternative<std::int64_t>(v))
+    return std::string(key->choices[static_cast<std::size_t>(std::get<std::int64_t>(v))]);
+  return v;
+}
+
+void set(study::StudyConfig& config, std::string_view path, const ConfigValue& value) {
+  const std::pair<std::string, ConfigValue> one{std::string(path), value};
+  set(config, std::span(&one, 1));
+}
+
+void set(study::StudyConfig& config, std::span<const std::pair<std::string, ConfigValue>> values) {
+  study::StudyConfig c = config;
+  std::vector<std::string> lines;
+  std::set<std::string> given;
+  const auto error = [&](const std::string& path, const std::string& what, const std::string& expected) {
+    lines.push_back("key '" + path + "': " + what + "; expected " + expected);
+  };
+  for (const auto& [path, value] : values) {
+    const auto [key, index] = resolve(c, path);
+    ConfigValue accepted;
+    if (key->type == KeyType::table || key->type == KeyType::table_array) {
+      if (key->type == KeyType::table_array && std::holds_alternative<std::int64_t>(value) &&
+          key->bounds.contains(static_cast<double>(std::get<std::int64_t>(value)))) {
+        key->access.set(c, index, value);  // a new count: fresh entries
+        continue;
+      }
+      error(path, detail::type_name(value) + " cannot be set here", "a key inside it, or a number of entries " +
+            detail::expected_text(*key, std::nullopt));
+      continue;
+    }
+    const auto bounds = detail::bounds_for(*key, c, index);
+    if (!bounds) {
+      given.insert(path);  // not used with the other keys' values: the checks across keys say why
+      continue;
+    }
+    if (auto p = detail::accept(*key, bounds, value, detail::type_name(value), accepted)) {
+      error(path + p->suffix, p->what, p->expected);
+      continue;
+    }
+    key->access.set(c, index, accepted);
+    given.insert(path);
+  }
+  // Every key that has a value now counts as given and is checked again, as a loaded file's would be: a value
+  // set here may change what another key allows (a round's x.param the range of its x.min).
+  if (lines.empty()) {
+    for (const ConfigKey& key : config_keys()) {
+      if (key.type == KeyType::table || key.type == KeyType::table_array) continue;
+      const std::string_view array = detail::array_of(key.path);
+      const std::int64_t count = array.empty() ? 1 : std::get<std::int64_t>(find_key(array)->access.get(c, -1));
+      for (int k = 0; k < count; ++k) {
+        const int index = array.empty() ? -1 : k;
+        const std::string path = detail::concrete(key.path, index);
+        const ConfigValue v = get(c, path);
+        if (std::holds_alternative<std::monostate>(v)) continue;
+        given.insert(path);
+        const auto bounds = detail::bounds_for(key, c, index);
+        ConfigValue unused;
+        if (!bounds) continue;
+        if (auto p = detail::accept(key, bounds, v, detail::type_name(v), unused))
+          error(path + p->suffix, p->what, p->expected);
+      }
+    }
+  }
+  if (lines.empty()) {
+    // A table counts as given: set() sees the resolved config, where every table is there.
+    const auto is_given = [&](const std::string& p) {
+      if (given.contains(p)) return true;
+      const ConfigKey* k = find_key(detail::normalize(p).first);
+      return k != nullptr && (k->type == KeyType::table || k->type == KeyType::table_array);
+    };
+    detail::check_across_keys(c, {is_given, [](const std::string&) { return false; }, error});
+  }
+  if (!lines.empty()) {
+    std::string message;
+    for (const std::string& line : lines) message.append(message.empty() ? "" : "\n").append(line);
+    throw InputError(message);
+  }
+  detail::finish(c);
+  config = std::move(c);
+}
+
+}  // namespace seareq::io

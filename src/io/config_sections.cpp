@@ -1,0 +1,72 @@
+// The prose of docs/config.md around the key tables (the tables themselves come from config_keys*.cpp).
+#include "config_keys.hpp"
+
+namespace seareq::io {
+
+std::span<const ConfigSection> config_sections() {
+  static const std::array<ConfigSection, 14> sections{{
+      {"", "The study config",
+       R"(`seareq run CONFIG` reads a TOML file; `seareq run` alone runs the paper study, which is also what
+`seareq config --defaults` prints and what `examples/paper.toml` spells out with a source for every value.
+Every key is optional: an absent key takes the default below, so an empty file is the paper study. A
+`[[rounds]]` list, when present, replaces the paper's three rounds. `seareq config FILE` checks a file and
+prints it fully resolved; every run writes that resolved form to `DIR/config.toml`, which reproduces the run.
+This page is generated from the key table of the source (`seareq config --markdown`).
+
+Problems are all reported at once, one per line, and nothing is written:
+
+    study.toml:4:16: key 'robot.body_mass_kg': -3 is out of range; expected a finite number > 0 and <= 1000
+
+Units are in the key names (`_m`, `_kg`, `_deg`, `_hz`, `_per_s` …). Ranges: `(a, b)` open, `[a, b]` closed.
+Every number has a range that keeps one trial bounded in time and memory; the description says why.)",
+       ""},
+      {"robot", "[robot] — the leg (docs/method.md §4, paper Table 2)", "", ""},
+      {"robot.links[]", "[[robot.links]] — foot, shin, thigh",
+       R"(Exactly three tables, from the ground up. Absent: three paper links. Setting `mass_model`, `length_m`
+or `mass_kg` derives `com_offset_m` and `inertia_kg_m2` from the mass model unless they are given.)",
+       ""},
+      {"controller", "[controller] — impedance control (paper Eq. 3)", "", ""},
+      {"slip.box", "[slip.box] — the gaits sampled (paper Table 1)", "Each is `[min, max]` with min < max.", ""},
+      {"sampling", "[sampling] (docs/method.md §2)", "",
+       R"(With `method = "ihs"`, `n` is at most 23171: IHS costs O(n³) and sums its squared distances in 32 bits.)"},
+      {"shooting", "[shooting] — Shooting K (docs/method.md §3)", "", ""},
+      {"shooting.integration", "[shooting.integration] — the SLIP stance (stage 2)",
+       R"(`[shooting.integration]`, `[integration]` (the ideal leg, stage 3) and `[sea.integration]` (the SEA leg
+trials, stage 4) take the same keys. Their defaults differ by stage and were chosen by the accuracy study in
+bench/README.md: with each, every k_opt and every per-sample RMSE of the paper study changes by less than 1e-6
+relative against a 100× tighter tolerance. The ideal leg is the reference of every SEA run, so it is
+integrated tightly; the SEA run's steps are set by the SEA's own fast modes, which makes its trajectory
+accurate at a far looser tolerance. `initial_step_s` is at most `max_step_s`.)",
+       ""},
+      {"integration", "[integration] — the ideal leg (stage 3)", "", ""},
+      {"sea", "[sea] (docs/method.md §5)", "", ""},
+      {"sea.integration", "[sea.integration] — the SEA leg trials (stage 4)", "", ""},
+      {"rounds[]", "[[rounds]] — the SEA sweeps (docs/method.md §5–6)",
+       R"(Each round sweeps two of the four parameters on a grid and fixes the other two. A `min`, `max` or fixed
+value is a number within the parameter's range (below), or the name of an **earlier** round: that round's
+requirement on the same parameter (e.g. round II's `min = "I"` starts at round I's ωn*).)",
+       R"(The parameters a round sweeps, their ranges and which way each is harder to build by default:
+
+@AXES@
+
+Criterion kinds (docs/method.md §6):
+- `reduction_min`: `value` in (0, 1) (default 0.939), RMSE ≤ (1 − value)·RMSE at the least demanding corner of
+  this round's grid, or of round `round`'s grid when `round` names an earlier round.
+- `rmse_max_m`: `value` in (0, 1] metres (required), RMSE ≤ value; takes no `round`.
+- `rmse_of_round`: `round` (required, an earlier round): RMSE ≤ the pooled RMSE at that round's chosen corner;
+  takes no `value`.
+
+Default: the paper's rounds I (Table 3), II (Table 4) and III (Table 5); see `examples/paper.toml`.)"},
+      {"requirements", "[requirements] — which way each parameter is harder to build (docs/method.md §6)", "", ""},
+      {"output", "[output]", "",
+       R"(## What a run writes besides the results
+
+- `config.toml`: this config fully resolved (every key); `seareq run DIR/config.toml` reproduces the run.
+- `manifest.json`: seareq version, git revision (at configure time, or `"unknown"`), seed, the FNV-1a 64 hash of
+  `config.toml`, start and end time (UTC, ISO 8601), threads, per-stage wall and CPU times, counts per status.
+  It is the only file that changes from one identical run to the next.)"},
+  }};
+  return sections;
+}
+
+}  // namespace seareq::io

@@ -1,0 +1,126 @@
+#pragma once
+// One declaration per config key (issue 17): the table of every key of the study config, and the few generic
+// functions that read it. The loader (config.hpp), the writer (to_toml), docs/config.md (config_markdown),
+// the sweep axes (round_axes) and key-path access (get/set, for the Python API) all come from this table and
+// nowhere else. The table itself is in src/io/config_keys*.cpp ("Adding a key" at the top of config_keys.cpp).
+//
+// A key path names one value: "sampling.n", "slip.box.l0_m", "robot.links[0].mass_kg", "rounds[1].x.min".
+// In the table an element of a table array is written "[]" ("robot.links[].mass_kg").
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "seareq/study/config.hpp"
+
+namespace seareq::io {
+
+// A key's value, as get() returns it and set() takes it: nothing (an optional key not set), a boolean, an
+// integer, a number, a string (also a choice's name or a round name), or a [min, max] pair.
+using ConfigValue =
+    std::variant<std::monostate, bool, std::int64_t, double, std::string, std::array<double, 2>>;
+
+enum class KeyType {
+  number,           // a finite double within `bounds`
+  integer,          // an integer within `bounds`
+  boolean,          // true or false
+  choice,           // one of `choices` (a string)
+  string,           // a string, checked by `check_string` when given
+  range,            // [min, max], min < max, each within `bounds`
+  number_or_round,  // a number within the axis' bounds, or the name of an earlier round
+  table,            // a sub-table (only listed when it is required or documented on its own)
+  table_array,      // [[name]] tables; `bounds` is the number of entries
+};
+
+// Allowed numbers: lo and hi with open or closed ends (an infinite end is always open).
+struct Bounds {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = true;
+  bool hi_open = true;
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+};
+
+// Reads and writes one key of a StudyConfig. `index` is the table-array element ([k]) or −1. A choice is
+// passed as its index into `choices` (std::int64_t); get returns std::monostate for an optional key not set.
+struct KeyAccess {
+  ConfigValue (*get)(const study::StudyConfig& config, int index) = nullptr;
+  void (*set)(study::StudyConfig& config, int index, const ConfigValue& value) = nullptr;
+};
+
+struct ConfigKey {
+  std::string path{};                     // "robot.links[].mass_kg"
+  KeyType type{};
+  std::string_view unit{};                // "kg", "m/s²", "" for none
+  Bounds bounds{};                        // number, integer, range (each end), table_array (entries)
+  std::vector<std::string_view> choices{};  // choice: the names, in the order of the enum they stand for
+  std::string doc{};                      // one line: what it is, and why its range is what it is
+  KeyAccess access{};
+  bool required = false;                  // "missing" when its table is given without it
+  std::string_view expected = "";         // the "expected …" text when it is not the one made from the bounds
+  // A string's own check: what is wrong with `s`, or "" when it is fine.
+  std::string (*check_string)(std::string_view s) = nullptr;
+  // Bounds that depend on another key of the same table (named by `needs`): nullopt means "not used here".
+  std::optional<Bounds> (*bounds_at)(const study::StudyConfig& config, int index) = nullptr;
+  std::string_view needs = "";            // a sibling key this one is read after and skipped without
+  std::string_view default_doc = "";      // docs' default when it is not one value (e.g. "from mass_model")
+  std::optional<study::Demanding> demanding{};  // sweepable keys: which way is harder to build
+  std::string_view choice_noun = "value";  // a choice's message: "unknown value \"x\"" (or "parameter")
+};
+
+// Every key, in file order (the order the loader applies them and the writer writes them).
+std::span<const ConfigKey> config_keys();
+
+// The key with this table path ("robot.links[].mass_kg"), or nullptr.
+const ConfigKey* find_key(std::string_view table_path);
+
+// The parameters a [[rounds]] grid may sweep, with their units, allowed values and which way each is harder
+// to build by default ([requirements] overrides the direction). Today the four SEA parameters of Eq. 10.
+struct RoundAxis {
+  study::SeaParam param;
+  std::string_view key;  // "omega_n_hz"
+  std::string_view unit;
+  Bounds bounds;
+  study::Demanding demanding;
+  std::string_view doc;
+};
+std::span<const RoundAxis> round_axes();
+const RoundAxis& round_axis(study::SeaParam param);
+
+// The section headings of docs/config.md: a table path prefix ("robot", "[[rounds]]"), its title and the
+// prose that goes before (intro) and after (notes) its table of keys.
+struct ConfigSection {
+  std::string_view prefix;
+  std::string_view title;
+  std::string_view intro;
+  std::string_view notes;
+};
+std::span<const ConfigSection> config_sections();
+
+// The "expected …" text of a number with these bounds, as the messages print it ("a finite number > 0").
+std::string expected_number(const Bounds& bounds);
+
+// Key-path access (the Python API's): the value at `path` ("robot.links[0].mass_kg"). Throws InputError
+// for a path that names no key (or an element that does not exist).
+ConfigValue get(const study::StudyConfig& config, std::string_view path);
+
+// Sets the value at `path` and checks the whole config as the loader does (type, range, then the checks
+// across keys); on any problem throws InputError with the loader's message ("key 'sampling.n': …; expected …")
+// and leaves `config` unchanged. The overload sets several keys at once and checks once (e.g. a round's x.param
+// and fixed values together). A number key accepts an integer value.
+void set(study::StudyConfig& config, std::string_view path, const ConfigValue& value);
+void set(study::StudyConfig& config, std::span<const std::pair<std::string, ConfigValue>> values);
+
+// docs/config.md: every key with its unit, default, allowed values and description (seareq config --markdown).
+std::string config_markdown();
+
+}  // namespace seareq::io

@@ -77,12 +77,12 @@ template <class T>
 void add_tolerances(std::vector<ConfigKey>& keys, std::string_view table, std::string_view stage) {
   const std::string t(table);
   const std::string abs_doc = "absolute error per step, in state units (" + std::string(stage) +
-                              "); above 0.01 the result is meaningless, far below 1e-14 steps only shrink to "
-                              "round-off and the stepper stops with a status";
+                              "); above 0.01 the result is meaningless, below 1e-14 steps shrink to round-off and "
+                              "a trial never ends (1e-300 ran for minutes in 8 GB)";
   const std::string rel_doc = "relative error per step (" + std::string(stage) + "); bounds as abs_tol";
-  keys.push_back({.path = t + ".abs_tol", .type = KeyType::number, .unit = "", .bounds = in_open_closed(0.0, 0.01),
+  keys.push_back({.path = t + ".abs_tol", .type = KeyType::number, .unit = "", .bounds = in_closed(1e-14, 0.01),
                   .doc = abs_doc, .access = ref([](StudyConfig& c, int) -> auto& { return T{}(c).abs; })});
-  keys.push_back({.path = t + ".rel_tol", .type = KeyType::number, .unit = "", .bounds = in_open_closed(0.0, 0.01),
+  keys.push_back({.path = t + ".rel_tol", .type = KeyType::number, .unit = "", .bounds = in_closed(1e-14, 0.01),
                   .doc = rel_doc, .access = ref([](StudyConfig& c, int) -> auto& { return T{}(c).rel; })});
   keys.push_back({.path = t + ".initial_step_s", .type = KeyType::number, .unit = "s", .bounds = in_closed(1e-9, 0.1),
                   .doc = "first step tried (the stepper adapts it), at most max_step_s; 1 ns to 0.1 s",
@@ -136,7 +136,7 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
        return c.leg.chain.links[k].length_m;
      }).get, set_link_length}, .default_doc = "0.25"},
     {.path = "robot.links[].mass_kg", .type = KeyType::number, .unit = "kg", .bounds = in_closed(1e-3, 500.0),
-     .doc = "1 g to 500 kg: a lighter link makes the leg's mass matrix near-singular and its dynamics stiff",
+     .doc = "1 g to 500 kg; a massless link would leave the leg's mass matrix singular",
      .access = {ref([](StudyConfig& c, int k) -> auto& { return c.leg.chain.links[k].mass_kg; }).get,
                 set_link_mass}, .default_doc = "0.5"},
     {.path = "robot.links[].com_offset_m", .type = KeyType::number, .unit = "m", .bounds = in_closed(0.0, 5.0),

@@ -42,6 +42,12 @@ std::string bound_text(double v) { return format_number(v); }
 
 std::string expected_number(const Bounds& b) {
   const bool has_lo = std::isfinite(b.lo), has_hi = std::isfinite(b.hi);
+  // A positive floor (a tolerance, a step) is there to bound the work: say "> 0" first, then the interval.
+  if (has_lo && has_hi && b.lo > 0.0) {
+    return std::string("a finite number > 0 and in ")
+        .append(b.lo_open ? "(" : "[").append(bound_text(b.lo)).append(", ").append(bound_text(b.hi))
+        .append(b.hi_open ? ")" : "]");
+  }
   std::string s = "a finite number";
   if (has_lo) s += (b.lo_open ? " > " : " >= ") + bound_text(b.lo);
   if (has_lo && has_hi) s += " and";

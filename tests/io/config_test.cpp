@@ -310,6 +310,8 @@ TEST(ConfigErrors, BoundedWork) {
   // The values of issue 12 that ran for minutes or took gigabytes are refused, with the key and its range.
   const std::pair<const char*, const char*> cases[] = {
       {"[integration]\nmax_step_s = 1e-300\n", "key 'integration.max_step_s': 1e-300 is out of range"},
+      {"[sea.integration]\nrel_tol = 1e-300\n",
+       "key 'sea.integration.rel_tol': 1e-300 is out of range; expected a finite number > 0 and in [1e-14, 0.01]"},
       {"[shooting]\nk_dimless_max = 1e300\n", "key 'shooting.k_dimless_max': 1e+300 is out of range"},
       {"[[robot.links]]\nmass_kg = 2147483648.0\n[[robot.links]]\n[[robot.links]]\n",
        "key 'robot.links[0].mass_kg': 2147483648 is out of range"},

@@ -1,7 +1,8 @@
 #pragma once
 // The study's config file (TOML, issue 6 items 1–2): every parameter of the method (docs/method.md) has a key, named with its
 // unit; a key that is absent takes the paper study's value (study::paper_study()), so an empty file is the
-// paper study. docs/config.md lists every key with its unit, default and allowed range.
+// paper study. Every key is one entry of the key table (config_schema.hpp; the entries are in
+// src/io/config_keys*.cpp), from which the loader, to_toml and docs/config.md are made.
 //
 // Layout (tables in file order):
 //   [robot]           g_m_s2, body_mass_kg, mass_model, posture, knee, min_fold_deg
@@ -32,10 +33,12 @@
 
 namespace seareq::io {
 
-// Parses and validates TOML text; `source` is the file name the messages start with.
+// Parses and validates TOML text; `source` is the file name the messages start with. The single entry point
+// of every config text (files, tests, the fuzz target).
 study::StudyConfig load_config_text(std::string_view text, const std::string& source);
 
-// Reads and loads a config file; an unreadable file is an InputError too.
+// Reads and loads a config file; an unreadable file, a directory, a device or a file over 1 MiB is an
+// InputError too ("FILE:1:1: not a regular file; expected a readable TOML file").
 study::StudyConfig load_config_file(const std::filesystem::path& path);
 
 // The complete config as TOML, every key spelled out: load_config_text(to_toml(c)) reproduces c exactly

@@ -4,40 +4,90 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 
+#include "level_grid.hpp"
 #include "validate.hpp"
 
 namespace seareq::sampling {
 
 namespace {
 
+// In place, states[j] becomes MinimalStandardRng::int_of_state(states[j], 0, count − 1 − j): the pool position
+// of the j-th draw of a pass without replacement from the end of a pool of `count` entries. The same arithmetic,
+// but with 32-bit truncation (|x| ≤ count < 2³¹), so that the loop vectorises.
+void positions_of_states(std::int32_t* states, int count) {
+  for (int j = 0; j < count; ++j) {
+    const double r = static_cast<double>(states[j]) * kUnitScale;
+    const double b = static_cast<double>(count - 1 - j);
+    const double x = (1.0 - r) * (0.0 - 0.5) + r * (b + 0.5);
+    const auto whole = static_cast<std::int32_t>(x);
+    const double fraction = x - static_cast<double>(whole);
+    const std::int32_t value = whole + (fraction >= 0.5 ? 1 : 0) - (fraction <= -0.5 ? 1 : 0);
+    const std::int32_t last = count - 1 - j;
+    states[j] = value < 0 ? 0 : (value > last ? last : value);
+  }
+}
+
+// The reference's score of a candidate whose nearest chosen point is at squared distance sum_sq. Levels are
+// integers, so sum_sq is exact, and sqrt is correctly rounded: this is bit for bit the reference's gap.
+double gap_of(std::int64_t sum_sq, double d_opt) { return std::abs(std::sqrt(static_cast<double>(sum_sq)) - d_opt); }
+
+// The squared distances s ∈ [lo, hi] whose gap is below best_gap: the only ones with which a later candidate can
+// displace the best (strict <, so ties keep the lowest index, as the reference does). They form one interval of
+// integers because the computed gap is non-increasing in s while √s ≤ d_opt and non-decreasing after (sqrt,
+// the subtraction and abs are monotone in floating point). Empty (lo > hi) when no s can beat best_gap.
+struct BeatingWindow {
+  std::int64_t lo = 0;
+  std::int64_t hi = 0;
+};
+
+BeatingWindow beating_window(double best_gap, double d_opt, std::int64_t s_max) {
+  if (!(best_gap < std::numeric_limits<double>::infinity())) return {0, s_max};
+  // The smallest gap is at ⌊d_opt²⌋ or ⌈d_opt²⌉: consecutive squares' roots differ by ≈ 1/(2 d_opt), far more
+  // than the rounding of d_opt², so a neighbourhood of ±2 around the rounded square holds it.
+  const std::int64_t centre = std::clamp<std::int64_t>(std::llround(d_opt * d_opt), 0, s_max);
+  std::int64_t s_min = centre;
+  for (std::int64_t s = std::max<std::int64_t>(0, centre - 2); s <= std::min(s_max, centre + 2); ++s) {
+    if (gap_of(s, d_opt) < gap_of(s_min, d_opt)) s_min = s;
+  }
+  if (!(gap_of(s_min, d_opt) < best_gap)) return {1, 0};
+  // Binary searches for the two ends; the predicate is monotone on each side of s_min.
+  std::int64_t below = -1, inside = s_min;  // gap(below) ≥ best_gap (or −1), gap(inside) < best_gap
+  while (inside - below > 1) {
+    const std::int64_t mid = below + (inside - below) / 2;
+    (gap_of(mid, d_opt) < best_gap ? inside : below) = mid;
+  }
+  const std::int64_t lo = inside;
+  std::int64_t last = s_min, above = s_max + 1;  // gap(last) < best_gap, gap(above) ≥ best_gap (or s_max + 1)
+  while (above - last > 1) {
+    const std::int64_t mid = last + (above - last) / 2;
+    (gap_of(mid, d_opt) < best_gap ? last : above) = mid;
+  }
+  return {lo, last};
+}
+
 // The candidate whose distance to the nearest chosen point is closest to d_opt; the lowest index among ties
-// (strict <), as the reference does. chosen_by_dim[d·n + j] is dimension d of the j-th chosen point (j < m).
-// Levels are integers, so the squared distances are exact in 32-bit arithmetic (ihs_levels checks that
-// dims·(n−1)² fits), and sqrt is monotone and correctly rounded: the square root of the smallest squared
-// distance is exactly the reference's smallest distance. Dimension-major, so the inner loop vectorises.
-int closest_to_optimal(const std::vector<int>& candidates, int n_candidates, int dims,
-                       const std::vector<std::int32_t>& chosen_by_dim, int n, int m, double d_opt,
-                       std::vector<std::int32_t>& sum_sq) {
+// (strict <), exactly as scoring every candidate against every chosen point would. Candidates are taken in
+// index order, and each asks the grid only for a nearest squared distance inside the window that could still
+// beat the best so far: most are dismissed by one close chosen point, or by an empty ball around them.
+int closest_to_optimal(const std::vector<std::int32_t>& candidates, int n_candidates, int dims,
+                       const detail::LevelGrid& chosen, double d_opt, std::int64_t s_max) {
   double best_gap = std::numeric_limits<double>::infinity();
   int best = 0;
-  for (int k = 0; k < n_candidates; ++k) {
-    std::fill(sum_sq.begin(), sum_sq.begin() + m, 0);
-    for (int d = 0; d < dims; ++d) {
-      const std::int32_t c = candidates[static_cast<std::size_t>(k) * dims + d];
-      const std::int32_t* column = &chosen_by_dim[static_cast<std::size_t>(d) * n];
-      for (int j = 0; j < m; ++j) {
-        const std::int32_t delta = c - column[j];
-        sum_sq[j] += delta * delta;
-      }
-    }
-    const std::int32_t min_sum_sq = *std::min_element(sum_sq.begin(), sum_sq.begin() + m);
-    const double gap = std::abs(std::sqrt(static_cast<double>(min_sum_sq)) - d_opt);
-    if (gap < best_gap) {
-      best_gap = gap;
-      best = k;
-    }
+  BeatingWindow window = beating_window(best_gap, d_opt, s_max);
+  constexpr int kHeaderAhead = 16, kListAhead = 8;  // candidates ahead whose memory is requested
+  const auto at = [&](int k) { return &candidates[static_cast<std::size_t>(k) * dims]; };
+  for (int k = 0; k < n_candidates && window.lo <= window.hi; ++k) {
+    if (k + kHeaderAhead < n_candidates) chosen.prefetch_list_header(at(k + kHeaderAhead));
+    if (k + kListAhead < n_candidates) chosen.prefetch_list(at(k + kListAhead));
+    const std::int64_t sum_sq =
+        chosen.nearest_sq_within(&candidates[static_cast<std::size_t>(k) * dims], window.lo, window.hi);
+    if (sum_sq == detail::LevelGrid::kOutside) continue;
+    best_gap = gap_of(sum_sq, d_opt);
+    best = k;
+    window = beating_window(best_gap, d_opt, s_max);
   }
   return best;
 }
@@ -50,19 +100,24 @@ int ihs_max_n(int dims) {
   return static_cast<int>(std::min(limit, 2147483647.0));
 }
 
+int ihs_max_duplication(int dims, int n) {
+  return static_cast<int>(kIhsMaxCandidateCoordinates / (static_cast<std::int64_t>(std::max(dims, 1)) * std::max(n, 1)));
+}
+
 std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng) {
   detail::require_at_least_one("dims", dims);
   detail::require_at_least_one("n", n);
   detail::require_at_least_one("duplication", duplication);
-  if (duplication > std::numeric_limits<int>::max() / n) {
-    throw InputError("duplication", std::to_string(duplication),
-                     "an integer in [1, " + std::to_string(std::numeric_limits<int>::max() / n) + "] for n = " +
-                         std::to_string(n) + " (duplication * n must fit in an int)");
-  }
   if (n > ihs_max_n(dims)) {
     throw InputError("n", std::to_string(n),
                      "an integer in [1, " + std::to_string(ihs_max_n(dims)) + "] for IHS in " + std::to_string(dims) +
                          " dimensions (squared distances are summed in 32 bits)");
+  }
+  if (const std::int64_t max_duplication = ihs_max_duplication(dims, n); duplication > max_duplication) {
+    throw InputError("duplication", std::to_string(duplication),
+                     "an integer in [1, " + std::to_string(max_duplication) + "] for n = " + std::to_string(n) +
+                         " in " + std::to_string(dims) + " dimensions (duplication * n * dims <= " +
+                         std::to_string(kIhsMaxCandidateCoordinates) + " candidate coordinates)");
   }
   const auto cell = [dims](int slot, int d) { return static_cast<std::size_t>(slot - 1) * dims + d; };
   const double d_opt = static_cast<double>(n) / std::pow(static_cast<double>(n), 1.0 / dims);
@@ -80,11 +135,15 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
   // Scratch sized for the largest pool (count = n − 1) once, so the loop does not allocate.
   const std::size_t max_candidates = static_cast<std::size_t>(duplication) * (n > 1 ? n - 1 : 1);
   std::vector<int> pool(max_candidates);
-  std::vector<int> candidates(max_candidates * dims);
-  // The chosen points dimension-major, in the order chosen (slot n first).
-  std::vector<std::int32_t> chosen_by_dim(static_cast<std::size_t>(dims) * n), sum_sq(n);
-  auto record_chosen = [&](int d, int j, int level) { chosen_by_dim[static_cast<std::size_t>(d) * n + j] = level; };
-  for (int d = 0; d < dims; ++d) record_chosen(d, 0, x[cell(n, d)]);
+  std::vector<std::int32_t> states(max_candidates);
+  std::vector<std::int32_t> candidates(max_candidates * dims);
+  // The chosen points (slot n first), in a grid of cells d_opt wide, each listing the chosen points within
+  // 1.1 d_opt: once the best gap is below 0.1 d_opt (after a few candidates of each step) a candidate's query is
+  // one scan of its cell's list. (Measured at n = 3000: cells of 0.7–1.4 d_opt cost the same; a reach of 1.25 d_opt
+  // 20 % more, for longer lists.)
+  detail::LevelGrid chosen(dims, n, n, d_opt, 1.1 * d_opt);
+  const std::int64_t s_max = static_cast<std::int64_t>(dims) * (n - 1) * (n - 1);  // the largest squared distance
+  chosen.insert(&x[cell(n, 0)]);
 
   for (int count = n - 1; count >= 2; --count) {
     const int n_candidates = duplication * count;
@@ -94,27 +153,32 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
       for (int copy = 0; copy < duplication; ++copy) {
         for (int j = 0; j < count; ++j) pool[static_cast<std::size_t>(copy) * count + j] = unused[j];
       }
+      // The generator's states for this dimension's draws come in one batch (the same states, in order), and
+      // become pool positions in a second, vectorisable pass.
+      rng.next_states(std::span<std::int32_t>(states.data(), static_cast<std::size_t>(n_candidates)));
+      positions_of_states(states.data(), n_candidates);
       for (int k = n_candidates - 1; k >= 0; --k) {
-        const int p = rng.next_int(0, k);
+        const int p = states[static_cast<std::size_t>(n_candidates - 1 - k)];
         candidates[static_cast<std::size_t>(k) * dims + d] = pool[p];
         pool[p] = pool[k];
       }
     }
 
-    const int m = n - count;  // points chosen so far: slots count + 1 … n
-    const int best = closest_to_optimal(candidates, n_candidates, dims, chosen_by_dim, n, m, d_opt, sum_sq);
+    // Points chosen so far: slots count + 1 … n.
+    const int best = closest_to_optimal(candidates, n_candidates, dims, chosen, d_opt, s_max);
 
     for (int d = 0; d < dims; ++d) {
-      const int chosen = candidates[static_cast<std::size_t>(best) * dims + d];
-      x[cell(count, d)] = chosen;
-      record_chosen(d, n - count, chosen);
-      // Every copy of the chosen level is overwritten by the last unused one, shrinking the prefix by one.
+      const int level = candidates[static_cast<std::size_t>(best) * dims + d];
+      x[cell(count, d)] = level;
+      // The chosen level is overwritten by the last unused one, shrinking the prefix by one (entries past the
+      // prefix are never read again, so only the prefix is searched).
       int* row = &avail[static_cast<std::size_t>(d) * n];
       const int last_unused = row[count - 1];
-      for (int j = 0; j < n; ++j) {
-        if (row[j] == chosen) row[j] = last_unused;
+      for (int j = 0; j < count; ++j) {
+        if (row[j] == level) row[j] = last_unused;
       }
     }
+    chosen.insert(&x[cell(count, 0)]);
   }
 
   for (int d = 0; d < dims; ++d) x[cell(1, d)] = avail[static_cast<std::size_t>(d) * n];

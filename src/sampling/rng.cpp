@@ -1,6 +1,5 @@
 #include "seareq/sampling/rng.hpp"
 
-#include <cmath>
 #include <string>
 
 #include "seareq/core/error.hpp"
@@ -12,7 +11,6 @@ constexpr std::int32_t kModulus = 2147483647;  // 2³¹ − 1
 constexpr std::int32_t kMultiplier = 16807;    // 7⁵
 constexpr std::int32_t kQuotient = 127773;     // kModulus / kMultiplier
 constexpr std::int32_t kRemainder = 2836;      // kModulus % kMultiplier
-constexpr double kScale = 4.656612875e-10;     // ≈ 1 / (2³¹ − 1), the reference implementation's constant
 }  // namespace
 
 std::int32_t minimal_standard_step(std::int32_t seed) {
@@ -32,15 +30,34 @@ MinimalStandardRng::MinimalStandardRng(std::int64_t seed) : seed_(1) {
 
 double MinimalStandardRng::next_unit() {
   seed_ = minimal_standard_step(seed_);
-  return static_cast<double>(seed_) * kScale;
+  return static_cast<double>(seed_) * kUnitScale;
 }
 
 int MinimalStandardRng::next_int(int a, int b) {
-  const double r = next_unit();
-  const double x = (1.0 - r) * (static_cast<double>(a) - 0.5) + r * (static_cast<double>(b) + 0.5);
-  // std::round rounds halves away from zero, as the reference does.
-  const int value = static_cast<int>(std::round(x));
-  return value < a ? a : (value > b ? b : value);
+  seed_ = minimal_standard_step(seed_);
+  return int_of_state(seed_, a, b);
+}
+
+void MinimalStandardRng::next_states(std::span<std::int32_t> states) {
+  constexpr int kLanes = 8;
+  constexpr std::uint64_t kModulus64 = kModulus;
+  // 16807⁸ mod (2³¹ − 1): each lane jumps eight steps at a time.
+  constexpr std::uint64_t kJump = [] {
+    std::uint64_t a = 1;
+    for (int i = 0; i < kLanes; ++i) a = a * kMultiplier % kModulus64;
+    return a;
+  }();
+  const std::size_t count = states.size();
+  std::size_t i = 0;
+  for (; i < count && i < kLanes; ++i) states[i] = seed_ = minimal_standard_step(seed_);
+  for (; i < count; ++i) {
+    // a·s < 2⁶²; with 2³¹ ≡ 1 the product folds to (low 31 bits) + (the rest) < 2·(2³¹ − 1), then one subtraction.
+    const std::uint64_t product = kJump * static_cast<std::uint64_t>(states[i - kLanes]);
+    std::uint64_t folded = (product & kModulus64) + (product >> 31);
+    if (folded >= kModulus64) folded -= kModulus64;
+    states[i] = static_cast<std::int32_t>(folded);
+  }
+  if (count > 0) seed_ = states[count - 1];
 }
 
 }  // namespace seareq::sampling

@@ -91,6 +91,37 @@ TEST(SampleCli, CsvAndJsonCarryTheSameValues) {
   }
 }
 
+TEST(SampleCli, SobolPrintsValuesInTheBoxWithMetricsAndNoLevels) {
+  const RunResult run = run_sample("--method sobol --n 64 --dims 4 --seed 9 --format json");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto json = nlohmann::json::parse(run.output);
+  EXPECT_EQ(json.at("method"), "sobol");
+  EXPECT_FALSE(json.contains("levels"));
+  EXPECT_FALSE(json.contains("duplication"));
+  EXPECT_EQ(json.at("jitter"), false);
+  ASSERT_EQ(json.at("values").size(), 64u);
+  const std::array<double, 4> lo{0.35, 1.5, -1.75, 35.0}, hi{0.40, 3.0, 0.5, 45.0};
+  for (const auto& row : json.at("values")) {
+    for (std::size_t d = 0; d < 4; ++d) {
+      EXPECT_GT(row.at(d).get<double>(), lo[d]);
+      EXPECT_LT(row.at(d).get<double>(), hi[d]);
+    }
+  }
+  EXPECT_GT(json.at("metrics").at("mean_min_dist").get<double>(), 0.0);
+}
+
+TEST(SampleCli, JsonIsWhatNlohmannWouldWriteForTheSameObject) {
+  // The JSON is streamed row by row; it must be byte for byte the compact dump of the object it describes.
+  for (const char* args : {"--method ihs --n 12 --dims 3 --seed 4 --jitter --format json",
+                           "--method random --n 5 --dims 2 --seed 8 --format json",
+                           "--method sobol --n 9 --dims 4 --seed 2 --format json"}) {
+    const RunResult run = run_sample(args);
+    ASSERT_EQ(run.status, 0) << args;
+    const auto parsed = nlohmann::ordered_json::parse(run.output);
+    EXPECT_EQ(parsed.dump() + "\n", run.output) << args;
+  }
+}
+
 TEST(SampleCli, HelpNamesTheUnits) {
   const RunResult run = run_sample("--help");
   EXPECT_EQ(run.status, 0);
@@ -105,7 +136,7 @@ TEST(SampleCli, BadArgumentsPrintOneLineAndExitTwo) {
     std::string mentions;  // the argument (and value) the message must name
   };
   const std::vector<Case> cases{
-      {"--method sobol --n 10 --dims 2 --seed 1", "sobol"},
+      {"--method halton --n 10 --dims 2 --seed 1", "halton"},
       {"--method ihs --n 0 --dims 2 --seed 1", "--n"},
       {"--method ihs --n ten --dims 2 --seed 1", "ten"},
       {"--method ihs --n 10 --dims 0 --seed 1", "--dims"},
@@ -115,6 +146,21 @@ TEST(SampleCli, BadArgumentsPrintOneLineAndExitTwo) {
       {"--method ihs --n 10 --dims 2 --seed 1 --format xml", "xml"},
       {"--method ihs --n 10 --dims 2", "--seed"},
       {"--method ihs --n 10 --dims 2 --seed", "--seed"},
+      // Absurd sizes are refused with their bound before any work (they used to end in bad_alloc after many GB).
+      {"--method ihs --n 10 --dims 1000000 --seed 1", "--dims: 1000000 is not allowed; expected an integer in [1, 64]"},
+      {"--method lhs --n 10 --dims 2 --seed 1 --duplication 100000000",
+       "--duplication: 100000000 is not allowed; expected an integer in [1, 1000]"},
+      {"--method sobol --n 2000000 --dims 2 --seed 1", "--n: 2000000 is not allowed; expected an integer in [1, 1000000]"},
+      {"--method sobol --n 200000 --dims 64 --seed 1", "[1, 156250] for --dims 64"},
+      {"--method ihs --n 30000 --dims 4 --seed 1", "23171"},
+      {"--method ihs --n 10000 --dims 16 --seed 1 --duplication 1000", "--duplication: 1000 is not allowed; expected an integer in [1, 625]"},
+      // Empty values are errors, never a default.
+      {"--method ihs --n '' --dims 2 --seed 1", "--n: \"\""},
+      {"--method ihs --n 10 --dims '' --seed 1", "--dims: \"\""},
+      {"--method ihs --n 10 --dims 2 --seed ''", "--seed: \"\""},
+      {"--method ihs --n 10 --dims 2 --seed 1 --duplication ''", "--duplication: \"\""},
+      {"--method '' --n 10 --dims 2 --seed 1", "--method: \"\""},
+      {"--method ihs --n 10 --dims 2 --seed 1 --format ''", "--format: \"\""},
   };
   for (const Case& c : cases) {
     const RunResult run = run_sample(c.args, /*capture_stderr=*/true);

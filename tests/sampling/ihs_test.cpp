@@ -8,6 +8,7 @@
 
 #include "seareq/core/error.hpp"
 #include "seareq/sampling/metrics.hpp"
+#include "ihs_reference.hpp"
 
 namespace seareq::sampling {
 namespace {
@@ -85,6 +86,39 @@ TEST(IhsLevels, IsALatinHypercubeForManyCases) {
   EXPECT_EQ(cases, 5 * 7 * 3 * 4);
 }
 
+TEST(IhsLevels, EqualsTheBruteForceConstructionBitForBit) {
+  // The grid only skips work: every (dims, n, duplication, seed) must give the reference's levels and seed out.
+  // Small n exercise the edge cases (n = 1, 2, a grid of one cell); larger n in 1–6 dims exercise the grid.
+  int cases = 0;
+  for (int dims : {1, 2, 3, 4, 5, 6}) {
+    for (int n : {1, 2, 3, 4, 7, 16, 33, 64, 129}) {
+      for (int duplication : {1, 2, 5}) {
+        for (std::int64_t seed : {std::int64_t{17}, std::int64_t{987654321}}) {
+          MinimalStandardRng fast(seed), reference(seed);
+          const std::vector<int> levels = ihs_levels(dims, n, duplication, fast);
+          ASSERT_EQ(levels, reference::ihs_levels_reference(dims, n, duplication, reference))
+              << "dims=" << dims << " n=" << n << " duplication=" << duplication << " seed=" << seed;
+          ASSERT_EQ(fast.seed(), reference.seed()) << "dims=" << dims << " n=" << n;
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 6 * 9 * 3 * 2);
+}
+
+TEST(IhsLevels, EqualsTheBruteForceConstructionForTheStudysBox) {
+  // The study's case: 4 dimensions, duplication 5, its default N = 300, several seeds (the brute force is O(n³)).
+  for (int n : {300}) {
+    for (std::int64_t seed : {std::int64_t{17}, std::int64_t{2147483646}}) {
+      MinimalStandardRng fast(seed), reference(seed);
+      EXPECT_EQ(ihs_levels(4, n, 5, fast), reference::ihs_levels_reference(4, n, 5, reference))
+          << "n=" << n << " seed=" << seed;
+      EXPECT_EQ(fast.seed(), reference.seed());
+    }
+  }
+}
+
 TEST(IhsLevels, IsDeterministicAndSeedDependent) {
   MinimalStandardRng a(42), b(42), c(43);
   const auto levels_a = ihs_levels(3, 25, 5, a);
@@ -118,8 +152,12 @@ TEST(IhsLevels, RejectsBadArgumentsNamingTheKey) {
   EXPECT_EQ(key_of(0, 10, 5), "dims");
   EXPECT_EQ(key_of(2, 0, 5), "n");
   EXPECT_EQ(key_of(2, 10, 0), "duplication");
-  EXPECT_EQ(key_of(2, 1 << 20, 1 << 12), "duplication");
+  EXPECT_EQ(key_of(2, 30000, 1 << 12), "duplication");  // 2.4e8 candidate coordinates at once
+  EXPECT_EQ(key_of(2, 1 << 20, 1), "n");
   EXPECT_EQ(key_of(4, 23172, 1), "n");  // squared distances would overflow 32 bits (checked before any work)
+  EXPECT_EQ(ihs_max_n(4), 23171);
+  EXPECT_EQ(ihs_max_duplication(4, 23171), 1078);  // so the config's duplication ≤ 1000 always fits
+  EXPECT_EQ(key_of(4, 23171, 1079), "duplication");
 }
 
 }  // namespace

@@ -81,6 +81,46 @@ TEST(MinimalStandardRng, IntegerDrawCoversTheRangeRoughlyUniformly) {
   for (int count : counts) EXPECT_NEAR(count, draws / 10, 600);
 }
 
+TEST(MinimalStandardRng, BatchedStatesAreTheStepByStepStates) {
+  // The lanes jump 16807⁸ at a time in 64 bits; the states must be Schrage's, in order, for any batch length.
+  for (std::int64_t seed : {std::int64_t{1}, std::int64_t{17}, kSeedMax}) {
+    for (std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{8}, std::size_t{9},
+                              std::size_t{1000}, std::size_t{100003}}) {
+      MinimalStandardRng batched(seed);
+      std::vector<std::int32_t> states(count);
+      batched.next_states(states);
+      std::int32_t s = static_cast<std::int32_t>(seed);
+      for (std::size_t i = 0; i < count; ++i) {
+        s = minimal_standard_step(s);
+        ASSERT_EQ(states[i], s) << "seed=" << seed << " i=" << i;
+      }
+      EXPECT_EQ(batched.seed(), s) << "seed=" << seed << " count=" << count;
+    }
+  }
+}
+
+TEST(MinimalStandardRng, IntegerOfAStateIsNextInt) {
+  MinimalStandardRng stepped(99), batched(99);
+  std::vector<std::int32_t> states(20000);
+  batched.next_states(states);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const int b = static_cast<int>(i % 9001);
+    ASSERT_EQ(MinimalStandardRng::int_of_state(states[i], 0, b), stepped.next_int(0, b)) << i;
+  }
+}
+
+TEST(RoundHalfAway, IsStdRoundAtHalvesAndTheirNeighbours) {
+  // The libm-free rounding must agree with std::round exactly, above all next to the halves.
+  for (double base = -70.0; base <= 70.0; base += 0.5) {
+    for (double x : {base, std::nextafter(base, -1e9), std::nextafter(base, 1e9), base + 0.25}) {
+      ASSERT_EQ(round_half_away(x), static_cast<std::int64_t>(std::round(x))) << x;
+    }
+  }
+  for (double x : {0.49999999999999994, -0.49999999999999994, 2147483646.5, 4503599627370495.5, -0.0}) {
+    ASSERT_EQ(round_half_away(x), static_cast<std::int64_t>(std::round(x))) << x;
+  }
+}
+
 TEST(MinimalStandardRng, RejectsSeedsOutsideTheStateSpace) {
   for (std::int64_t bad : {std::int64_t{0}, std::int64_t{-5}, std::int64_t{2147483647}, std::int64_t{1} << 40}) {
     try {

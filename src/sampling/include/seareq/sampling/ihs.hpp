@@ -2,6 +2,7 @@
 // Improved Distributed Hypercube Sampling (Beachkofski & Grandhi, AIAA 2002-1274) with the conventions of
 // John Burkardt's reference implementation (docs/method.md §2), so that its published outputs are exact tests.
 
+#include <cstdint>
 #include <vector>
 
 #include "seareq/sampling/rng.hpp"
@@ -22,14 +23,30 @@ namespace seareq::sampling {
 //      slot count, and replace the chosen level in avail by avail[count − 1];
 //   4. slot 1 takes avail[0] in each dimension.
 // Draws come from `rng`, which is left at the final seed (the reference's "seed out").
-// Cost: O(duplication · dims · n³) operations, O(duplication · dims · n) memory.
 //
-// Throws seareq::InputError naming the key ("dims", "n", "duplication") unless dims ≥ 1, 1 ≤ n ≤ ihs_max_n(dims),
-// duplication ≥ 1 and duplication · n fits in an int.
+// Cost: the choice of step 3 is the reference's, bit for bit, but a candidate is not scored against every chosen
+// point. Only squared distances inside the window that could still beat the best candidate so far matter (an
+// interval of integers around d_opt², narrowing as the step goes on), and the chosen points sit in a grid of
+// cells d_opt wide over the first min(dims, 4) dimensions, each cell listing the chosen points within 1.1 d_opt
+// of it, nearest its centre first: a candidate's query is then one short scan of its cell's list, ending at the
+// first chosen point closer than the window. Time ≈ O(duplication · dims · n²) for the draws plus a few list
+// entries per candidate (bench/README.md: 4 dimensions, duplication 5, n = 3000 in ~1.3 s, n = 10 000 in
+// ~16 s of one core); beyond 4 dimensions the work grows towards the brute force's O(duplication · dims · n³).
+// Memory O(duplication · dims · n) for one step's candidates plus the lists, ≈ 500 bytes per point in 4
+// dimensions (≈ 60 list entries of 4 × 16 bits; 5 MB at n = 10 000).
+//
+// Throws seareq::InputError naming the key ("dims", "n", "duplication") unless dims ≥ 1, 1 ≤ n ≤ ihs_max_n(dims)
+// and 1 ≤ duplication ≤ ihs_max_duplication(dims, n), before any draw.
 std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng);
 
 // The largest n whose squared level distances dims·(n−1)² fit the 32 bits IHS sums them in (23 171 for 4
-// dimensions; IHS costs O(n³), so no design near it can be drawn in reasonable time anyway).
+// dimensions).
 int ihs_max_n(int dims);
+
+// At most this many candidate coordinates (duplication · n · dims, 400 MB of scratch) are held at once.
+inline constexpr std::int64_t kIhsMaxCandidateCoordinates = 100000000;
+// The largest duplication for n points in dims dimensions: kIhsMaxCandidateCoordinates / (n · dims) (1078 for the
+// largest 4-dimensional n, so any duplication up to 1000 is allowed in the study's box).
+int ihs_max_duplication(int dims, int n);
 
 }  // namespace seareq::sampling

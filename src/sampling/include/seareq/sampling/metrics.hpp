@@ -16,7 +16,8 @@ struct SpacingMetrics {
 
 // For each of the n points (row-major n × dims), the Euclidean distance to the nearest other point.
 // Returns n = points.size() / dims values (none when dims < 1); for n = 1 the single value is +infinity
-// (there is no other point). O(n² · dims).
+// (there is no other point). Exactly the all-pairs minima, found from a grid of cells (about O(n · dims) for
+// points spread over a box, as designs are; O(n² · dims) at worst).
 std::vector<double> nearest_neighbour_distances(std::span<const double> points, int dims);
 
 // Metrics of n points (row-major n × dims) in level units. For n < 2 all three are 0, as in the reference

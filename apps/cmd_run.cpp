@@ -1,4 +1,5 @@
-// seareq run [CONFIG]: the whole study (docs/method.md §1), by default the paper's (embedded), into a results directory.
+// seareq run [CONFIG]: the whole study (docs/method.md §1), by default the paper's (embedded), into a results
+// directory, as a transaction (io/transaction.hpp): DIR ends up holding this run's complete results, or as it was.
 #include <chrono>
 #include <iostream>
 #include <unistd.h>
@@ -8,12 +9,14 @@
 #include "command.hpp"
 #include "progress.hpp"
 #include "seareq/core/error.hpp"
-#include "seareq/io/figure_data.hpp"
 #include "seareq/io/config.hpp"
+#include "seareq/io/figure_data.hpp"
 #include "seareq/io/manifest.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/io/transaction.hpp"
 #include "seareq/report/report.hpp"
 #include "seareq/study/pipeline.hpp"
+#include "signals.hpp"
 
 namespace seareq::app {
 namespace {
@@ -30,20 +33,30 @@ void setup_run(CLI::App& root) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = root.add_subcommand("run", "Run the study (the paper's, embedded) and write its results");
   cmd->add_option("config", args->config_file, "study config (TOML, docs/config.md); default: the paper study");
-  cmd->add_option("-o,--output", args->output_dir, "results directory (overrides output.dir)");
+  CLI::Option* output = cmd->add_option(
+      "-o,--output", args->output_dir,
+      "results directory (overrides output.dir): created, or replaced whole if an earlier run wrote it");
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "print only errors and the final summary");
   cmd->add_flag("--timings", args->timings,
                 "add each stage's wall and CPU time and trials per second to the summary (the manifest always has them)");
-  cmd->callback([args] {
+  cmd->footer(
+      "The summary ends with `status:` ok, no_feasible_sample (no sample is ok at the ideal-leg stage) or "
+      "no_admissible_point (a round chose no corner or was skipped); the last two exit with status 4, with every "
+      "result file written. SIGINT/SIGTERM stop the run within about a second and leave the results directory as "
+      "it was (exit 130/143).");
+  cmd->callback([args, output] {
     if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
-    // Validated before anything is created on disk.
+    // Everything is validated, and the results directory claimed, before any work.
     study::StudyConfig config =
         args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
     if (!args->output_dir.empty()) config.output_dir = args->output_dir;
+    io::ResultsTransaction transaction(config.output_dir, output->count() > 0 ? "-o" : "output.dir");
+    const CancelOnSignal on_signal;
     study::RunOptions options;
     options.threads = args->threads;
+    options.cancel = &cancel_requested();
     if (!args->quiet) {
       auto line = std::make_shared<ProgressLine>(std::cerr, isatty(STDERR_FILENO) != 0);
       options.progress = [line](const std::string& stage, long done, long total) { line->update(stage, done, total); };
@@ -52,19 +65,24 @@ void setup_run(CLI::App& root) {
                      args->threads > 0 ? args->threads : tbb::info::default_concurrency()};
     const auto start = std::chrono::steady_clock::now();
     study::StudyResult result = study::run_study(config, options);
+    const std::filesystem::path staging = transaction.staging();
     auto timed = [&result](const std::string& stage, auto&& write) {
+      throw_if_cancelled();
       const study::StageClock clock(stage);
       write();
       result.timings.push_back(clock.stop(0));
     };
-    timed("write results", [&] { io::write_results(result, config.output_dir); });
-    timed("figure data", [&] { io::write_figure_data(result, config.output_dir); });
-    timed("report", [&] { report::write_report(config.output_dir); });
+    timed("write results", [&] { io::write_results(result, staging); });
+    timed("figure data", [&] { io::write_figure_data(result, staging); });
+    timed("report", [&] { report::write_report(staging, config.output_dir); });
     info.end_utc = io::utc_now_iso8601();
-    io::write_run_record(result, info, config.output_dir);  // last: the record of a finished run
+    io::write_run_record(result, info, staging);
+    throw_if_cancelled();
+    transaction.commit();  // from here on the run is done: a signal no longer undoes it
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     io::print_summary(std::cout, result, wall, args->timings);
     std::cout << "results: " << config.output_dir << '\n';
+    if (io::study_status(result) != "ok") throw ExitWith{kExitNoRequirement};
   });
 }
 

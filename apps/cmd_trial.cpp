@@ -1,5 +1,7 @@
 // seareq trial: one gait sample through the pipeline's stages, as one JSON object on stdout.
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -112,6 +114,8 @@ void setup_trial(CLI::App& root) {
       std::ofstream file(args->trajectory_path);
       if (!file) throw InputError("--trajectory", args->trajectory_path, "a writable file path");
       write_trajectory_csv(file, ideal ? &*ideal : nullptr, sea_trial ? &*sea_trial : nullptr);
+      file.close();  // a full disk shows only now (e.g. /dev/full)
+      if (!file) throw EnvironmentError("--trajectory " + args->trajectory_path + ": cannot write (" + std::strerror(errno) + ")");
     }
     std::cout << out.dump(2) << '\n';
   });

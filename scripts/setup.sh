@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libboost-dev libtbb-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   chromium  # headless rendering of report.html in tests/report/chromium_test.cpp
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # the fuzz preset: libFuzzer with ASan and UBSan (tests/fuzz)
 )
 missing=()
 for p in "${packages[@]}"; do

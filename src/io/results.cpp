@@ -1,7 +1,15 @@
 #include "seareq/io/results.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -90,8 +98,17 @@ std::string requirement_statement(const study::StudyResult& result) {
   return s.empty() ? "no requirement: the study has no rounds" : s;
 }
 
+std::string study_status(const study::StudyResult& result) {
+  const auto ok = result.leg_counts.find("ok");
+  if (ok == result.leg_counts.end() || ok->second == 0) return "no_feasible_sample";
+  for (const study::RoundResult& r : result.rounds)
+    if (!r.ran || !r.requirement.chosen) return "no_admissible_point";
+  return "ok";
+}
+
 nlohmann::json requirements_json(const study::StudyResult& result) {
   nlohmann::json j;
+  j["status"] = study_status(result);
   nlohmann::json params = nlohmann::json::object();
   for (const ParameterRequirement& r : final_requirements(result)) {
     nlohmann::json p;
@@ -179,14 +196,38 @@ void write_round_csv(std::ostream& out, const study::RoundResult& round) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file << text;
-    file.flush();
-    if (!file) throw std::runtime_error("cannot write " + temporary.string());
+  // A name no other process uses (two runs never share a temporary), hidden, in the same directory.
+  static std::atomic<unsigned> counter{0};
+  std::string name(1, '.');
+  name.append(path.filename().string()).append(1, '.').append(std::to_string(getpid())).append(1, '-');
+  name.append(std::to_string(counter++)).append(".partial");
+  const std::filesystem::path temporary = path.parent_path() / name;
+  auto fail = [&](const std::string& what, int error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw EnvironmentError("cannot " + what + " " + path.string() + ": " + std::strerror(error));
+  };
+  const int fd = open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) fail("create", errno);
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      close(fd);
+      fail("write", error);
+    }
+    done += static_cast<std::size_t>(n);
   }
-  std::filesystem::rename(temporary, path);
+  if (close(fd) != 0) fail("write", errno);
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) fail("rename into", errno);
+  // Fault injection for the transaction tests (io/transaction.hpp): a crash after the N-th file.
+  static const long fault_after = [] {
+    const char* v = std::getenv("SEAREQ_FAULT_AFTER_FILES");
+    return v ? std::atol(v) : 0L;
+  }();
+  static std::atomic<long> written{0};
+  if (++written == fault_after && fault_after > 0) raise(SIGKILL);
 }
 
 void write_results(const study::StudyResult& result, const std::filesystem::path& dir) {
@@ -222,6 +263,7 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
     out << '\n';
   }
   out << "requirement: " << requirement_statement(result) << '\n';
+  out << "status: " << study_status(result) << '\n';
   if (timings) {
     out << "timings (CPU: all threads together):\n";
     out << "  stage               wall s     CPU s    trials   trials/s   CPU us/trial\n";

@@ -35,7 +35,7 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
   const CsvTable& g = round.grid;
   const std::size_t cx = g.column(round.x_key), cy = g.column(round.y_key), cr = g.column("rmse_m");
   std::string id = "heatmap-";
-  id.append(round.name);
+  id.append(escape(round.name));
   std::string out = "<figure class=\"figure heatmap\" id=\"fig-";
   out.append(id).append("\">");
   if (g.rows.empty()) return out.append("<p class=\"empty\">Round ").append(escape(round.name)).append(" has no grid points.</p></figure>");

@@ -62,10 +62,12 @@ std::string report_html(const ResultsData& data) {
   return html;
 }
 
-std::filesystem::path write_report(const std::filesystem::path& dir) {
+std::filesystem::path write_report(const std::filesystem::path& dir, const std::filesystem::path& shown_as) {
   std::string html;
   try {
-    html = report_html(read_results_dir(dir));
+    ResultsData data = read_results_dir(dir);
+    if (!shown_as.empty()) data.dir = shown_as;
+    html = report_html(data);
   } catch (const nlohmann::json::exception& e) {
     std::string what = (dir / "requirements.json").string();
     what.append(": unexpected content (").append(e.what()).append("); expected requirements.json as written by `seareq run`");

@@ -1,6 +1,7 @@
 #include "seareq/report/results_dir.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -44,6 +45,14 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key, const std
   return j.at(key);
 }
 
+// A plain file name inside the directory: no separator, no '..', not hidden, a .csv.
+bool confined_name(const std::string& name) {
+  if (name.empty() || name.size() > 255 || name[0] == '.' || !name.ends_with(".csv")) return false;
+  for (char c : name)
+    if (c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20) return false;
+  return true;
+}
+
 }  // namespace
 
 std::size_t CsvTable::column(std::string_view name) const {
@@ -58,10 +67,10 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
   const std::string& s = rows[row][col];
   double v = 0.0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
     std::string what = "line ";
     what.append(std::to_string(row + 2)).append(", column '").append(header[col]).append("': '").append(s);
-    what.append("' is not a number");
+    what.append("' is not a finite number");
     throw InputError(message(file, what));
   }
   return v;
@@ -70,6 +79,8 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
 CsvTable parse_csv(const std::string& text, const std::string& file, const std::vector<std::string>& required) {
   CsvTable table;
   table.file = file;
+  // Every file seareq writes ends with a newline: one that does not was cut short.
+  if (!text.empty() && text.back() != '\n') throw InputError(message(file, "truncated (the last line has no end)"));
   std::istringstream in(text);
   std::string line;
   int number = 0;
@@ -113,6 +124,15 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
     return parse_csv(read_text(dir / name), (dir / name).string(), required);
   };
   data.samples = csv("samples.csv", {"id", "l0", "u", "v", "theta0_deg", "slip_status", "leg_status"});
+  const nlohmann::json& counts = member(data.requirements, "counts", req_file);
+  if (data.samples.rows.size() != member(counts, "samples", req_file).get<std::size_t>()) {
+    std::string what = "has ";
+    what.append(std::to_string(data.samples.rows.size())).append(" samples; requirements.json counts ");
+    what.append(std::to_string(counts.at("samples").get<std::size_t>()));
+    throw InputError(message(data.samples.file, what));
+  }
+  for (std::size_t row = 0; row < data.samples.rows.size(); ++row)
+    for (const char* c : {"l0", "u", "v", "theta0_deg"}) data.samples.number(row, data.samples.column(c));
   const std::vector<std::string> grid_columns{"omega_n_hz", "xi", "ks", "rho", "rmse_m"};
   for (const nlohmann::json& r : data.requirements.at("rounds")) {
     if (!member(r, "ran", req_file).get<bool>()) continue;
@@ -123,9 +143,26 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
     round.x_key = swept[0].get<std::string>();
     round.y_key = swept[1].get<std::string>();
     round.info = r;
-    round.grid = csv(member(r, "file", req_file).get<std::string>(), grid_columns);
+    const std::string file = member(r, "file", req_file).get<std::string>();
+    if (!confined_name(file)) {
+      std::string what = "a round's 'file' is '";
+      what.append(file).append("'; expected the name of a CSV file in the directory (no path)");
+      throw InputError(message(req_file, what));
+    }
+    round.grid = csv(file, grid_columns);
     round.grid.column(round.x_key);
     round.grid.column(round.y_key);
+    // A complete grid: as many rows as the product of the axes' point counts.
+    std::size_t points = 1;
+    for (const auto& [key, range] : member(r, "ranges", req_file).items()) points *= range.at(2).get<std::size_t>();
+    if (round.grid.rows.size() != points) {
+      std::string what = "has ";
+      what.append(std::to_string(round.grid.rows.size())).append(" grid points; requirements.json's ranges give ");
+      what.append(std::to_string(points));
+      throw InputError(message(round.grid.file, what));
+    }
+    for (std::size_t row = 0; row < round.grid.rows.size(); ++row)
+      for (const std::string& c : grid_columns) round.grid.number(row, round.grid.column(c));
     data.rounds.push_back(std::move(round));
   }
   data.trajectories = csv("trajectories.csv", {"sample_id", "role", "omega_n_hz", "xi", "t_s", "y_ideal_m", "y_sea_m"});

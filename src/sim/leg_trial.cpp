@@ -13,6 +13,7 @@ std::string_view to_string(LegStatus status) {
     case LegStatus::unreachable: return "unreachable";
     case LegStatus::singular: return "singular";
     case LegStatus::integration_failed: return "integration_failed";
+    case LegStatus::step_budget: return "step_budget";
   }
   return "?";
 }
@@ -23,6 +24,7 @@ std::string_view to_string(SeaStatus status) {
     case SeaStatus::left_workspace: return "left_workspace";
     case SeaStatus::singular: return "singular";
     case SeaStatus::integration_failed: return "integration_failed";
+    case SeaStatus::step_budget: return "step_budget";
   }
   return "?";
 }
@@ -92,6 +94,7 @@ LegStatus integrate_to_liftoff(const LegSetup& setup, const LegSystem<Rule, fals
     const ode::StepStatus status = run.step(system);
     ++out.steps;
     if (singular) return LegStatus::singular;
+    if (status == ode::StepStatus::step_budget) return LegStatus::step_budget;
     if (status != ode::StepStatus::ok) return LegStatus::integration_failed;
     history.append(run);
     const double t0 = run.previous_time(), t1 = run.current_time();

@@ -93,6 +93,7 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
     status = run.step(system);
     ++out.steps;
     if (singular) out.status = SeaStatus::singular;
+    else if (status == ode::StepStatus::step_budget) out.status = SeaStatus::step_budget;
     else if (status != ode::StepStatus::ok) out.status = SeaStatus::integration_failed;
     else if (!in_workspace(run.current_state())) out.status = SeaStatus::left_workspace;
     if (out.status != SeaStatus::ok) break;
@@ -113,8 +114,9 @@ SeaLegTrial integrate_sea(const LegSetup& setup, const Rule& rule, const SeaConf
   if (out.status != SeaStatus::ok) {
     // A failed leg is scored as if it had stopped where it last was: hold the last good position. A step that
     // ended (non-finite, outside the workspace, singular) leaves the good state as the previous one; a step
-    // size underflow never ends its step, and odeint's previous-state buffer then holds a rejected attempt.
-    const bool step_ended = status != ode::StepStatus::step_size_underflow;
+    // size underflow never ends its step, and odeint's previous-state buffer then holds a rejected attempt; a
+    // spent step budget takes no step at all.
+    const bool step_ended = status != ode::StepStatus::step_size_underflow && status != ode::StepStatus::step_budget;
     out.t_failed_s = step_ended ? run.previous_time() : run.current_time();
     const auto x = step_ended ? run.previous_state() : run.current_state();
     const Eigen::Vector2d hip = leg::hip_position(setup.chain, detail::angles(x));

@@ -11,6 +11,7 @@ std::string_view to_string(SlipStatus status) {
   switch (status) {
     case SlipStatus::ok: return "ok";
     case SlipStatus::no_symmetric_k: return "no_symmetric_k";
+    case SlipStatus::step_budget: return "step_budget";
   }
   return "?";
 }
@@ -24,7 +25,8 @@ double shooting_residual(const SlipParams& params, double k, const StanceOptions
     case StanceEnd::no_compression: return kInf;  // bounced back before the leg was vertical
     case StanceEnd::collapsed:
     case StanceEnd::timed_out: return -kInf;      // too soft to carry the body over the foot
-    case StanceEnd::integration_failed: break;
+    case StanceEnd::integration_failed:
+    case StanceEnd::step_budget: break;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -93,6 +95,11 @@ SlipRecord shoot_k(const SlipParams& p, const ShootingOptions& options) {
     ks[i] = k_unit * options.k_dimless_min * std::pow(options.k_dimless_max / options.k_dimless_min, fraction);
     rs[i] = shooting_residual(p, ks[i], options.stance);
   }
+  // A NaN residual is a failed integration; whether one ran out of steps decides the status if no k is found.
+  bool out_of_budget = false;
+  for (int i = 0; i < n && !out_of_budget; ++i) {
+    if (std::isnan(rs[i])) out_of_budget = simulate_stance(p, ks[i], options.stance, true).end == StanceEnd::step_budget;
+  }
 
   bool chosen = false;
   for (int i = 0; i + 1 < n; ++i) {
@@ -106,6 +113,7 @@ SlipRecord shoot_k(const SlipParams& p, const ShootingOptions& options) {
     if (chosen || rs[i] > 0.0) continue;  // the first root crossed from − to + is the single-compression one
 
     const StanceResult stance = simulate_stance(p, k, options.stance);
+    if (stance.end == StanceEnd::step_budget) out_of_budget = true;
     if (stance.end != StanceEnd::lifted_off) continue;
     const Liftoff lo = liftoff_of(stance.state_end);
     const double error = symmetry_error(p, lo);
@@ -122,6 +130,7 @@ SlipRecord shoot_k(const SlipParams& p, const ShootingOptions& options) {
     record.liftoff = lo;
     record.symmetry_error = error;
   }
+  if (!chosen && out_of_budget) record.status = SlipStatus::step_budget;
   return record;
 }
 

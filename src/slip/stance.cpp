@@ -62,9 +62,10 @@ StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions&
     const ode::StepStatus status = run.step(system);
     ++result.steps;
     if (status != ode::StepStatus::ok) {
-      result.end = StanceEnd::integration_failed;
-      result.t_end_s = run.previous_time();
-      result.state_end = run.previous_state();
+      const bool budget = status == ode::StepStatus::step_budget;  // no step taken: the current state is good
+      result.end = budget ? StanceEnd::step_budget : StanceEnd::integration_failed;
+      result.t_end_s = budget ? run.current_time() : run.previous_time();
+      result.state_end = budget ? run.current_state() : run.previous_state();
       return result;
     }
     const double t0 = run.previous_time(), t1 = run.current_time();

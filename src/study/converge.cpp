@@ -52,6 +52,11 @@ ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<i
     for (const SampleOutcome& o : study.outcomes)
       if (o.slip.status == slip::SlipStatus::ok) k.push_back(o.slip.k_opt_n_per_m);
     const int leg_ok = study.leg_counts.contains("ok") ? study.leg_counts.at("ok") : 0;
+    // No sample to pool: the RMSE metrics do not exist (never report them as 0).
+    if (leg_ok == 0)
+      throw InputError("--n", std::to_string(n),
+                       "sample counts at which some sample is ok at the ideal-leg stage (none of these is; "
+                       "the RMSE metrics are undefined)");
     ConvergenceRow row{n, {mean(k), stddev(k), static_cast<double>(leg_ok) / n}, {}};
     for (const GridPoint& g : study.rounds[0].grid) row.metrics.push_back(g.rmse_m);
     if (!result.rows.empty()) {

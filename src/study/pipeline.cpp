@@ -19,9 +19,13 @@ namespace {
 template <class Body>
 void parallel_indexed(const std::string& stage, long n, const RunOptions& options, Body&& body) {
   const long chunk = std::max<long>(1, std::min<long>(n, 2048));
+  auto cancelled = [&options] { return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed); };
   for (long start = 0; start < n; start += chunk) {
     const long end = std::min(n, start + chunk);
-    tbb::parallel_for(start, end, [&](long k) { body(k); });
+    tbb::parallel_for(start, end, [&](long k) {
+      if (!cancelled()) body(k);
+    });
+    if (cancelled()) throw Cancelled();
     if (options.progress) options.progress(stage, end, n);
   }
 }
@@ -175,7 +179,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
   for (const RoundSpec& spec : config.rounds) {
     RoundResult round;
     round.spec = spec;
-    round.skipped_because = resolve(round.spec, result.rounds);
+    round.skipped_because = ok.empty() ? "no sample is ok at the ideal-leg stage" : resolve(round.spec, result.rounds);
     if (!round.skipped_because.empty()) {
       result.rounds.push_back(std::move(round));
       continue;

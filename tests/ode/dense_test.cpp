@@ -62,5 +62,23 @@ TEST(RefinedMaximum, AFlatHistoryIsRefinedOnceNotAtEverySample) {
   EXPECT_LT(evaluations, 100);
 }
 
+// The step budget (issue 12): a run that would never end (x' = 1, no event) stops at max_steps with a status,
+// keeping its last good state; a restart gets a fresh budget.
+TEST(DenseRun, StopsAtItsStepBudgetWithTheLastGoodState) {
+  auto system = [](const std::array<double, 1>&, std::array<double, 1>& dxdt, double) { dxdt[0] = 1.0; };
+  DenseRun<1> run({.abs = 1e-9, .rel = 1e-9, .initial_step_s = 1e-3, .max_step_s = 1e-3, .max_steps = 25});
+  run.start({0.0}, 0.0);
+  int ok = 0;
+  StepStatus status = StepStatus::ok;
+  while ((status = run.step(system)) == StepStatus::ok) ++ok;
+  EXPECT_EQ(status, StepStatus::step_budget);
+  EXPECT_EQ(ok, 25);
+  EXPECT_NEAR(run.current_time(), 25e-3, 1e-12);  // every step at the largest size allowed
+  EXPECT_NEAR(run.current_state()[0], run.current_time(), 1e-12);
+  EXPECT_EQ(run.step(system), StepStatus::step_budget);  // and stays spent
+  run.start({0.0}, 0.0);
+  EXPECT_EQ(run.step(system), StepStatus::ok);
+}
+
 }  // namespace
 }  // namespace seareq::ode

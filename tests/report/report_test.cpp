@@ -7,6 +7,7 @@
 
 #include "seareq/core/error.hpp"
 #include "seareq/report/report.hpp"
+#include "support/files.hpp"
 
 namespace seareq::report {
 namespace {
@@ -118,7 +119,7 @@ TEST(Report, MalformedFilesNameFileAndLine) {
   const fs::path dir = synthetic_dir("malformed");
   write(dir / "round-I.csv", "omega_n_hz,xi,ks,rho,rmse_m\n10,0.3,100,5,abc\n");
   std::string e = error_of(dir);
-  EXPECT_NE(e.find("round-I.csv: line 2, column 'rmse_m': 'abc' is not a number"), std::string::npos) << e;
+  EXPECT_NE(e.find("round-I.csv: line 2, column 'rmse_m': 'abc' is not a finite number"), std::string::npos) << e;
   write(dir / "round-I.csv", "omega_n_hz,xi,ks,rho,rmse_m\n10,0.3,100\n");
   e = error_of(dir);
   EXPECT_NE(e.find("line 2 has 3 fields; expected 5"), std::string::npos) << e;
@@ -130,6 +131,72 @@ TEST(Report, MalformedFilesNameFileAndLine) {
   e = error_of(dir);
   EXPECT_NE(e.find("requirements.json"), std::string::npos) << e;
   EXPECT_NE(error_of(dir / "nonexistent").find("not a directory"), std::string::npos);
+}
+
+// What `seareq report` reads is checked (issue 12): names confined to the directory, finite numbers, complete
+// files and grids.
+TEST(Report, ARoundFileOutsideTheDirectoryIsRefused) {
+  const fs::path dir = synthetic_dir("confined");
+  const std::string original = seareq::test::read_file(dir / "requirements.json");
+  for (const std::string bad : {"../../../../etc/passwd", "/etc/passwd", "sub/round-I.csv", ".hidden.csv"}) {
+    SCOPED_TRACE(bad);
+    std::string text = original;
+    text.replace(text.find("round-I.csv"), 11, bad);
+    write(dir / "requirements.json", text);
+    const std::string e = error_of(dir);
+    EXPECT_NE(e.find("expected the name of a CSV file in the directory"), std::string::npos) << e;
+    EXPECT_FALSE(fs::exists(dir / "report.html"));
+  }
+}
+
+TEST(Report, NonFiniteNumbersAndTruncatedFilesAreRefused) {
+  const fs::path dir = synthetic_dir("finite");
+  const std::string traj = seareq::test::read_file(dir / "trajectories.csv");
+  std::string inf = traj;
+  inf.replace(inf.rfind("0.29"), 4, "inf");
+  write(dir / "trajectories.csv", inf);
+  std::string e = error_of(dir);
+  EXPECT_NE(e.find("'inf' is not a finite number"), std::string::npos) << e;
+  write(dir / "trajectories.csv", traj);
+
+  const std::string round = seareq::test::read_file(dir / "round-I.csv");
+  write(dir / "round-I.csv", round.substr(0, round.size() - 5));  // cut inside the last line
+  e = error_of(dir);
+  EXPECT_NE(e.find("round-I.csv: truncated"), std::string::npos) << e;
+  write(dir / "round-I.csv", round.substr(0, round.rfind('\n', round.size() - 2) + 1));  // one grid point short
+  e = error_of(dir);
+  EXPECT_NE(e.find("has 5 grid points; requirements.json's ranges give 6"), std::string::npos) << e;
+  write(dir / "round-I.csv", round);
+
+  const std::string samples = seareq::test::read_file(dir / "samples.csv");
+  write(dir / "samples.csv", samples.substr(0, samples.rfind('\n', samples.size() - 2) + 1));
+  e = error_of(dir);
+  EXPECT_NE(e.find("has 2 samples; requirements.json counts 3"), std::string::npos) << e;
+  write(dir / "samples.csv", samples);
+  EXPECT_EQ(error_of(dir), "");
+}
+
+TEST(Report, UserStringsAreEscaped) {
+  const fs::path dir = synthetic_dir("escape");
+  std::string text = seareq::test::read_file(dir / "requirements.json");
+  const std::string evil = R"(<img src=x onerror=alert(1)>"&')";
+  for (std::size_t p = text.find("\"name\": \"I\""); p != std::string::npos; p = std::string::npos)
+    text.replace(p, 11, "\"name\": \"" + evil + "\"");
+  text.replace(text.find("\"statement\": \""), 14, "\"statement\": \"<b>bold</b> ");
+  write(dir / "requirements.json", text);
+  const std::string html = report_html(read_results_dir(dir));
+  EXPECT_EQ(html.find("<img"), std::string::npos);
+  EXPECT_EQ(html.find("<b>bold"), std::string::npos);
+  EXPECT_NE(html.find("&lt;img src=x onerror=alert(1)&gt;&quot;&amp;&#39;"), std::string::npos);
+}
+
+TEST(Report, AReportThatCannotBeWrittenIsAnEnvironmentError) {
+  const fs::path dir = synthetic_dir("unwritable");
+  fs::create_directory(dir / "report.html");
+  EXPECT_THROW(write_report(dir), EnvironmentError);
+  EXPECT_TRUE(fs::is_directory(dir / "report.html"));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #pragma once
-// Errors in three tiers (STYLE.md): bad user input throws InputError and is reported once, in main, with
-// exit status 2; numerical failure of a trial is a status value (see the stage headers), never an exception.
+// Errors in three tiers: bad user input throws InputError and is reported once, in main, with exit status 2;
+// a failure of the machine (a write that fails, a full disk, a directory locked by another run) throws
+// EnvironmentError, exit status 3; numerical failure of a trial is a status value (see the stage headers),
+// never an exception.
 
 #include <stdexcept>
 #include <string>
@@ -18,6 +20,12 @@ class InputError : public std::runtime_error {
 
  private:
   std::string key_;
+};
+
+// The environment refused what a valid request needs: what() is one line naming the path and the reason.
+class EnvironmentError : public std::runtime_error {
+ public:
+  explicit EnvironmentError(const std::string& message) : std::runtime_error(message) {}
 };
 
 // Formats a double the way messages and result files do: shortest round-trip representation.

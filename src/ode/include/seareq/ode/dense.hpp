@@ -30,9 +30,15 @@ struct Tolerances {
   double rel = 1e-12;
   double initial_step_s = 1e-4;
   double max_step_s = 1e-2;
+  // The step budget of one run: step() refuses to go past this many accepted steps (StepStatus::step_budget),
+  // so that no parameters can make a run hang or, with a DenseHistory, grow without bound. The default is far
+  // above what a stage of the paper study needs (hundreds of steps) and bounds a run at about a second of CPU
+  // time and, for a 10-state SEA leg's history, about 40 MB.
+  long max_steps = 20'000;
 };
 
-enum class StepStatus { ok, non_finite, step_size_underflow };
+// step_budget: Tolerances::max_steps steps were taken without the caller's events ending the run.
+enum class StepStatus { ok, non_finite, step_size_underflow, step_budget };
 
 // One integration run: start(), then step() until the caller's events say stop; in between, state_at(t)
 // interpolates anywhere in the last step [previous_time(), current_time()].
@@ -45,14 +51,21 @@ class DenseRun {
       : stepper_(boost::numeric::odeint::make_dense_output(
             tolerances.abs, tolerances.rel, tolerances.max_step_s,
             boost::numeric::odeint::runge_kutta_dopri5<State>())),
-        initial_step_s_(tolerances.initial_step_s) {}
+        initial_step_s_(tolerances.initial_step_s),
+        max_steps_(tolerances.max_steps) {}
 
-  void start(const State& x0, double t0) { stepper_.initialize(x0, t0, initial_step_s_); }
+  void start(const State& x0, double t0) {
+    stepper_.initialize(x0, t0, initial_step_s_);
+    steps_ = 0;
+  }
 
-  // Advances one accepted step. system(x, dxdt, t) must be callable repeatedly with no side effects the
-  // caller relies on (rejected trial steps also call it).
+  // Advances one accepted step; once max_steps steps are taken, returns step_budget without stepping (the
+  // current state is then the last good one). system(x, dxdt, t) must be callable repeatedly with no side
+  // effects the caller relies on (rejected trial steps also call it).
   template <class System>
   StepStatus step(System& system) {
+    if (steps_ >= max_steps_) return StepStatus::step_budget;
+    ++steps_;
     try {
       stepper_.do_step(std::ref(system));
     } catch (const boost::numeric::odeint::step_adjustment_error&) {
@@ -81,6 +94,8 @@ class DenseRun {
       1.0, 1.0, 1.0, boost::numeric::odeint::runge_kutta_dopri5<std::array<double, N>>()));
   Stepper stepper_;
   double initial_step_s_;
+  long max_steps_;
+  long steps_ = 0;
 };
 
 // The accepted steps of a finished run, kept so that the run can be interpolated anywhere afterwards (for

@@ -14,7 +14,8 @@ namespace seareq::report {
 std::string report_html(const ResultsData& data);
 
 // Reads dir, writes dir/report.html atomically and returns its path. Throws InputError (one line) when a
-// file of dir is missing or malformed.
-std::filesystem::path write_report(const std::filesystem::path& dir);
+// file of dir is missing or malformed, EnvironmentError when report.html cannot be written. The page names
+// the directory as `shown_as` when given (a run writes its report in a staging directory, io/transaction.hpp).
+std::filesystem::path write_report(const std::filesystem::path& dir, const std::filesystem::path& shown_as = {});
 
 }  // namespace seareq::report

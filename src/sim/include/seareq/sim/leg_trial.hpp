@@ -24,6 +24,7 @@ struct LegSetup {
   // The ideal leg (stage 3) and the SEA leg (stage 4), chosen by the accuracy study of bench/README.md. The ideal
   // trajectory is every SEA run's reference, so it is integrated tightly; the SEA run's steps are set by the
   // SEA's own fast modes, which makes its trajectory accurate at a far looser tolerance.
+  // max_steps: the step budget of one run (a few hundred steps suffice on the paper study; see ode::Tolerances).
   ode::Tolerances tolerances{.abs = 1e-10, .rel = 1e-10};
   ode::Tolerances sea_tolerances{.abs = 1e-6, .rel = 1e-6};
   double t_max_s = 2.0;  // an ideal stance that has not lifted off by then has failed
@@ -35,6 +36,7 @@ enum class LegStatus {
   unreachable,         // the SLIP stance needs a leg shorter than the posture rule's reach (or longer than the chain)
   singular,            // the task Jacobian became singular
   integration_failed,  // non-finite state, step-size underflow, or no lift-off by t_max
+  step_budget,         // tolerances.max_steps steps without lift-off
 };
 std::string_view to_string(LegStatus status);
 
@@ -81,6 +83,8 @@ enum class SeaStatus {
   left_workspace,      // the hip left the posture rule's reach (or went below the paw)
   singular,
   integration_failed,  // non-finite state or step-size underflow
+  step_budget,         // sea_tolerances.max_steps steps before the stance time (a stiff loop): bounds time and,
+                       // in detailed runs, the memory of the step history
 };
 std::string_view to_string(SeaStatus status);
 

@@ -23,6 +23,7 @@ struct ShootingOptions {
 enum class SlipStatus {
   ok,
   no_symmetric_k,  // no stiffness in the scan range gives a symmetric stance
+  step_budget,     // none found, and some stance of the search ran out of its step budget (StanceOptions)
 };
 std::string_view to_string(SlipStatus status);
 

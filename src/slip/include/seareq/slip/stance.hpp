@@ -43,6 +43,7 @@ enum class StanceEnd {
   collapsed,           // |r| < collapse_fraction · l0, or the CoM down at the foot's level (y ≤ 0)
   timed_out,           // t_max reached
   integration_failed,  // non-finite state or step-size underflow
+  step_budget,         // StanceOptions::tolerances.max_steps steps without an ending event
 };
 
 struct StanceResult {

@@ -5,10 +5,12 @@
 // order, so results do not depend on the thread count.
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,6 +87,14 @@ struct RunOptions {
   int threads = 0;  // 0: oneTBB's default (all cores)
   // Called from the calling thread between chunks of work: stage name, done, total.
   std::function<void(const std::string&, long, long)> progress;
+  // When set and raised (e.g. by a signal handler), the remaining trials are skipped and run_study throws
+  // Cancelled: within one trial of the flag on every thread.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Thrown by run_study when RunOptions::cancel was raised.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 StudyResult run_study(const StudyConfig& config, const RunOptions& options = {});

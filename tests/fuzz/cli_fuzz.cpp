@@ -1,0 +1,36 @@
+// libFuzzer target: the command line (every subcommand's CLI11 setup of apps/, without running a command).
+// The input is split at NUL bytes into argv. Parse errors are CLI::ParseError (main prints them, exit 2);
+// anything else escaping, a crash or a sanitizer report is a finding.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::string> words{"seareq"};
+  std::string word;
+  for (std::size_t k = 0; k < size && words.size() < 64; ++k) {
+    if (data[k] == 0) {
+      words.push_back(word);
+      word.clear();
+    } else {
+      word.push_back(static_cast<char>(data[k]));
+    }
+  }
+  words.push_back(word);
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+
+  CLI::App root;
+  seareq::app::setup_root(root);
+  // Parse only: the commands' callbacks would run studies.
+  for (CLI::App* command : root.get_subcommands({})) command->callback([] {});
+  try {
+    root.parse(static_cast<int>(words.size()), argv.data());
+  } catch (const CLI::Error&) {
+  }
+  return 0;
+}

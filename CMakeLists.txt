@@ -13,6 +13,7 @@ option(SEAREQ_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(SEAREQ_PYTHON "AUTO" CACHE STRING
     "Build the Python module (python/): ON, OFF, or AUTO (when Python 3 and pybind11 are found)")
 set_property(CACHE SEAREQ_PYTHON PROPERTY STRINGS AUTO ON OFF)
+option(SEAREQ_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Odeint, Math
@@ -40,6 +41,10 @@ if(SEAREQ_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED CONFIG)
   add_subdirectory(tests)
+endif()
+if(SEAREQ_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 if(SEAREQ_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)

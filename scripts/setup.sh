@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # the Python module (python/) and its tests and examples, for Debian's /usr/bin/python3
   python3-dev pybind11-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
+  clang libclang-rt-14-dev  # the fuzz preset: libFuzzer with ASan and UBSan (tests/fuzz)
 )
 missing=()
 for p in "${packages[@]}"; do

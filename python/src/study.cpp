@@ -3,6 +3,7 @@
 // the command line uses, so the Python package parses the very text `seareq run` writes.
 #include <chrono>
 #include <condition_variable>
+#include <atomic>
 #include <deque>
 #include <mutex>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "seareq/core/error.hpp"
 #include "seareq/io/manifest.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/io/transaction.hpp"
 #include "seareq/report/run_files.hpp"
 #include "seareq/study/pipeline.hpp"
 
@@ -93,12 +95,12 @@ std::unique_ptr<StudyRun> run(const study::StudyConfig& config, std::optional<in
       channel.changed.notify_all();
     };
   }
-  std::stop_source stop;
-  options.stop = stop.get_token();
+  std::atomic<bool> stop{false};
+  options.cancel = &stop;
   Worker worker(config, std::move(options), channel, run->result);
   struct StopOnExit {  // declared after the worker: it asks the run to stop before the worker is joined
-    std::stop_source& stop;
-    ~StopOnExit() { stop.request_stop(); }
+    std::atomic<bool>& stop;
+    ~StopOnExit() { stop.store(true); }
   } stop_on_exit{stop};
   for (bool finished = false; !finished;) {
     std::deque<ProgressEvent> events;
@@ -173,7 +175,9 @@ void bind_study(py::module_& m) {
     } restore{x, x.result.config.output_dir, x.result.timings};
     x.result.config.output_dir = dir.string();
     io::RunInfo info = x.info;
-    report::write_run_files(x.result, info, dir);
+    io::ResultsTransaction transaction(dir, "dir");  // as `seareq run`: DIR replaced whole, or left as it was
+    report::write_run_files(x.result, info, transaction.staging(), dir);
+    transaction.commit();
   }, py::arg("dir"));
   m.def("run", &run, py::arg("config"), py::arg("threads") = py::none(), py::arg("progress") = py::none());
 }

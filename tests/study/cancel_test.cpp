@@ -1,8 +1,8 @@
-// RunOptions::stop: a run asked to stop throws study::Cancelled instead of returning a partial result, and a
+// RunOptions::cancel: a run asked to stop throws study::Cancelled instead of returning a partial result, and a
 // run never asked runs to the end.
 #include <gtest/gtest.h>
 
-#include <stop_token>
+#include <atomic>
 
 #include "seareq/study/pipeline.hpp"
 #include "support/small_study.hpp"
@@ -11,10 +11,9 @@ namespace seareq::study {
 namespace {
 
 TEST(RunCancel, StopRequestedBeforeTheRunThrowsBeforeAnyTrialIsReported) {
-  std::stop_source stop;
-  stop.request_stop();
+  std::atomic<bool> stop{true};
   RunOptions options;
-  options.stop = stop.get_token();
+  options.cancel = &stop;
   long reported = 0;
   options.progress = [&](const std::string&, long, long) { ++reported; };
   EXPECT_THROW(run_study(test::small_paper_study(8, 2), options), Cancelled);
@@ -22,23 +21,23 @@ TEST(RunCancel, StopRequestedBeforeTheRunThrowsBeforeAnyTrialIsReported) {
 }
 
 TEST(RunCancel, StopRequestedDuringARoundThrows) {
-  std::stop_source stop;
+  std::atomic<bool> stop{false};
   RunOptions options;
-  options.stop = stop.get_token();
+  options.cancel = &stop;
   std::vector<std::string> stages;
   options.progress = [&](const std::string& stage, long, long) {
     stages.push_back(stage);
-    if (stage == "round I") stop.request_stop();  // rounds II and III must not run
+    if (stage == "round I") stop.store(true);  // rounds II and III must not run
   };
   EXPECT_THROW(run_study(test::small_paper_study(8, 2), options), Cancelled);
   ASSERT_FALSE(stages.empty());
   EXPECT_EQ(stages.back(), "round I");
 }
 
-TEST(RunCancel, AStopSourceNeverUsedChangesNothing) {
-  std::stop_source stop;
+TEST(RunCancel, AFlagNeverRaisedChangesNothing) {
+  std::atomic<bool> stop{false};
   RunOptions options;
-  options.stop = stop.get_token();
+  options.cancel = &stop;
   const StudyResult with = run_study(test::small_paper_study(8, 2), options);
   const StudyResult without = run_study(test::small_paper_study(8, 2));
   ASSERT_EQ(with.rounds.size(), without.rounds.size());

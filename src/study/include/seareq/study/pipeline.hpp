@@ -5,12 +5,12 @@
 // order, so results do not depend on the thread count.
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <functional>
 #include <map>
 #include <stdexcept>
-#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -87,15 +87,14 @@ struct RunOptions {
   int threads = 0;  // 0: oneTBB's default (all cores)
   // Called from the calling thread between chunks of work: stage name, done, total.
   std::function<void(const std::string&, long, long)> progress;
-  // Once stop is requested (from any thread), the trials not yet started are skipped and run_study throws
-  // Cancelled after the trials in flight, so a caller can stop a run within one trial's time.
-  std::stop_token stop{};  // default: never requested (the braces keep {threads, progress} warning-free)
+  // When set and raised (e.g. by a signal handler), the remaining trials are skipped and run_study throws
+  // Cancelled: within one trial of the flag on every thread.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
-// What run_study throws when RunOptions::stop was requested; the partial run is discarded.
-class Cancelled : public std::runtime_error {
- public:
-  Cancelled() : std::runtime_error("the study was cancelled") {}
+// Thrown by run_study when RunOptions::cancel was raised.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 StudyResult run_study(const StudyConfig& config, const RunOptions& options = {});

@@ -108,8 +108,8 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
     {.path = "robot.g_m_s2", .type = KeyType::number, .unit = "m/s²", .bounds = in_closed(0.0, 30.0),
      .doc = "gravity, along −y; 0 (none) to 30 (beyond Jupiter's 24.8)",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.leg.chain.gravity_m_s2; })},
-    {.path = "robot.body_mass_kg", .type = KeyType::number, .unit = "kg", .bounds = in_open_closed(0.0, 1000.0),
-     .doc = "body, a point mass at the hip, also the SLIP mass of stage 2; up to a tonne (the heaviest legged machines)",
+    {.path = "robot.body_mass_kg", .type = KeyType::number, .unit = "kg", .bounds = in_closed(1e-3, 1000.0),
+     .doc = "body, a point mass at the hip, also the SLIP mass of stage 2; 1 g to a tonne (the heaviest legged machines)",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.leg.chain.body_mass_kg; })},
     {.path = "robot.mass_model", .type = KeyType::choice, .unit = "", .choices = {"distal_point", "uniform_rod"},
      .doc = "distal_point: each link's mass at its upper joint (paper Table 2); uniform_rod: COM mid-link, I = mL²/12",
@@ -131,8 +131,8 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
                 },
                 [](StudyConfig&, int, const ConfigValue&) {}},
      .expected = "exactly 3 [[robot.links]] tables, foot, shin, thigh"},
-    {.path = "robot.links[].length_m", .type = KeyType::number, .unit = "m", .bounds = in_open_closed(0.0, 5.0),
-     .doc = "lower joint to upper joint; up to 5 m", .access = {ref([](StudyConfig& c, int k) -> auto& {
+    {.path = "robot.links[].length_m", .type = KeyType::number, .unit = "m", .bounds = in_closed(1e-3, 5.0),
+     .doc = "lower joint to upper joint; 1 mm to 5 m", .access = {ref([](StudyConfig& c, int k) -> auto& {
        return c.leg.chain.links[k].length_m;
      }).get, set_link_length}, .default_doc = "0.25"},
     {.path = "robot.links[].mass_kg", .type = KeyType::number, .unit = "kg", .bounds = in_closed(1e-3, 500.0),
@@ -159,8 +159,8 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
     {.path = "controller.kd_per_s", .type = KeyType::number, .unit = "1/s", .bounds = in_closed(0.0, 1e4),
      .doc = "posture damping (Eq. 3); up to 10⁴ (critical damping of kp = 10⁶ is 2000)",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.leg.gains.kd_per_s; })},
-    {.path = "slip.box.l0_m", .type = KeyType::range, .unit = "m", .bounds = in_open_closed(0.0, 15.0),
-     .doc = "leg length at touchdown; at most the three links' longest reach (3 × 5 m)",
+    {.path = "slip.box.l0_m", .type = KeyType::range, .unit = "m", .bounds = in_closed(1e-3, 15.0),
+     .doc = "leg length at touchdown; 1 mm to the three links' longest reach (3 × 5 m)",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.box.ranges[0]; })},
     {.path = "slip.box.u_m_s", .type = KeyType::range, .unit = "m/s", .bounds = in_closed(-30.0, 30.0),
      .doc = "forward speed at touchdown; ±30 m/s covers every running animal and machine",

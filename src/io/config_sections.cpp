@@ -15,7 +15,7 @@ This page is generated from the key table of the source (`seareq config --markdo
 
 Problems are all reported at once, one per line, and nothing is written:
 
-    study.toml:4:16: key 'robot.body_mass_kg': -3 is out of range; expected a finite number > 0 and <= 1000
+    study.toml:4:16: key 'robot.body_mass_kg': -3 is out of range; expected a finite number > 0 and in [0.001, 1000]
 
 Units are in the key names (`_m`, `_kg`, `_deg`, `_hz`, `_per_s` …). Ranges: `(a, b)` open, `[a, b]` closed.
 Every number has a range that keeps one trial bounded in time and memory; the description says why.)",

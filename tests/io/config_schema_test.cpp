@@ -117,7 +117,7 @@ std::string set_error(study::StudyConfig& c, const std::string& path, const Conf
 TEST(ConfigGetSet, RefusesWithTheLoadersMessages) {
   study::StudyConfig c = study::paper_study();
   EXPECT_EQ(set_error(c, "robot.body_mass_kg", -3.0),
-            "key 'robot.body_mass_kg': -3 is out of range; expected a finite number > 0 and <= 1000");
+            "key 'robot.body_mass_kg': -3 is out of range; expected a finite number > 0 and in [0.001, 1000]");
   EXPECT_EQ(set_error(c, "sampling.n", 2.5), "key 'sampling.n': a float is not an integer; expected an integer in [2, 1000000]");
   EXPECT_EQ(set_error(c, "sampling.n", std::int64_t{30000}),
             "key 'sampling.n': 30000 is too large for IHS; expected at most 23171 with method = \"ihs\" (or method = \"lhs\")");
@@ -125,7 +125,7 @@ TEST(ConfigGetSet, RefusesWithTheLoadersMessages) {
             "key 'sea.initial': unknown value \"hot\"; expected \"steady\" or \"unloaded\"");
   EXPECT_EQ(set_error(c, "slip.box.l0_m", std::array<double, 2>{0.4, 0.35}),
             "key 'slip.box.l0_m': min 0.4 is not below max 0.35; expected [min, max] with min < max, each a finite "
-            "number > 0 and <= 15");
+            "number > 0 and in [0.001, 15]");
   EXPECT_EQ(set_error(c, "robot.links[1].com_offset_m", 0.3),
             "key 'robot.links[1].com_offset_m': 0.3 is out of range; expected a number in [0, length_m = 0.25]");
   EXPECT_EQ(set_error(c, "rounds[0].name", std::string("a/b")),

@@ -210,10 +210,11 @@ ConfigValue draw_value(const ConfigKey& key, const study::StudyConfig& c, const 
 }
 
 TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
-  const std::uint64_t seed = std::random_device{}();
-  std::printf("ConfigProperty seed: %llu (set SEAREQ_PROPERTY_SEED to replay)\n", static_cast<unsigned long long>(seed));
-  const char* replay = std::getenv("SEAREQ_PROPERTY_SEED");
-  std::mt19937_64 rng(replay != nullptr ? std::strtoull(replay, nullptr, 10) : seed);
+  // A fixed seed (the suite is deterministic); SEAREQ_PROPERTY_SEED explores others.
+  const char* other = std::getenv("SEAREQ_PROPERTY_SEED");
+  const std::uint64_t seed = other != nullptr ? std::strtoull(other, nullptr, 10) : 20261215;
+  std::printf("ConfigProperty seed: %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
   int accepted = 0;
   for (int trial = 0; trial < 200; ++trial) {
     study::StudyConfig c = study::paper_study();

@@ -48,7 +48,7 @@ void check_numbers(const StudyConfig& c, const KeyReport& r) {
   if (usable(r, "sampling.method") && usable(r, "sampling.n") && c.sampling.method == sampling::SamplingMethod::ihs &&
       c.sampling.n > ihs_max) {
     r.error("sampling.n", std::to_string(c.sampling.n) + " is too large for IHS",
-            "at most " + std::to_string(ihs_max) + " with method = \"ihs\" (or method = \"lhs\")");
+            "at most " + std::to_string(ihs_max) + " with method = \"ihs\" (or method = \"lhs\" or \"sobol\")");
   }
 }
 

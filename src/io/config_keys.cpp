@@ -171,8 +171,9 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
     {.path = "slip.box.theta0_deg", .type = KeyType::range, .unit = "deg", .bounds = in_open(-90.0, 90.0),
      .doc = "leg angle from the vertical at touchdown",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.box.ranges[3]; })},
-    {.path = "sampling.method", .type = KeyType::choice, .unit = "", .choices = {"ihs", "lhs", "random"},
-     .doc = "ihs: improved distributed hypercube; lhs: random Latin hypercube; random: independent points",
+    {.path = "sampling.method", .type = KeyType::choice, .unit = "", .choices = {"ihs", "lhs", "random", "sobol"},
+     .doc = "ihs: improved distributed hypercube; lhs: random Latin hypercube; random: independent points; "
+            "sobol: scrambled Sobol' points, O(N), for very large N",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.sampling.method; })},
     {.path = "sampling.n", .type = KeyType::integer, .unit = "samples", .bounds = in_closed(2.0, 1000000.0),
      .doc = "number of gaits; each is one SLIP and one ideal-leg trial, so the work grows linearly (IHS: see below)",

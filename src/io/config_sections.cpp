@@ -28,7 +28,7 @@ or `mass_kg` derives `com_offset_m` and `inertia_kg_m2` from the mass model unle
       {"controller", "[controller] — impedance control (paper Eq. 3)", "", ""},
       {"slip.box", "[slip.box] — the gaits sampled (paper Table 1)", "Each is `[min, max]` with min < max.", ""},
       {"sampling", "[sampling] (docs/method.md §2)", "",
-       R"(With `method = "ihs"`, `n` is at most 23171: IHS costs O(n³) and sums its squared distances in 32 bits.)"},
+       R"(With `method = "ihs"`, `n` is at most 23171 (IHS sums its squared distances in 32 bits); its cost grows about as n², about 15 s of one core at n = 10 000. `method = "sobol"` costs O(n) and has no such bound.)"},
       {"shooting", "[shooting] — Shooting K (docs/method.md §3)", "", ""},
       {"shooting.integration", "[shooting.integration] — the SLIP stance (stage 2)",
        R"(`[shooting.integration]`, `[integration]` (the ideal leg, stage 3) and `[sea.integration]` (the SEA leg

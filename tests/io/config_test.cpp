@@ -194,6 +194,16 @@ TEST(ConfigErrors, IhsSampleCountBound) {
   EXPECT_NE(e.find("t.toml:2:5: key 'sampling.n': 30000 is too large for IHS; expected at most 23171"),
             std::string::npos) << e;
   EXPECT_EQ(error_of("[sampling]\nmethod = \"lhs\"\nn = 30000\n"), "");  // LHS has no such bound
+  EXPECT_EQ(error_of("[sampling]\nmethod = \"sobol\"\nn = 1000000\n"), "");  // nor Sobol'
+}
+
+TEST(Config, SobolIsASamplingMethodAndRoundTrips) {
+  const study::StudyConfig c = load_config_text("[sampling]\nmethod = \"sobol\"\nn = 50000\n", "sobol.toml");
+  EXPECT_EQ(c.sampling.method, sampling::SamplingMethod::sobol);
+  EXPECT_EQ(c.sampling.n, 50000);
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("method = \"sobol\""), std::string::npos) << text;
+  EXPECT_EQ(to_toml(load_config_text(text, "again.toml")), text);
 }
 
 TEST(ConfigErrors, SeaIntegration) {
@@ -249,7 +259,7 @@ TEST(ConfigErrors, RoundReferences) {
 
 TEST(ConfigErrors, UnknownNames) {
   const std::string e = error_of(
-      "[robot]\nposture = \"crouch\"\nmass_model = \"cloud\"\nknee = \"sideways\"\n[sampling]\nmethod = \"sobol\"\n"
+      "[robot]\nposture = \"crouch\"\nmass_model = \"cloud\"\nknee = \"sideways\"\n[sampling]\nmethod = \"halton\"\n"
       "[sea]\ninitial = \"hot\"\n[requirements]\nxi = \"either\"\n" + std::string(kRoundHead) +
       "x = { param = \"omega\", min = 10, max = 60 }\ny = { param = \"xi\", min = 0.3, max = 1.0 }\n"
       "fixed = { ks = 100, rho = 5 }\ncriterion = { kind = \"best\" }\n");
@@ -258,7 +268,7 @@ TEST(ConfigErrors, UnknownNames) {
   EXPECT_NE(e.find("key 'robot.mass_model': unknown value \"cloud\"; expected \"distal_point\" or \"uniform_rod\""),
             std::string::npos) << e;
   EXPECT_NE(e.find("key 'robot.knee': unknown value \"sideways\""), std::string::npos) << e;
-  EXPECT_NE(e.find("key 'sampling.method': unknown value \"sobol\"; expected \"ihs\", \"lhs\" or \"random\""),
+  EXPECT_NE(e.find("key 'sampling.method': unknown value \"halton\"; expected \"ihs\", \"lhs\", \"random\" or \"sobol\""),
             std::string::npos) << e;
   EXPECT_NE(e.find("key 'sea.initial': unknown value \"hot\""), std::string::npos) << e;
   EXPECT_NE(e.find("key 'requirements.xi': unknown value \"either\""), std::string::npos) << e;

@@ -31,13 +31,20 @@ def main():
     mesh = ax.pcolormesh(rmse_mm.columns, rmse_mm.index, rmse_mm.to_numpy(), shading="nearest",
                          norm=LogNorm(), cmap="viridis")
     fig.colorbar(mesh, ax=ax, label="RMSE of the hip height [mm]")
+    for xi, row in rmse_mm.iterrows():  # the value of every grid point, as the paper prints them
+        for omega_n_hz, value in row.items():
+            light = mesh.norm(value) > 0.6  # dark text on the light (yellow) end of viridis
+            ax.annotate(f"{value:.2f}", (omega_n_hz, xi), ha="center", va="center", fontsize=7,
+                        color="k" if light else "w")
     chosen = next(r["chosen"] for r in study.requirements["rounds"] if r["name"] == "I")
     if chosen is not None:
-        ax.plot(chosen["omega_n_hz"], chosen["xi"], "r*", markersize=14, label="chosen corner")
-        ax.legend(loc="upper right")
+        ax.plot(chosen["omega_n_hz"], chosen["xi"], "s", markersize=26, mfc="none", mec="r", mew=2)
     ax.set_xlabel("natural frequency ωn [Hz]")
     ax.set_ylabel("damping ratio ξ [-]")
-    ax.set_title(f"Round I: SEA vs ideal actuators, N = {args.n}")
+    title = f"Round I: SEA vs ideal actuators, N = {args.n}"
+    if chosen is not None:
+        title += f"\nchosen corner (red): ωn = {chosen['omega_n_hz']:g} Hz, ξ = {chosen['xi']:g}"
+    ax.set_title(title)
     fig.savefig(args.output, dpi=150)
     print(f"{args.output}: {study.statement}")
 

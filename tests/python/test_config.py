@@ -9,6 +9,11 @@ import pytest
 import seareq
 
 
+def without_comments(toml_text):
+    """The TOML's lines that are not comments (`seareq config` may annotate its output with comments)."""
+    return [line for line in toml_text.splitlines() if not line.lstrip().startswith("#")]
+
+
 def cli_lines(stderr):
     """The command line's error lines without their "seareq: " prefix."""
     return [line.removeprefix("seareq: ") for line in stderr.splitlines()]
@@ -17,7 +22,7 @@ def cli_lines(stderr):
 def test_default_is_the_command_lines_default(cli):
     out = cli("config", "--defaults")
     assert out.returncode == 0
-    assert seareq.Config.default().to_toml() == out.stdout
+    assert without_comments(seareq.Config.default().to_toml()) == without_comments(out.stdout)
     assert seareq.Config() == seareq.Config.default()
 
 
@@ -26,7 +31,7 @@ def test_load_resolves_a_file_as_the_command_line_does(cli, tmp_path):
     path.write_text('[sampling]\nn = 40\nseed = 7\n\n[robot]\nbody_mass_kg = 4.5\n')
     out = cli("config", path)
     assert out.returncode == 0
-    assert seareq.Config.load(path).to_toml() == out.stdout
+    assert without_comments(seareq.Config.load(path).to_toml()) == without_comments(out.stdout)
     assert seareq.Config.load(str(path)) == seareq.Config.from_toml(path.read_text())
 
 

@@ -52,11 +52,24 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
     return log_scale ? (std::log(mm) - std::log(lo)) / (std::log(hi) - std::log(lo)) : (mm - lo) / (hi - lo);
   };
 
-  const double width = 640, height = 470;
+  // The round's criterion as an RMSE bound (absent in result files that predate it: nothing is then marked).
+  const nlohmann::json& info = round.info;
+  const bool has_threshold = info.contains("criterion") && info.at("criterion").contains("threshold_m") &&
+                             info.at("criterion").at("threshold_m").is_number();
+  const double threshold_m = has_threshold ? info.at("criterion").at("threshold_m").get<double>() : 0.0;
+
+  const double width = 720, height = 500;
   const Frame f = make_frame(80, 30, 440, 360, {xs.front() - half_step(xs), xs.back() + half_step(xs)},
                              {ys.front() - half_step(ys), ys.back() + half_step(ys)});
-  std::string body;
-  // Cells, with the RMSE in mm written in each when there is room.
+  // A diagonal hatch of black lines with a white core, visible on every colour of the map and in greyscale.
+  std::string hatch_id = "meets-";
+  hatch_id.append(std::to_string(figure_number));
+  std::string body = "<defs><pattern id=\"";
+  body.append(hatch_id).append("\" patternUnits=\"userSpaceOnUse\" width=\"8\" height=\"8\" "
+                               "patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" "
+                               "stroke=\"#000\" stroke-width=\"3\"/><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" "
+                               "stroke=\"#fff\" stroke-width=\"1.4\"/></pattern></defs>");
+  // Cells, then the hatch over those meeting the criterion, then the RMSE in mm in each cell when there is room.
   const double cw = std::abs(f.x(xs.front() + 2 * half_step(xs)) - f.x(xs.front()));
   const double ch = std::abs(f.y(ys.front() + 2 * half_step(ys)) - f.y(ys.front()));
   for (std::size_t r = 0; r < g.rows.size(); ++r) {
@@ -66,13 +79,23 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
     extra.append(viridis(t)).append("\" data-round=\"").append(escape(round.name)).append("\" data-x=\"");
     extra.append(attr(x)).append("\" data-y=\"").append(attr(y)).append("\" data-rmse-m=\"").append(attr(rmse)).append("\"");
     body.append(rect("cell", f.x(x) - cw / 2, f.y(y) - ch / 2, cw, ch, extra));
-    if (cw > 44 && ch > 20)
-      body.append(text(f.x(x), f.y(y) + 4, label(rmse * 1e3, 3), "middle", t > 0.6 ? "cell-label dark" : "cell-label"));
+  }
+  for (std::size_t r = 0; has_threshold && r < g.rows.size(); ++r) {
+    const double x = g.number(r, cx), y = g.number(r, cy), rmse = g.number(r, cr);
+    if (!(rmse <= threshold_m)) continue;
+    std::string extra = "fill=\"url(#";
+    extra.append(hatch_id).append(")\" data-round=\"").append(escape(round.name)).append("\" data-x=\"").append(attr(x));
+    extra.append("\" data-y=\"").append(attr(y)).append("\"");
+    body.append(rect("meets", f.x(x) - cw / 2, f.y(y) - ch / 2, cw, ch, extra));
+  }
+  for (std::size_t r = 0; cw > 44 && ch > 20 && r < g.rows.size(); ++r) {
+    const double x = g.number(r, cx), y = g.number(r, cy), rmse = g.number(r, cr);
+    body.append(text(f.x(x), f.y(y) + 4, label(rmse * 1e3, 3), "middle",
+                     position(rmse * 1e3) > 0.6 ? "cell-label dark" : "cell-label"));
   }
   body.append(axes(f, xs, ys, axis_title(round.x_key), axis_title(round.y_key), false));
 
-  // Pareto corners (rings) and the chosen corner (a star-like diamond).
-  const nlohmann::json& info = round.info;
+  // Pareto corners (rings) and the chosen corner (an outline).
   if (info.contains("pareto"))
     for (const nlohmann::json& p : info.at("pareto")) {
       const double x = p.at(round.x_key).get<double>(), y = p.at(round.y_key).get<double>();
@@ -105,15 +128,36 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
     body.append(text(bx + bw + 8, y + 4, label(t, 3), "start", "tick-label"));
   }
   body.append(text(bx + bw / 2, f.top - 10, log_scale ? "RMSE [mm] (log)" : "RMSE [mm]", "middle", "axis-title"));
+  // The threshold on the colour bar (at the bar's end, with an arrow, when it lies outside the map's range), labelled
+  // to the right of the tick labels.
+  if (has_threshold && threshold_m > 0.0) {
+    const double mm = threshold_m * 1e3;
+    const double p = std::clamp(position(mm), 0.0, 1.0);
+    const double y = f.top + f.height * (1 - p);
+    std::string extra = "data-threshold-m=\"";
+    extra.append(attr(threshold_m)).append("\"");
+    body.append("<line class=\"threshold\" ").append(extra).append(" x1=\"").append(attr(bx - 5)).append("\" y1=\"");
+    body.append(attr(y)).append("\" x2=\"").append(attr(bx + bw + 5)).append("\" y2=\"").append(attr(y)).append("\"/>");
+    std::string lbl = mm < lo ? "↓ ε = " : mm > hi ? "↑ ε = " : "ε = ";
+    lbl.append(label(mm, 3)).append(" mm");
+    body.append(text(bx + bw + 44, y + 4, lbl, "start", "threshold-label"));
+  }
 
-  // Legend of the marks, under the plot (outside the frame); the second entry starts clear of the first's text
-  // (12 px text is at most ~7.5 px per character).
-  const double ly = height - 22;
+  // Legend of the marks, under the plot (outside the frame), in two rows; the second entry of a row starts clear of
+  // the first's text (12 px text is at most ~7.5 px per character).
+  const double ly = height - 42, ly2 = height - 20;
   body.append("<g class=\"legend-item\"><rect class=\"chosen legend-mark\" x=\"80\" y=\"").append(attr(ly - 10));
   body.append("\" width=\"16\" height=\"14\"/>");
   body.append(text(102, ly + 2, "chosen corner (least demanding admissible)", "start", "legend")).append("</g>");
   body.append("<g class=\"legend-item\"><circle class=\"pareto legend-mark\" cx=\"438\" cy=\"").append(attr(ly - 3));
   body.append("\" r=\"6\"/>").append(text(450, ly + 2, "Pareto corners", "start", "legend")).append("</g>");
+  if (has_threshold) {
+    body.append("<g class=\"legend-item\"><rect class=\"legend-mark\" x=\"80\" y=\"").append(attr(ly2 - 10));
+    body.append("\" width=\"16\" height=\"14\" fill=\"url(#").append(hatch_id).append(")\" stroke=\"#333\"/>");
+    std::string lbl = "hatched: meets the criterion, pooled RMSE ≤ ε = ";
+    lbl.append(label(threshold_m * 1e3, 4)).append(" mm");
+    body.append(text(102, ly2 + 2, lbl, "start", "legend")).append("</g>");
+  }
 
   std::string aria = "Pooled RMSE of round ";
   aria.append(round.name);
@@ -134,7 +178,7 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
   }
   if (round.info.contains("criterion") && round.info.at("criterion").contains("threshold_m"))
     caption.append("; threshold ").append(label(round.info.at("criterion").at("threshold_m").get<double>() * 1e3, 4)).append(" mm");
-  caption.append(". Cell values in mm.</figcaption>");
+  caption.append(". Cell values in mm; hatched cells meet the round's criterion.</figcaption>");
   (void)data;
   return out.append(caption).append("</figure>");
 }

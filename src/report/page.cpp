@@ -27,8 +27,11 @@ svg .grid { stroke: #e3e3e3; stroke-width: 1; }
 svg .tick { stroke: #333; stroke-width: 1; }
 svg .tick-label { font-size: 12px; fill: #222; } svg .axis-title { font-size: 13px; fill: #111; }
 svg .panel-title { font-size: 14px; font-weight: bold; fill: #111; } svg .legend { font-size: 12px; fill: #222; }
-svg .cell { stroke: #fff; stroke-width: 1; } svg .cell-label { font-size: 11px; fill: #fff; }
-svg .cell-label.dark { fill: #111; }
+svg .cell { stroke: #fff; stroke-width: 1; }
+svg .cell-label { font-size: 11px; fill: #fff; paint-order: stroke; stroke: #000; stroke-width: 2px; }
+svg .cell-label.dark { fill: #111; stroke: #fff; }
+svg .meets { stroke: none; } svg .threshold { stroke: #000; stroke-width: 2.5; }
+svg .threshold-label { font-size: 12px; fill: #111; font-weight: bold; }
 svg .chosen { fill: none; stroke: #e4002b; stroke-width: 3; } svg .pareto { fill: #fff; stroke: #111; stroke-width: 1.5; }
 svg .trajectory { fill: none; stroke-width: 1.6; } svg .trajectory.ideal { stroke: #000; stroke-width: 2.2;
      stroke-dasharray: 6 4; }

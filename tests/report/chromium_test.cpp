@@ -149,6 +149,18 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
     for (std::size_t p = dom.find("class=\"cell\""); p != std::string::npos; p = dom.find("class=\"cell\"", p + 1))
       if (dom.compare(dom.find("data-round=", p), 13 + name.size(), "data-round=\"" + name + "\"") == 0) ++cells;
     EXPECT_EQ(cells, grid) << "round " << name;
+    // The cells that meet the criterion are hatched, and the threshold is marked on the colour bar.
+    const double threshold_m = r.at("criterion").at("threshold_m").get<double>();
+    const CsvTable csv = parse_csv(test::read_file(dir / r.at("file").get<std::string>()), name, {"rmse_m"});
+    std::size_t meets = 0;
+    for (std::size_t row = 0; row < csv.rows.size(); ++row) meets += csv.number(row, csv.column("rmse_m")) <= threshold_m;
+    std::size_t hatched = 0;
+    for (std::size_t p = dom.find("<rect class=\"meets\""); p != std::string::npos; p = dom.find("<rect class=\"meets\"", p + 1))
+      if (dom.substr(p, dom.find('>', p) - p).find("data-round=\"" + name + "\"") != std::string::npos) ++hatched;
+    EXPECT_EQ(hatched, meets) << "round " << name;
+    const std::vector<std::string> thresholds = attribute_values(dom, "class=\"threshold\"", "data-threshold-m");
+    ASSERT_GE(thresholds.size(), static_cast<std::size_t>(rounds_ran)) << name;
+    EXPECT_DOUBLE_EQ(std::stod(thresholds[static_cast<std::size_t>(rounds_ran - 1)]), threshold_m) << name;
   }
   EXPECT_GE(rounds_ran, 1);
   std::size_t chosen = 0, pareto = 0;

@@ -73,7 +73,10 @@ TEST(Report, DrawsEveryDataElementOfTheFiles) {
   const fs::path dir = synthetic_dir("counts");
   const std::string html = report_html(read_results_dir(dir));
   EXPECT_EQ(count(html, "<rect class=\"cell\" "), 6u);           // 3 × 2 grid of round I
-  EXPECT_EQ(count(html, "data-round=\"I\""), 6u + 1u);           // the cells and the round table's row
+  // RMSE = 0.01/(ωn (1 + ξ)) against the threshold 0.5 mm: all but (10 Hz, 0.3) meet it, hatched.
+  EXPECT_EQ(count(html, "<rect class=\"meets\" "), 5u);
+  EXPECT_EQ(count(html, "data-round=\"I\""), 6u + 1u + 5u);      // the cells, the round table's row, the hatches
+  EXPECT_EQ(count(html, "<line class=\"threshold\" data-threshold-m=\"5e-04\""), 1u);  // attr(): shortest round-trip
   EXPECT_EQ(count(html, "<circle class=\"pareto\" "), 2u);
   EXPECT_EQ(count(html, "<rect class=\"chosen\" "), 1u);
   EXPECT_EQ(count(html, "class=\"colorbar-step\""), 64u);

@@ -5,7 +5,9 @@
 //
 //   heatmap_figure       <svg id="heatmap-<round>">: one <rect class="cell" data-round data-x data-y
 //                        data-rmse-m> per grid point; <rect class="colorbar-step">; <path class="chosen">
-//                        at the chosen corner; <circle class="pareto"> per Pareto corner.
+//                        at the chosen corner; <circle class="pareto"> per Pareto corner; a hatched <rect
+//                        class="meets" data-round data-x data-y> over each grid point whose pooled RMSE meets the
+//                        round's threshold, and <line class="threshold" data-threshold-m> on the colour bar.
 //   trajectory_figure    <svg id="trajectories">: per shown sample one panel <g class="panel" data-role
 //                        data-t-end-ms> with <polyline class="trajectory ideal"> and <polyline class="trajectory
 //                        sea" data-omega-n-hz data-xi> per ωn; its time axis ends at the sample's stance time.

@@ -36,6 +36,10 @@ svg .chosen { fill: none; stroke: #e4002b; stroke-width: 3; } svg .pareto { fill
 svg .trajectory { fill: none; stroke-width: 1.6; } svg .trajectory.ideal { stroke: #000; stroke-width: 2.2;
      stroke-dasharray: 6 4; }
 svg .error { fill: none; stroke-width: 1.6; } svg .zero { stroke: #888; stroke-width: 1; }
+svg .bode { fill: none; stroke: #000; stroke-width: 2; } svg .minus3db { stroke: #777; stroke-width: 1.2; stroke-dasharray: 4 3; }
+svg .bandwidth { stroke: #e4002b; stroke-width: 2; stroke-dasharray: 7 4; }
+svg .spectrum { fill: none; stroke-width: 1.8; } svg .spectrum.knee { stroke: #0072b2; } svg .spectrum.ankle { stroke: #d55e00; }
+svg .spectrum.p95 { stroke-dasharray: 5 3; }
 svg .legend-ideal { stroke: #000; stroke-width: 2.2; stroke-dasharray: 6 4; } svg .legend-sea { stroke-width: 2.5; }
 svg .sample { stroke: none; fill-opacity: 0.8; }
 svg .point, svg .legend-point { fill: #0072b2; fill-opacity: 0.25; }
@@ -57,12 +61,14 @@ std::string report_html(const ResultsData& data) {
   html.append("<section id=\"rounds\"><h2>3 Pooled RMSE per round (paper Figs. 5, 7, 8)</h2>");
   if (data.rounds.empty()) html.append("<p class=\"empty\">No round ran.</p>");
   for (const RoundTable& r : data.rounds) html.append(heatmap_figure(data, r, figure++));
-  html.append("</section><section id=\"trajectory-section\"><h2>4 Ideal versus SEA trajectories (paper Fig. 6)</h2>");
+  html.append("</section><section id=\"frequency-section\"><h2>4 Why this ωn: bandwidth against the task's torques</h2>");
+  html.append(frequency_figure(data, figure++));
+  html.append("</section><section id=\"trajectory-section\"><h2>5 Ideal versus SEA trajectories (paper Fig. 6)</h2>");
   html.append(trajectory_figure(data, figure++));
   html.append(tracking_error_figure(data, figure++));
-  html.append("</section><section id=\"coverage-section\"><h2>5 Sampling coverage of the SLIP box</h2>");
+  html.append("</section><section id=\"coverage-section\"><h2>6 Sampling coverage of the SLIP box</h2>");
   html.append(coverage_figure(data, figure++));
-  html.append("</section><section id=\"torque-speed-section\"><h2>6 Joint torque–speed envelopes</h2>");
+  html.append("</section><section id=\"torque-speed-section\"><h2>7 Joint torque–speed envelopes</h2>");
   html.append(torque_speed_figure(data, figure++));
   html.append("</section></body></html>\n");
   return html;

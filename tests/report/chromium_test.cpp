@@ -14,6 +14,8 @@
 #include <map>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "seareq/io/config.hpp"
 #include "seareq/io/figure_data.hpp"
 #include "seareq/io/results.hpp"
@@ -125,7 +127,8 @@ int chromium(const fs::path& profile, const std::string& args, const fs::path& s
 
 TEST(Chromium, RendersEveryFigureWithItsData) {
   if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is absent (Debian package chromium, scripts/setup.sh)";
-  const fs::path work = fs::temp_directory_path() / "seareq_chromium_test";
+  // Per process: other checkouts on the same machine run this test at the same time.
+  const fs::path work = fs::temp_directory_path() / ("seareq_chromium_test_" + std::to_string(::getpid()));
   fs::remove_all(work);
   const fs::path dir = tiny_results(work / "results");
   const std::string url = "file://" + fs::absolute(dir / "report.html").string();
@@ -215,6 +218,21 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
     for (std::size_t k = 0; k < roles.size(); ++k) EXPECT_DOUBLE_EQ(std::stod(ends[k]), t_end_ms.at(roles[k])) << roles[k];
   }
 
+  // Why this ωn: the SEA's torque path at the required point, its bandwidth marker at requirements.json's value,
+  // and the median and 95th percentile spectra of the knee and ankle torques.
+  ASSERT_NE(dom.find("id=\"frequency\""), std::string::npos);
+  EXPECT_EQ(count(dom, "<polyline class=\"bode\""), 1u);
+  EXPECT_EQ(count(dom, "<polyline class=\"spectrum "), 4u);
+  {
+    const nlohmann::json& w = req.at("requirements").at("omega_n_hz");
+    const std::vector<std::string> bw = attribute_values(dom, "<line class=\"bandwidth\"", "data-bandwidth-hz");
+    ASSERT_EQ(bw.size(), 1u);
+    EXPECT_DOUBLE_EQ(std::stod(bw[0]), w.at("bandwidth_hz_min").get<double>());
+    const std::vector<std::string> wn = attribute_values(dom, "<polyline class=\"bode\"", "data-omega-n-hz");
+    ASSERT_EQ(wn.size(), 1u);
+    EXPECT_DOUBLE_EQ(std::stod(wn[0]), w.at("min").get<double>());
+  }
+
   // Torque–speed: per joint one point per row of joints.csv, and the envelope.
   const std::size_t instants = data_rows(dir / "joints.csv");
   EXPECT_GT(instants, 0u);
@@ -278,6 +296,7 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   const std::string bytes = test::read_file(png);
   ASSERT_GT(bytes.size(), 10000u);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  if (!::testing::Test::HasFailure()) fs::remove_all(work);
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "support/files.hpp"
 
@@ -26,7 +29,8 @@ void write(const fs::path& path, const std::string& text) { std::ofstream(path) 
 
 // Three samples (one failed at the SLIP stage), a 3 × 2 round, one ωn pair of trajectories, 4 joint instants.
 fs::path synthetic_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("seareq_report_test_" + name);
+  // Per process: other checkouts on the same machine run these tests at the same time.
+  const fs::path dir = fs::temp_directory_path() / ("seareq_report_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   write(dir / "requirements.json", R"({

@@ -13,6 +13,10 @@
 //                        sea" data-omega-n-hz data-xi> per ωn; its time axis ends at the sample's stance time.
 //   tracking_error_figure <svg id="tracking-error">: the same panels with one <polyline class="error sea"
 //                        data-omega-n-hz data-xi> per ωn, y_SEA − y_ideal in mm.
+//   frequency_figure     <svg id="frequency">: <polyline class="bode" data-omega-n-hz data-xi>, |τs/τd| of Eq. 10 at
+//                        the required ωn and ξ of requirements.json; <line class="bandwidth" data-bandwidth-hz> at
+//                        its bandwidth_hz_min; four <polyline class="spectrum …" data-joint data-statistic>, the
+//                        median and 95th percentile over ok samples of the knee and ankle torques' amplitude spectra.
 //   coverage_figure      <svg id="coverage">: 6 panels <g class="panel" data-x data-y>, each one <circle
 //                        class="sample" data-id data-status> per row of samples.csv.
 //   torque_speed_figure  <svg id="torque-speed">: per joint a panel <g class="panel" data-joint> with one
@@ -39,6 +43,7 @@ std::string studied_table(const ResultsData& data);  // a note instead when data
 std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int figure_number);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);
+std::string frequency_figure(const ResultsData& data, int figure_number);
 std::string coverage_figure(const ResultsData& data, int figure_number);
 std::string torque_speed_figure(const ResultsData& data, int figure_number);
 

@@ -101,7 +101,9 @@ std::string studied_table(const ResultsData& data) {
                    (c.sampling.method == sampling::SamplingMethod::ihs
                         ? ", duplication D = " + std::to_string(c.sampling.duplication)
                         : std::string()) +
-                   (c.sampling.jitter ? ", jittered in each cell" : ", cell centres")));
+                   (c.sampling.method != sampling::SamplingMethod::ihs && c.sampling.method != sampling::SamplingMethod::lhs
+                        ? std::string()
+                        : c.sampling.jitter ? ", jittered in each cell" : ", cell centres")));
   s.append(row("gaits", "shooting", "Shooting K scan",
                "k l0/(m g) ∈ [" + label(c.shooting.k_dimless_min) + ", " + label(c.shooting.k_dimless_max) + "], " +
                    std::to_string(c.shooting.scan_points) + " points, relative tolerance " +

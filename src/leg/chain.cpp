@@ -22,9 +22,17 @@ void validate_link(const Link& link, int index) {
   const std::string prefix = "links[" + std::to_string(index) + "].";
   require_positive(prefix + "length_m", link.length_m);
   require_positive(prefix + "mass_kg", link.mass_kg);
-  if (!(std::isfinite(link.com_offset_m) && link.com_offset_m >= 0.0 && link.com_offset_m <= link.length_m)) {
+  // A COM within one link length of its segment: anything farther is a unit slip, not a leg.
+  const double length = link.length_m;
+  if (!(std::isfinite(link.com_offset_m) && link.com_offset_m >= -length && link.com_offset_m <= 2.0 * length)) {
     throw InputError(prefix + "com_offset_m", format_number(link.com_offset_m),
-                     "a number in [0, length_m = " + format_number(link.length_m) + "]");
+                     "a number in [-length_m, 2 length_m] = [" + format_number(-length) + ", " +
+                         format_number(2.0 * length) + "]");
+  }
+  if (!(std::isfinite(link.com_lateral_m) && std::abs(link.com_lateral_m) <= length)) {
+    throw InputError(prefix + "com_lateral_m", format_number(link.com_lateral_m),
+                     "a number in [-length_m, length_m] = [" + format_number(-length) + ", " +
+                         format_number(length) + "]");
   }
   if (!(std::isfinite(link.inertia_com_kg_m2) && link.inertia_com_kg_m2 >= 0.0)) {
     throw InputError(prefix + "inertia_com_kg_m2", format_number(link.inertia_com_kg_m2), "a finite number >= 0");
@@ -45,9 +53,9 @@ Link make_link(double length_m, double mass_kg, MassModel mass_model) {
   require_positive("mass_kg", mass_kg);
   switch (mass_model) {
     case MassModel::distal_point:
-      return {length_m, mass_kg, length_m, 0.0};
+      return {length_m, mass_kg, length_m, 0.0, 0.0};
     case MassModel::uniform_rod:
-      return {length_m, mass_kg, 0.5 * length_m, mass_kg * length_m * length_m / 12.0};
+      return {length_m, mass_kg, 0.5 * length_m, mass_kg * length_m * length_m / 12.0, 0.0};
   }
   throw InputError("mass_model", std::to_string(static_cast<int>(mass_model)), "distal_point or uniform_rod");
 }

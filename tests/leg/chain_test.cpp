@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,11 +21,12 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 const double kCbrtEps = std::cbrt(kEps);  // the central-difference step of Crocoddyl's tests, ε^(1/3)
 
-// How the links of a random chain carry their mass.
-enum class LinkKind { distal_point, uniform_rod, general };
+// How the links of a random chain carry their mass: general puts the COM anywhere along the segment,
+// off_line anywhere in the plausibility box around it (off the segment line, beyond its ends).
+enum class LinkKind { distal_point, uniform_rod, general, off_line };
 
 std::string describe(std::uint64_t seed, LinkKind kind, int n) {
-  const char* names[] = {"distal_point", "uniform_rod", "general"};
+  const char* names[] = {"distal_point", "uniform_rod", "general", "off_line"};
   return "seed=" + std::to_string(seed) + " kind=" + names[static_cast<int>(kind)] + " links=" + std::to_string(n);
 }
 
@@ -53,7 +55,11 @@ std::array<Link, N> random_links(std::mt19937_64& rng, LinkKind kind) {
         link = make_link(length, mass, MassModel::uniform_rod);
         break;
       case LinkKind::general:
-        link = {length, mass, uniform(rng, 0.0, length), uniform(rng, 0.0, mass * length * length / 3.0)};
+        link = {length, mass, uniform(rng, 0.0, length), uniform(rng, 0.0, mass * length * length / 3.0), 0.0};
+        break;
+      case LinkKind::off_line:
+        link = {length, mass, uniform(rng, -length, 2.0 * length), uniform(rng, 0.0, mass * length * length / 3.0),
+                uniform(rng, -length, length)};
         break;
     }
   }
@@ -61,7 +67,8 @@ std::array<Link, N> random_links(std::mt19937_64& rng, LinkKind kind) {
 }
 
 // The oracle: kinetic and potential energy of the chain, computed directly from the links' positions and
-// velocities (accumulated joint by joint), without the coupling matrix of the model.
+// velocities (accumulated joint by joint; the COM is the lower joint plus the link-frame offset (c, e) rotated
+// by φ_k), without the coupling matrices of the model.
 template <int N>
 struct Energy {
   std::array<Link, N> links;
@@ -73,7 +80,9 @@ struct Energy {
     double t = 0.0;
     for (int k = 0; k < N; ++k) {
       const Eigen::Vector2d du(-std::sin(phi[k]), std::cos(phi[k]));
-      const Eigen::Vector2d com_velocity = joint_velocity + links[k].com_offset_m * phidot[k] * du;
+      const Eigen::Vector2d offset_velocity = phidot[k] * Eigen::Rotation2Dd(phi[k]).toRotationMatrix() *
+                                              Eigen::Vector2d(-links[k].com_lateral_m, links[k].com_offset_m);
+      const Eigen::Vector2d com_velocity = joint_velocity + offset_velocity;
       t += 0.5 * links[k].mass_kg * com_velocity.squaredNorm() +
            0.5 * links[k].inertia_com_kg_m2 * phidot[k] * phidot[k];
       joint_velocity += links[k].length_m * phidot[k] * du;
@@ -85,7 +94,9 @@ struct Energy {
     double joint_height = 0.0;
     double v = 0.0;
     for (int k = 0; k < N; ++k) {
-      v += links[k].mass_kg * gravity_m_s2 * (joint_height + links[k].com_offset_m * std::sin(phi[k]));
+      const Eigen::Vector2d offset =
+          Eigen::Rotation2Dd(phi[k]).toRotationMatrix() * Eigen::Vector2d(links[k].com_offset_m, links[k].com_lateral_m);
+      v += links[k].mass_kg * gravity_m_s2 * (joint_height + offset.y());
       joint_height += links[k].length_m * std::sin(phi[k]);
     }
     return v + body_mass_kg * gravity_m_s2 * joint_height;
@@ -247,7 +258,7 @@ TEST(ChainTest, MakeLinkMassModels) {
 }
 
 TEST(ChainTest, DynamicsMatchLagrangianOfEnergy) {
-  for (LinkKind kind : {LinkKind::distal_point, LinkKind::uniform_rod, LinkKind::general}) {
+  for (LinkKind kind : {LinkKind::distal_point, LinkKind::uniform_rod, LinkKind::general, LinkKind::off_line}) {
     check_dynamics_against_energy<2>(kind, 10);
     check_dynamics_against_energy<3>(kind, 10);
     check_dynamics_against_energy<4>(kind, 10);
@@ -312,19 +323,30 @@ TEST(ChainTest, BadModelInputThrows) {
   const Link good = make_link(0.25, 0.5, MassModel::distal_point);
   EXPECT_NO_THROW(make_chain<2>({good, good}, 3.0, 9.81));
   EXPECT_NO_THROW(make_chain<2>({good, good}, 3.0, 0.0));
-  EXPECT_THROW(make_chain<2>({good, Link{0.0, 0.5, 0.0, 0.0}}, 3.0, 9.81), InputError);
-  EXPECT_THROW(make_chain<2>({good, Link{0.25, -0.5, 0.25, 0.0}}, 3.0, 9.81), InputError);
-  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, 0.3, 0.0}}, 3.0, 9.81), InputError);
-  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, -0.01, 0.0}}, 3.0, 9.81), InputError);
-  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, 0.1, -1e-3}}, 3.0, 9.81), InputError);
+  EXPECT_THROW(make_chain<2>({good, Link{0.0, 0.5, 0.0, 0.0, 0.0}}, 3.0, 9.81), InputError);
+  EXPECT_THROW(make_chain<2>({good, Link{0.25, -0.5, 0.25, 0.0, 0.0}}, 3.0, 9.81), InputError);
+  // The COM may sit off the segment and beyond its ends, within one link length of it.
+  EXPECT_NO_THROW(make_chain<2>({good, Link{0.25, 0.5, 0.5, 0.0, -0.25}}, 3.0, 9.81));
+  EXPECT_NO_THROW(make_chain<2>({good, Link{0.25, 0.5, -0.25, 0.0, 0.25}}, 3.0, 9.81));
+  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, 0.51, 0.0, 0.0}}, 3.0, 9.81), InputError);
+  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, -0.26, 0.0, 0.0}}, 3.0, 9.81), InputError);
+  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, 0.1, 0.0, 0.26}}, 3.0, 9.81), InputError);
+  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, 0.1, 0.0, nan}}, 3.0, 9.81), InputError);
+  EXPECT_THROW(make_chain<2>({good, Link{0.25, 0.5, 0.1, -1e-3, 0.0}}, 3.0, 9.81), InputError);
   EXPECT_THROW(make_chain<2>({good, good}, 0.0, 9.81), InputError);
   EXPECT_THROW(make_chain<2>({good, good}, 3.0, -9.81), InputError);
   EXPECT_THROW(make_chain<2>({good, good}, 3.0, nan), InputError);
   try {
-    make_chain<2>({good, Link{0.25, 0.5, 0.3, 0.0}}, 3.0, 9.81);
+    make_chain<2>({good, Link{0.25, 0.5, 0.6, 0.0, 0.0}}, 3.0, 9.81);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "links[1].com_offset_m");
+  }
+  try {
+    make_chain<2>({Link{0.25, 0.5, 0.1, 0.0, -0.3}, good}, 3.0, 9.81);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "links[0].com_lateral_m");
   }
 }
 

@@ -2,23 +2,28 @@
 // The planar serial chain of docs/method.md §4: N rigid links pinned at the paw (the origin), numbered from the
 // ground up (for the paper's leg: foot = link 1, shin = 2, thigh = 3), with a point-mass body at the top of
 // the last link (the shoulder/hip). Coordinates are ABSOLUTE link angles φ_i from the +x axis (rad), with
-// u(φ) = (cos φ, sin φ); y points up, gravity is −g ŷ.
+// u(φ) = (cos φ, sin φ) and its left normal u⊥(φ) = (−sin φ, cos φ); y points up, gravity is −g ŷ.
 //
 //   p_1 = L_1 u(φ_1) (ankle),  p_k = p_{k−1} + L_k u(φ_k),  p_hip = p_N = Σ_i L_i u(φ_i).
 //
-// Dynamics (Lagrange's equations; tests/leg/chain_test.cpp checks them against the chain's energy):
-// the centre of mass of link k is at Σ_i a_ki u(φ_i) with a_ki = L_i (i < k), c_k (i = k), 0 (i > k), where
-// c_k is the COM offset from the link's lower joint; the body has a_body,i = L_i. With the coupling
+// Link k's centre of mass sits at p_{k−1} + c_k u(φ_k) + e_k u⊥(φ_k): c_k along the link from its lower joint,
+// e_k across it (to the left of the lower→upper direction), both fixed in the link's frame. Writing every COM
+// as Σ_i (a_ki u(φ_i) + b_ki u⊥(φ_i)) with a_ki = L_i (i < k), c_k (i = k), 0 (i > k) and b_ki = e_k (i = k),
+// 0 otherwise (the body: a_body,i = L_i, b = 0), Lagrange's equations (tests/leg/chain_test.cpp checks them
+// against the chain's energy and tests/mujoco/ against MuJoCo) give M(φ) φ̈ + h(φ, φ̇) + G(φ) = Q with the
+// couplings (kg·m²)
 //
-//   C_ij = Σ_k m_k a_ki a_kj + m_body L_i L_j                                   (kg·m²)
+//   A_ij = Σ_k m_k (a_ki a_kj + b_ki b_kj)  (symmetric),   B_ij = Σ_k m_k (a_ki b_kj − b_ki a_kj)  (antisymmetric)
 //
-// the equations of motion are M(φ) φ̈ + h(φ, φ̇) + G(φ) = Q with
+// (sums over the links and the body) and, with Δ_ij = φ_i − φ_j,
 //
-//   M_ij = C_ij cos(φ_i − φ_j) + δ_ij I_i,    h_i = Σ_j C_ij sin(φ_i − φ_j) φ̇_j²,
-//   G_i  = g cos φ_i (Σ_k m_k a_ki + m_body L_i),
+//   M_ij = A_ij cos Δ_ij + B_ij sin Δ_ij + δ_ij I_i,   h_i = Σ_j (A_ij sin Δ_ij − B_ij cos Δ_ij) φ̇_j²,
+//   G_i  = g (Σ_k m_k a_ki) cos φ_i − g (Σ_k m_k b_ki) sin φ_i,
 //
-// I_i the link's rotational inertia about its own COM (the rotation rate of link i is φ̇_i because the angles
-// are absolute). Q are the generalised forces conjugate to φ (see generalized_forces_from_joint_torques).
+// I_i the link's rotational inertia about its own COM and the plane's normal (the rotation rate of link i is
+// φ̇_i because the angles are absolute). For COMs on the segment line (e = 0) B and the sine terms vanish and
+// this is the chain of the paper. Q are the generalised forces conjugate to φ (see
+// generalized_forces_from_joint_torques).
 //
 // Shape (STYLE.md): ChainModel is immutable and shareable between threads; compute_chain_terms is the hot
 // inner-loop kernel (fixed-size Eigen types, no heap allocation, one sin/cos per angle, no virtual calls).
@@ -46,8 +51,9 @@ enum class MassModel {
 struct Link {
   double length_m;           // L > 0, lower joint to upper joint
   double mass_kg;            // m > 0
-  double com_offset_m;       // c ∈ [0, L], from the lower joint along the link
-  double inertia_com_kg_m2;  // I ≥ 0, about the COM, out of the plane
+  double com_offset_m;       // c ∈ [−L, 2L], the COM from the lower joint along the link (toward the upper one)
+  double inertia_com_kg_m2;  // I ≥ 0, about the COM and the plane's normal
+  double com_lateral_m = 0;  // e ∈ [−L, L], the COM across the link: + is to the left of lower→upper
 };
 
 // A link of the given length and mass under a mass model. Throws seareq::InputError for a length or mass
@@ -65,11 +71,13 @@ struct ChainModel {
   double gravity_m_s2;        // g ≥ 0, acting along −y
 
   // Precomputed by make_chain (see the header comment for the formulas).
-  Vec<N> length_m;                       // L_i, m
-  Vec<N> inertia_kg_m2;                  // I_i about each link's COM, kg·m²
-  Eigen::Matrix<double, N, N> coupling;  // C_ij, kg·m² (symmetric)
-  Vec<N> gravity_coefficient;            // g (Σ_k m_k a_ki + m_body L_i), N·m: G_i = gravity_coefficient_i cos φ_i
-  double total_mass_kg;                  // Σ m_k + m_body
+  Vec<N> length_m;                           // L_i, m
+  Vec<N> inertia_kg_m2;                      // I_i about each link's COM, kg·m²
+  Eigen::Matrix<double, N, N> coupling;      // A_ij, kg·m² (symmetric)
+  Eigen::Matrix<double, N, N> coupling_sin;  // B_ij, kg·m² (antisymmetric; zero for COMs on the segments)
+  Vec<N> gravity_coefficient;                // g Σ_k m_k a_ki, N·m
+  Vec<N> gravity_coefficient_sin;            // −g Σ_k m_k b_ki, N·m: G_i = (this one) sin φ_i + (above) cos φ_i
+  double total_mass_kg;                      // Σ m_k + m_body
 };
 
 namespace detail {
@@ -79,8 +87,9 @@ void validate_body(double body_mass_kg, double gravity_m_s2);
 }  // namespace detail
 
 // Builds and validates a chain. Throws seareq::InputError if a length, a mass or the body mass is not finite
-// and positive, a COM offset is outside [0, L], an inertia is negative or not finite, or gravity is negative
-// or not finite.
+// and positive, a COM lies farther than one link length from its segment (c outside [−L, 2L] or |e| > L: a
+// plausibility bound that catches unit slips), an inertia is negative or not finite, or gravity is negative or
+// not finite.
 template <int N>
 ChainModel<N> make_chain(const std::array<Link, N>& links, double body_mass_kg, double gravity_m_s2) {
   for (int k = 0; k < N; ++k) detail::validate_link(links[k], k);
@@ -91,26 +100,34 @@ ChainModel<N> make_chain(const std::array<Link, N>& links, double body_mass_kg, 
   model.body_mass_kg = body_mass_kg;
   model.gravity_m_s2 = gravity_m_s2;
   model.coupling.setZero();
+  model.coupling_sin.setZero();
   model.gravity_coefficient.setZero();
+  model.gravity_coefficient_sin.setZero();
   model.total_mass_kg = body_mass_kg;
   for (int i = 0; i < N; ++i) {
     model.length_m[i] = links[i].length_m;
     model.inertia_kg_m2[i] = links[i].inertia_com_kg_m2;
   }
-  // a_ki for the links and the body; C_ij = Σ_k m_k a_ki a_kj, Σ_k m_k a_ki for gravity.
-  const auto lever = [&](int k, int i) {
+  // a_ki (along) and b_ki (across) for the links and the body (k = N), see the header comment.
+  const auto along = [&](int k, int i) {
     if (k == N) return links[i].length_m;  // the body
     return i < k ? links[i].length_m : (i == k ? links[k].com_offset_m : 0.0);
   };
+  const auto across = [&](int k, int i) { return k < N && i == k ? links[k].com_lateral_m : 0.0; };
   for (int k = 0; k <= N; ++k) {
     const double m = k == N ? body_mass_kg : links[k].mass_kg;
     if (k < N) model.total_mass_kg += m;
     for (int i = 0; i < N; ++i) {
-      model.gravity_coefficient[i] += m * lever(k, i);
-      for (int j = 0; j < N; ++j) model.coupling(i, j) += m * lever(k, i) * lever(k, j);
+      model.gravity_coefficient[i] += m * along(k, i);
+      model.gravity_coefficient_sin[i] -= m * across(k, i);
+      for (int j = 0; j < N; ++j) {
+        model.coupling(i, j) += m * along(k, i) * along(k, j) + m * across(k, i) * across(k, j);
+        model.coupling_sin(i, j) += m * along(k, i) * across(k, j) - m * across(k, i) * along(k, j);
+      }
     }
   }
   model.gravity_coefficient *= gravity_m_s2;
+  model.gravity_coefficient_sin *= gravity_m_s2;
   return model;
 }
 
@@ -149,17 +166,20 @@ void compute_chain_terms(const ChainModel<N>& model, const std::type_identity_t<
     out.hip_position += length * Eigen::Vector2d(c[i], s[i]);
     out.hip_jacobian.col(i) = length * Eigen::Vector2d(-s[i], c[i]);
     out.hip_jdot_phidot -= length * rate2[i] * Eigen::Vector2d(c[i], s[i]);
-    out.gravity[i] = model.gravity_coefficient[i] * c[i];
+    out.gravity[i] = model.gravity_coefficient[i] * c[i] + model.gravity_coefficient_sin[i] * s[i];
     out.mass(i, i) = model.coupling(i, i) + model.inertia_kg_m2[i];
     // cos and sin of φ_i − φ_j from the angle-difference identities: no further trig.
     for (int j = 0; j < i; ++j) {
       const double cos_ij = c[i] * c[j] + s[i] * s[j];
       const double sin_ij = s[i] * c[j] - c[i] * s[j];
       const double coupling = model.coupling(i, j);
-      out.mass(i, j) = coupling * cos_ij;
+      const double coupling_sin = model.coupling_sin(i, j);
+      out.mass(i, j) = coupling * cos_ij + coupling_sin * sin_ij;
       out.mass(j, i) = out.mass(i, j);
-      out.velocity[i] += coupling * sin_ij * rate2[j];
-      out.velocity[j] -= coupling * sin_ij * rate2[i];
+      // h_i gains (A_ij sin Δ_ij − B_ij cos Δ_ij) φ̇_j², h_j the same with Δ_ji = −Δ_ij and B_ji = −B_ij.
+      const double centripetal = coupling * sin_ij - coupling_sin * cos_ij;
+      out.velocity[i] += centripetal * rate2[j];
+      out.velocity[j] -= centripetal * rate2[i];
     }
   }
   out.hip_velocity = out.hip_jacobian * phidot;

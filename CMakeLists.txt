@@ -20,6 +20,7 @@ find_package(TBB REQUIRED CONFIG)
 find_package(tomlplusplus REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(urdfdom REQUIRED CONFIG)  # io/urdf.cpp: [robot] urdf
 
 include(cmake/SeareqLayer.cmake)
 include(cmake/SeareqPython.cmake)  # before the layers: with the module, they are built position-independent

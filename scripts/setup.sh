@@ -4,10 +4,12 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build
   libeigen3-dev libboost-dev libtbb-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  liburdfdom-dev  # [robot] urdf (src/io/urdf.cpp)
   chromium  # headless rendering of report.html in tests/report/chromium_test.cpp
   libgtest-dev libgmock-dev libbenchmark-dev
   # the Python module (python/) and its tests and examples, for Debian's /usr/bin/python3
   python3-dev pybind11-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
+  libmujoco-dev  # the dynamics oracle of tests/mujoco (a test dependency only)
 )
 missing=()
 for p in "${packages[@]}"; do

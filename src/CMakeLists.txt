@@ -7,5 +7,6 @@ seareq_layer(control  DEPS seareq::leg)
 seareq_layer(actuator DEPS seareq::core)
 seareq_layer(sim      DEPS seareq::slip seareq::control seareq::actuator)
 seareq_layer(study    DEPS seareq::sampling seareq::sim TBB::tbb)
-seareq_layer(io       DEPS seareq::study tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+seareq_layer(io       DEPS seareq::study tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+                           urdfdom::urdfdom_model)
 seareq_layer(report   DEPS seareq::io)

@@ -21,3 +21,17 @@ add_test(NAME docs.no_private_references_detects_a_planted_one
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_private_references.cmake)
 set_tests_properties(docs.no_private_references_detects_a_planted_one PROPERTIES
                      PASS_REGULAR_EXPRESSION "docs/planted.md:1: names 'design.md'")
+
+# MuJoCo is a test oracle only (tests/mujoco/), built when the library is found (Debian: libmujoco-dev). Its
+# Debian CMake config names an include directory the package does not ship (/usr/include/libqhull_r), which
+# makes any target linking mujoco::mujoco fail to generate, so the header and the library are found directly.
+find_path(SEAREQ_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(SEAREQ_MUJOCO_LIBRARY mujoco)
+if(SEAREQ_MUJOCO_INCLUDE_DIR AND SEAREQ_MUJOCO_LIBRARY)
+  add_library(seareq_mujoco_oracle INTERFACE)
+  target_include_directories(seareq_mujoco_oracle SYSTEM INTERFACE "${SEAREQ_MUJOCO_INCLUDE_DIR}")
+  target_link_libraries(seareq_mujoco_oracle INTERFACE "${SEAREQ_MUJOCO_LIBRARY}")
+  seareq_tests(mujoco DEPS seareq::io seareq_mujoco_oracle)
+else()
+  message(STATUS "MuJoCo not found: the MuJoCo oracle tests (tests/mujoco) are not built")
+endif()

@@ -136,6 +136,30 @@ TEST(UrdfTest, InertiaAboutThePlaneNormalFromATurnedTensorWithProducts) {
   EXPECT_NEAR(import_text(xml).links[0].inertia_com_kg_m2, c * c * 0.003 - 2.0 * s * c * 0.0003 + s * s * 0.001, 1e-17);
 }
 
+TEST(UrdfTest, MiniCheetahLegFromItsPublicDescription) {
+  // examples/legs/mini-cheetah.urdf (Cheetah-Software's MiniCheetah.h): by hand from that file's numbers.
+  const UrdfLeg leg = import_urdf_leg(std::string(SEAREQ_TEST_DATA_DIR) + "/../../examples/legs/mini-cheetah.urdf",
+                                      {"hip", "knee"}, "foot");
+  ASSERT_EQ(leg.links.size(), 2u);
+  const leg::Link& shank = leg.links[0];
+  EXPECT_NEAR(shank.length_m, 0.175, 1e-15);
+  EXPECT_EQ(shank.mass_kg, 0.064);
+  EXPECT_NEAR(shank.com_offset_m, 0.175 - 0.061, 1e-15);
+  EXPECT_NEAR(shank.com_lateral_m, 0.0, 1e-15);
+  EXPECT_NEAR(shank.inertia_com_kg_m2, 248e-6, 1e-18);
+  // The thigh carries the knee rotor (0.055 kg) on the hip axis; the COM's 0.016 m along y is out of plane.
+  const leg::Link& thigh = leg.links[1];
+  const double mass = 0.634 + 0.055, com_z = -0.634 * 0.02 / mass;  // below the hip
+  EXPECT_NEAR(thigh.length_m, 0.209, 1e-15);
+  EXPECT_DOUBLE_EQ(thigh.mass_kg, mass);
+  EXPECT_NEAR(thigh.com_offset_m, 0.209 + com_z, 1e-15);
+  EXPECT_NEAR(thigh.com_lateral_m, 0.0, 1e-15);
+  const double inertia = 2103e-6 + 63e-6 + 0.634 * (-0.02 - com_z) * (-0.02 - com_z) + 0.055 * com_z * com_z;
+  EXPECT_NEAR(thigh.inertia_com_kg_m2, inertia, 1e-17);
+  EXPECT_EQ(leg.segments[1].links, (std::vector<std::string>{"thigh", "knee_rotor"}));
+  EXPECT_NO_THROW(make_urdf_chain<2>(leg, 3.3, 9.81));
+}
+
 TEST(UrdfTest, ErrorsNameTheUrdfElement) {
   EXPECT_NE(error_of(leg_urdf(), {"hip", "kne"}).find("t.urdf: <joint name=\"kne\">: not found"), std::string::npos);
   EXPECT_NE(error_of(leg_urdf(), {"hip", "knee"}, "toe").find("<link name=\"toe\">: not found"), std::string::npos);

@@ -14,8 +14,13 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <utility>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "mujoco/mujoco_support.hpp"
@@ -35,19 +40,80 @@ struct LegCase {
   std::vector<std::string> joints;  // from the body down
   std::string tip;
   double body_mass_kg;
+  bool balance_out_of_plane = false;  // see principal_inertials
 };
 
 std::vector<LegCase> legs() {
   const std::string data = SEAREQ_TEST_DATA_DIR;
   return {{data + "/../../examples/paper-leg.urdf", {"hip", "knee", "ankle"}, "foot_tip", 3.0},
           {data + "/urdf/two_segment.urdf", {"hip", "knee"}, "foot", 3.3},
-          {data + "/urdf/three_segment.urdf", {"hip_pitch", "knee", "ankle"}, "foot_contact", 5.0}};
+          {data + "/urdf/three_segment.urdf", {"hip_pitch", "knee", "ankle"}, "foot_contact", 5.0},
+          {data + "/../../examples/legs/mini-cheetah.urdf", {"hip", "knee"}, "foot", 3.3, true}};
+}
+
+// Every <inertial> rewritten in its principal axes (Eigen's eigensolver, to ~1e-16): MuJoCo 2.2.2 diagonalises
+// a full tensor itself only to ~1e-7 relative (measured: 1.1e-9 kg·m² on a 0.012 kg·m² tensor), too coarse
+// for an oracle at 1e-10, while a turned principal frame it takes as it is. The same inertia, written
+// differently: the importer still reads the original file.
+//
+// Mini Cheetah's published thigh tensor breaks the triangle inequality (principal moments ≈ 2295, 1791 and
+// 407 · 1e-6 kg·m²: no rigid body has them), which MuJoCo refuses. With balance_out_of_plane, such a tensor
+// gets equal increases of ixx and izz until it is valid: in a leg whose link frames all have y
+// along the plane normal (Mini Cheetah's: every axis is y, no frame is turned), iyy alone reaches the planar
+// dynamics, so the comparison is unchanged.
+std::string principal_inertials(std::string urdf, bool balance_out_of_plane) {
+  const std::regex number_attribute("(\\w+)=\"([^\"]*)\"");
+  std::size_t at = 0;
+  while ((at = urdf.find("<inertial>", at)) != std::string::npos) {
+    const std::size_t end = urdf.find("</inertial>", at);
+    const std::string block = urdf.substr(at, end - at);
+    std::map<std::string, std::string> attributes;
+    for (std::sregex_iterator it(block.begin(), block.end(), number_attribute), stop; it != stop; ++it) {
+      attributes[(*it)[1]] = (*it)[2];
+    }
+    const auto value = [&](const std::string& key) { return attributes.count(key) ? std::stod(attributes[key]) : 0.0; };
+    std::istringstream rpy_text(attributes.count("rpy") ? attributes["rpy"] : "0 0 0");
+    double roll = 0, pitch = 0, yaw = 0;
+    rpy_text >> roll >> pitch >> yaw;
+    const Eigen::Matrix3d origin = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                       .toRotationMatrix();
+    Eigen::Matrix3d inertia;
+    inertia << value("ixx"), value("ixy"), value("ixz"), value("ixy"), value("iyy"), value("iyz"), value("ixz"),
+        value("iyz"), value("izz");
+    Eigen::Matrix3d full = origin * inertia * origin.transpose();
+    if (balance_out_of_plane) {
+      const auto excess = [](const Eigen::Matrix3d& tensor) {  // > 0 when the largest moment exceeds the others' sum
+        const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor).eigenvalues();
+        return m[2] - m[0] - m[1];
+      };
+      const Eigen::Matrix3d out_of_plane = Eigen::Vector3d(1.0, 0.0, 1.0).asDiagonal();
+      // Margin 1e-9 kg·m² above equality, which MuJoCo's own check could read either way.
+      for (int i = 0; i < 50 && excess(full) > -1e-9; ++i) full += (excess(full) + 1e-9) * out_of_plane;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(full);
+    Eigen::Matrix3d axes = eigen.eigenvectors();
+    if (axes.determinant() < 0.0) axes.col(2) *= -1.0;
+    const Eigen::Vector3d angles = axes.eulerAngles(2, 1, 0);  // R = Rz(yaw) Ry(pitch) Rx(roll)
+    const Eigen::Vector3d moments = eigen.eigenvalues();
+    const std::string xyz = attributes.count("xyz") ? attributes["xyz"] : "0 0 0";
+    const std::string replacement = "<inertial><origin xyz=\"" + xyz + "\" rpy=\"" + exact(angles[2]) + " " +
+                                    exact(angles[1]) + " " + exact(angles[0]) + "\"/><mass value=\"" +
+                                    attributes["value"] + "\"/><inertia ixx=\"" + exact(moments[0]) +
+                                    "\" ixy=\"0\" ixz=\"0\" iyy=\"" + exact(moments[1]) + "\" iyz=\"0\" izz=\"" +
+                                    exact(moments[2]) + "\"/>";
+    urdf.replace(at, end - at, replacement);
+    at += replacement.size();
+  }
+  return urdf;
 }
 
 // MuJoCo keeps every URDF link as a body (fusestatic off), so the test can see which bodies move with which
 // joint and where the tip is; MuJoCo refuses moving bodies with inertias below 1e-15, so the point-mass links
 // of the paper's leg get 1e-14 kg·m² (≈1e-13 of M, far below the tolerance).
-std::string for_mujoco(std::string urdf) {
+std::string for_mujoco(std::string urdf, bool balance_out_of_plane) {
+  urdf = principal_inertials(std::move(urdf), balance_out_of_plane);
   const std::size_t robot = urdf.find("<robot");
   const std::size_t end = urdf.find('>', robot);
   urdf.insert(end + 1, "\n<mujoco><compiler fusestatic=\"false\" discardvisual=\"true\" boundinertia=\"1e-14\"/></mujoco>");
@@ -128,7 +194,7 @@ void compare(const LegCase& c, std::uint64_t seed) {
   SCOPED_TRACE(c.path + " seed=" + std::to_string(seed));
   const UrdfLeg imported = import_urdf_leg(c.path, c.joints, c.tip);
   const leg::ChainModel<N> chain = make_urdf_chain<N>(imported, c.body_mass_kg, 9.81);
-  Mujoco tree(for_mujoco(test::read_file(c.path)), "leg.urdf");
+  Mujoco tree(for_mujoco(test::read_file(c.path), c.balance_out_of_plane), "leg.urdf");
   const StanceChain stance = stance_chain_from(tree, c, imported);
   for (int k = 0; k < N; ++k) {
     EXPECT_NEAR(std::remainder(stance.reference_angle_rad[k] - imported.segments[k].reference_angle_rad,
@@ -166,6 +232,7 @@ void compare(const LegCase& c, std::uint64_t seed) {
 TEST(UrdfMujocoTest, PaperLeg) { compare<3>(legs()[0], 1); }
 TEST(UrdfMujocoTest, TwoSegmentLegWithRotorAndFoot) { compare<2>(legs()[1], 2); }
 TEST(UrdfMujocoTest, ThreeSegmentLegWithTurnedFramesAndFixedLinks) { compare<3>(legs()[2], 3); }
+TEST(UrdfMujocoTest, MiniCheetahLeg) { compare<2>(legs()[3], 4); }
 
 }  // namespace
 }  // namespace seareq::io

@@ -1,11 +1,8 @@
 <?xml version="1.0"?>
 <!-- A test leg with three pitch joints whose frames are turned about the pitch axis (so the zero configuration
-     is bent), the knee's axis reversed, inertial frames turned in all three angles, a fixed
+     is bent), the knee's axis reversed, inertial frames turned in all three angles with products of inertia, a fixed
      motor link and a massless sensor frame on the thigh, and the contact point two fixed joints below the
-     foot, which carries a toe mass.
-     Inertias are given in principal frames (no products): MuJoCo 2.2.2 diagonalises a full tensor only to
-     ~1e-7 relative (measured: 1.1e-9 kg·m² on a 0.012 kg·m² tensor), too coarse for an oracle at 1e-10; a
-     turned principal frame it takes as it is. tests/io/urdf_test.cpp checks products of inertia by hand. -->
+     foot, which carries a toe mass. -->
 <robot name="three_segment_test_leg">
   <link name="base">
     <inertial><origin xyz="0 0 0"/><mass value="5.0"/><inertia ixx="0.05" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
@@ -18,7 +15,7 @@
     <inertial>
       <origin xyz="0.02 0.03 -0.12" rpy="0.125 0.25 0.3125"/>
       <mass value="1.2"/>
-      <inertia ixx="0.012" ixy="0" ixz="0" iyy="0.011" iyz="0" izz="0.003"/>
+      <inertia ixx="0.012" ixy="0.0004" ixz="-0.0003" iyy="0.011" iyz="0.0002" izz="0.003"/>
     </inertial>
   </link>
   <joint name="thigh_motor_mount" type="fixed">
@@ -41,7 +38,7 @@
     <inertial>
       <origin xyz="-0.01 -0.005 -0.14" rpy="-0.1875 0.125 0.0625"/>
       <mass value="0.35"/>
-      <inertia ixx="0.0032" ixy="0" ixz="0" iyy="0.0031" iyz="0" izz="0.001"/>
+      <inertia ixx="0.0032" ixy="0.0001" ixz="0.0002" iyy="0.0031" iyz="-0.0001" izz="0.001"/>
     </inertial>
   </link>
   <joint name="ankle" type="continuous">
@@ -52,7 +49,7 @@
     <inertial>
       <origin xyz="0.03 0 -0.04"/>
       <mass value="0.12"/>
-      <inertia ixx="0.00006" ixy="0" ixz="0" iyy="0.00008" iyz="0" izz="0.00003"/>
+      <inertia ixx="0.00006" ixy="0" ixz="0.00001" iyy="0.00008" iyz="0" izz="0.00003"/>
     </inertial>
   </link>
   <joint name="toe_mount" type="fixed">

@@ -3,9 +3,7 @@
      pitch about −y, the thigh carries a fixed rotor link turned about x, the COMs sit off the segments and out
      of the plane, the inertial frames are turned, and the foot hangs from the shank through a fixed joint. The
      abduction joint above the hip belongs to the body and is not part of the leg.
-     Inertias are given in principal frames (no products): MuJoCo 2.2.2 diagonalises a full tensor only to
-     ~1e-7 relative (measured: 1.1e-9 kg·m² on a 0.012 kg·m² tensor), too coarse for an oracle at 1e-10; a
-     turned principal frame it takes as it is. tests/io/urdf_test.cpp checks products of inertia by hand. -->
+     tests/mujoco hands MuJoCo the inertials in principal axes (see principal_inertials there). -->
 <robot name="two_segment_test_leg">
   <link name="trunk">
     <inertial><origin xyz="0 0 0"/><mass value="3.3"/><inertia ixx="0.011" ixy="0" ixz="0" iyy="0.036" iyz="0" izz="0.042"/></inertial>

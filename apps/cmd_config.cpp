@@ -1,9 +1,11 @@
 // seareq config --defaults: the complete default config (the paper study) as TOML; every key is there, so it
-// is a template to edit. seareq config FILE: loads and validates FILE and prints it fully resolved.
+// is a template to edit. seareq config FILE: loads and validates FILE and prints it fully resolved. Both end with
+// the chain the config builds, as TOML comments (io/chain_text.hpp).
 #include <iostream>
 
 #include "command.hpp"
 #include "seareq/core/error.hpp"
+#include "seareq/io/chain_text.hpp"
 #include "seareq/io/config.hpp"
 
 namespace seareq::app {
@@ -22,7 +24,8 @@ void setup_config(CLI::App& root) {
   cmd->callback([args] {
     if (args->defaults == !args->file.empty())
       throw InputError("config", args->file.empty() ? "(nothing)" : args->file, "either --defaults or one FILE");
-    std::cout << io::to_toml(args->defaults ? study::paper_study() : io::load_config_file(args->file));
+    const study::StudyConfig config = args->defaults ? study::paper_study() : io::load_config_file(args->file);
+    std::cout << io::to_toml(config) << '\n' << io::describe_chain(config.leg.chain);
   });
 }
 

@@ -61,6 +61,11 @@ TEST_F(ConfigCli, DefaultsAreValidTomlThatLoadsBackUnchanged) {
   EXPECT_EQ(back.out, defaults.out);
   const auto empty = run_seareq("config '" + write("empty.toml", "").string() + "'");
   EXPECT_EQ(empty.out, defaults.out);  // an empty file is the paper study
+  // The chain it built closes the output, as comments: the paper's leg, point masses at the upper ends.
+  EXPECT_NE(defaults.out.find("#   link 1 (foot): length 0.25 m, mass 0.5 kg, COM (0.25, 0) m, inertia 0 kg·m²\n"),
+            std::string::npos)
+      << defaults.out;
+  EXPECT_NE(defaults.out.find("#   body 3 kg at the hip, g = 9.81 m/s², total mass 4.5 kg\n"), std::string::npos);
 }
 
 TEST_F(ConfigCli, PaperExampleIsTheEmbeddedStudy) {

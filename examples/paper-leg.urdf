@@ -3,7 +3,8 @@
      0.5 kg each, every mass a point at the link's upper end in the stance chain (the hip, knee and ankle: the
      paper's I_zz = m L² about the lower joint). The zero configuration hangs the leg straight down from the
      hip; the joints pitch about y, x points forward, z up. The body's 3.0 kg is the config's body_mass_kg
-     (seareq does not read the body from the URDF). examples/paper-leg-urdf.toml runs the study with it. -->
+     (seareq does not read the body from the URDF). Imported with the joints hip, knee, ankle and the tip link
+     foot_tip, it gives the TOML paper leg's chain bit for bit (tests/io/urdf_test.cpp). -->
 <robot name="paper_leg">
   <link name="body">
     <inertial>

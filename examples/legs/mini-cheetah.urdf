@@ -11,8 +11,8 @@
      Some forks of that repository use a 0.195 m shank (_kneeLinkLength 0.195, _kneeLinkY_offset 0.004,
      _maxLegLength 0.409); this file keeps the upstream 0.175 m. The file gives no foot mass.
      The rotors appear with their own mass and inertia only: seareq's chain has no reflected (geared) rotor
-     inertia. seareq reads the leg from the hip down (urdf_joints = ["hip", "knee"], urdf_tip = "foot"); the
-     body's mass is the config's body_mass_kg. -->
+     inertia. The leg, from the body down: joints hip and knee, the contact point at the origin
+     of the link foot; the body's mass is the config's body_mass_kg. -->
 <robot name="mini_cheetah_front_left_leg">
   <link name="body">
     <inertial><origin xyz="0 0 0"/><mass value="3.3"/>

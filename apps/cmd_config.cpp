@@ -1,10 +1,12 @@
 // seareq config --defaults: the complete default config (the paper study) as TOML; every key is there, so it
-// is a template to edit. seareq config FILE: loads and validates FILE and prints it fully resolved.
+// is a template to edit. seareq config FILE: loads and validates FILE and prints it fully resolved. Both end with
+// the chain the config builds, as TOML comments (io/chain_text.hpp).
 // seareq config --markdown: docs/config.md, every key with its unit, default, range and description.
 #include <iostream>
 
 #include "command.hpp"
 #include "seareq/core/error.hpp"
+#include "seareq/io/chain_text.hpp"
 #include "seareq/io/config.hpp"
 #include "seareq/io/config_schema.hpp"
 
@@ -31,7 +33,8 @@ void setup_config(CLI::App& root) {
       std::cout << io::config_markdown();
       return;
     }
-    std::cout << io::to_toml(args->defaults ? study::paper_study() : io::load_config_file(args->file));
+    const study::StudyConfig config = args->defaults ? study::paper_study() : io::load_config_file(args->file);
+    std::cout << io::to_toml(config) << '\n' << io::describe_chain(config.leg.chain);
   });
 }
 

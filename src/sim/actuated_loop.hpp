@@ -1,0 +1,126 @@
+#pragma once
+// The closed-loop leg with a per-joint actuator as an ODE (private to sim/; actuated_trial.hpp describes the
+// state). Shares closed_loop.hpp's chain and controller evaluation and computes the leg's acceleration the same
+// way, so that the paper's actuators reproduce LegSystem<Rule, true> bit for bit.
+
+#include <array>
+
+#include "closed_loop.hpp"
+#include "seareq/sim/actuated_trial.hpp"
+
+namespace seareq::sim::detail {
+
+inline constexpr std::size_t kActuatedStateSize = 6 + 3 * 3;
+
+template <std::size_t S>
+std::array<double, 3> joint_angles(const std::array<double, S>& x) {
+  return {x[1] - x[0], x[2] - x[1], -x[2]};  // ankle, knee, hip (the body does not rotate)
+}
+
+// One joint's coefficients, computed once per trial.
+struct JointCoefficients {
+  ActuatorModel model = ActuatorModel::ideal;
+  actuator::SeaCoefficients sea{};
+  actuator::ActuatorLimits limits{};
+  actuator::PhysicalCoefficients physical{};
+};
+
+inline JointCoefficients joint_coefficients(const JointActuator& a) {
+  JointCoefficients c;
+  c.model = a.model;
+  c.limits = a.limits();
+  if (a.model == ActuatorModel::parametric) c.sea = actuator::sea_coefficients(a.parametric.sea);
+  if (a.model == ActuatorModel::physical) c.physical = actuator::physical_coefficients(a.physical);
+  return c;
+}
+
+inline constexpr std::size_t slot(int joint) { return 6 + 3 * static_cast<std::size_t>(joint); }
+
+// The torque joint j delivers (N·m): ideal → the command; SEAs → their spring torque.
+template <std::size_t S>
+double delivered_torque(const JointCoefficients& c, const std::array<double, S>& x, int j, double tau_d,
+                        double theta_l) {
+  const std::size_t k = slot(j);
+  switch (c.model) {
+    case ActuatorModel::parametric: return actuator::sea_output_torque(c.sea, {x[k], x[k + 1]}, theta_l);
+    case ActuatorModel::physical:
+      return actuator::physical_spring_torque(c.physical, {x[k], x[k + 1], x[k + 2]}, theta_l);
+    case ActuatorModel::ideal: break;
+  }
+  return tau_d;
+}
+
+template <class Rule>
+struct ActuatedSystem {
+  static constexpr std::size_t kSize = kActuatedStateSize;
+  using State = std::array<double, kSize>;
+
+  const leg::ChainModel<3>& chain;
+  const Rule& rule;
+  control::SpringTask task;
+  control::ImpedanceGains gains;
+  std::array<JointCoefficients, 3> joints;
+  bool* singular_flag = nullptr;
+  LastHipPosition<kSize>* last_hip = nullptr;
+
+  Eigen::Vector2d hip_position_at(const State& x) const {
+    if (last_hip != nullptr && last_hip->valid && last_hip->x == x) return last_hip->hip_m;
+    return leg::hip_position(chain, angles(x));
+  }
+
+  void evaluate(const State& x, Evaluation& e) const {
+    const leg::Vec<3> phi = angles(x), phidot = rates(x);
+    leg::compute_chain_terms(chain, phi, phidot, e.chain);
+    control::impedance_control(rule, task, gains, e.chain, phi, phidot, e.control);
+    const auto theta = joint_angles(x);
+    for (int j = 0; j < 3; ++j)
+      e.delivered_nm[j] = delivered_torque(joints[j], x, j, e.control.joint_torque_nm[j], theta[j]);
+    // As LegSystem: φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des), with the same operations in the same order.
+    const leg::Vec<3> dq = leg::generalized_forces_from_joint_torques<3>(e.delivered_nm - e.control.joint_torque_nm);
+    e.phi_ddot = e.control.phi_ddot_des + e.chain.mass.inverse() * dq;
+  }
+
+  // The actuator states' derivatives for the commands of evaluation e.
+  void actuator_derivative(const State& x, const Evaluation& e, State& dxdt) const {
+    const auto theta = joint_angles(x);
+    for (int j = 0; j < 3; ++j) {
+      const std::size_t k = slot(j);
+      const JointCoefficients& c = joints[j];
+      const double tau_d = e.control.joint_torque_nm[j];
+      if (c.model == ActuatorModel::parametric) {
+        const actuator::SeaState s{x[k], x[k + 1]};
+        const double command = actuator::sea_limited_command(c.sea, c.limits, s, tau_d, theta[j]).tau_nm;
+        const actuator::SeaState d = actuator::sea_derivative(c.sea, s, command, theta[j]);
+        dxdt[k] = d.x1;
+        dxdt[k + 1] = d.x2;
+        dxdt[k + 2] = 0.0;
+      } else if (c.model == ActuatorModel::physical) {
+        const actuator::PhysicalState d =
+            actuator::physical_derivative(c.physical, {x[k], x[k + 1], x[k + 2]}, tau_d, theta[j]);
+        dxdt[k] = d.theta_m;
+        dxdt[k + 1] = d.v;
+        dxdt[k + 2] = d.z;
+      } else {
+        dxdt[k] = dxdt[k + 1] = dxdt[k + 2] = 0.0;
+      }
+    }
+  }
+
+  void operator()(const State& x, State& dxdt, double /*t*/) const {
+    Evaluation e;
+    evaluate(x, e);
+    if (last_hip != nullptr) *last_hip = {x, e.chain.hip_position, true};
+    if (e.control.singular) {
+      if (singular_flag != nullptr) *singular_flag = true;
+      dxdt.fill(0.0);
+      return;
+    }
+    for (int i = 0; i < 3; ++i) {
+      dxdt[i] = x[3 + i];
+      dxdt[3 + i] = e.phi_ddot[i];
+    }
+    actuator_derivative(x, e, dxdt);
+  }
+};
+
+}  // namespace seareq::sim::detail

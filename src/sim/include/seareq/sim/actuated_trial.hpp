@@ -1,0 +1,72 @@
+#pragma once
+// Stage 4 with the actuators a designer holds (docs/method.md §5): each joint of the leg (ankle, knee, hip) is
+// ideal, a parametric SEA (Eq. 10) or a physical SEA (Eq. 4 realised with motor states), each with its limits
+// (peak torque and torque–speed line, spring travel). It generalises run_sea_leg (leg_trial.hpp): with the
+// paper's actuators (parametric SEA at ankle and knee, ideal hip, no limits) it gives the same RMSE bit for bit.
+//
+// State: φ (3), φ̇ (3), then 3 slots per joint (ankle, knee, hip): parametric (x1, x2, 0), physical (θm, q or
+// θ̇m, z), ideal (0, 0, 0). Unused slots stay 0 and do not change the step-size control (the error norm is a
+// maximum over the components). Each derivative evaluation switches on each joint's model: one predictable
+// branch per joint, chosen so that any mix of models needs no instantiation of its own.
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "seareq/actuator/limits.hpp"
+#include "seareq/actuator/physical_dynamics.hpp"
+#include "seareq/sim/leg_trial.hpp"
+
+namespace seareq::sim {
+
+enum class ActuatorModel { ideal, parametric, physical };
+std::string_view to_string(ActuatorModel model);
+
+// One joint's actuator. Only the member that `model` names is used.
+struct JointActuator {
+  ActuatorModel model = ActuatorModel::ideal;
+  actuator::ParametricActuator parametric{};
+  actuator::PhysicalActuator physical{};
+
+  const actuator::ActuatorLimits& limits() const;
+  // Throws seareq::InputError naming "<context>.<key>" (the model's validate()).
+  void validate(std::string_view context) const;
+};
+
+struct ActuatorSet {
+  std::array<JointActuator, 3> joints{};  // ankle, knee, hip (kJointNames)
+  actuator::SeaInitial initial = actuator::SeaInitial::steady;
+  void validate() const;  // each joint, with its name as the context
+};
+
+// The paper's actuators: the SEA of Eq. 10 with `sea` at ankle and knee, no limits, the hip ideal.
+ActuatorSet paper_actuators(const actuator::SeaParams& ankle, const actuator::SeaParams& knee,
+                            actuator::SeaInitial initial = actuator::SeaInitial::steady);
+
+// What one joint's actuator did over the run (joint side of the gearbox). Detailed runs only.
+struct JointUsage {
+  // Peaks, refined around the sampled maxima at the output instants as JointEnvelope's (ode::refined_maximum).
+  double peak_motor_torque_nm = 0.0;    // physical: |τm| (the torque loop's output, after the limits);
+                                        // parametric: |τs| (it has no motor torque); ideal: |τ|
+  double peak_motor_speed_rad_s = 0.0;  // |θ̇m| (parametric θ̇m = θ̇l + τ̇s/Ks); ideal: |θ̇l|
+  double peak_deflection_rad = 0.0;     // |θm − θl| = |τs|/Ks; 0 for ideal or Ks = 0
+  // Time a bound acted, counted at the output instants (N_pts) as the instant's share of [0, T].
+  double peak_torque_s = 0.0;   // at the peak torque
+  double torque_speed_s = 0.0;  // on the torque–speed line below the peak
+};
+
+struct ActuatedLegTrial {
+  SeaStatus status = SeaStatus::integration_failed;
+  double t_failed_s = 0.0;  // as SeaLegTrial
+  double rmse_m = 0.0;      // as SeaLegTrial: hip height against the ideal run at its output instants
+  std::array<JointUsage, 3> usage{};  // detailed runs only
+  std::vector<SeaLegSample> trajectory;  // detailed runs only (tau_* are the delivered torques)
+  int steps = 0;
+};
+
+// Runs the leg with `actuators` (validated) over the ideal trial's stance time T from the same touchdown.
+// The RMSE alone allocates nothing; `detailed` adds the trajectory and the usage.
+ActuatedLegTrial run_actuated_leg(const LegSetup& setup, const ActuatorSet& actuators, const slip::SlipParams& params,
+                                  const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed = false);
+
+}  // namespace seareq::sim

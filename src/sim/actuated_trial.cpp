@@ -118,6 +118,7 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
   const double share_s = stance_time_s / static_cast<double>(std::max<std::size_t>(instants.size() - 1, 1));
   std::vector<double> torque(t.size()), speed(t.size()), deflection(t.size());
   for (int j = 0; j < 3; ++j) {
+    if (system.joints[j].model == ActuatorModel::ideal) continue;  // the study's envelope has those
     JointUsage& u = out.usage[j];
     for (std::size_t i = 0; i < t.size(); ++i) {
       const JointReading r = read_joint(system, history.state_at(t[i]), j);

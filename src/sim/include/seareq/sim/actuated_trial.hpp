@@ -43,13 +43,16 @@ struct ActuatorSet {
 ActuatorSet paper_actuators(const actuator::SeaParams& ankle, const actuator::SeaParams& knee,
                             actuator::SeaInitial initial = actuator::SeaInitial::steady);
 
-// What one joint's actuator did over the run (joint side of the gearbox). Detailed runs only.
+// What one joint's SEA did over the run (joint side of the gearbox). Detailed runs only; all 0 for an ideal joint
+// (its torque and speed are the ideal leg's, in the study's joint envelopes).
 struct JointUsage {
   // Peaks, refined around the sampled maxima at the output instants as JointEnvelope's (ode::refined_maximum).
   double peak_motor_torque_nm = 0.0;    // physical: |τm| (the torque loop's output, after the limits);
-                                        // parametric: |τs| (it has no motor torque); ideal: |τ|
-  double peak_motor_speed_rad_s = 0.0;  // |θ̇m| (parametric θ̇m = θ̇l + τ̇s/Ks); ideal: |θ̇l|
-  double peak_deflection_rad = 0.0;     // |θm − θl| = |τs|/Ks; 0 for ideal or Ks = 0
+                                        // parametric: |τs| (it has no motor torque)
+  double peak_motor_speed_rad_s = 0.0;  // |θ̇m| (parametric θ̇m = θ̇l + τ̇s/Ks; θ̇l when Ks = 0)
+  double peak_deflection_rad = 0.0;     // |θm − θl| = |τs|/Ks; 0 for Ks = 0
+  // Both SEA models start with the motor at rest (sea.hpp's and physical_dynamics.hpp's initial states), so the
+  // peak motor torque includes accelerating the rotor to the joint's touchdown speed.
   // Time a bound acted, counted at the output instants (N_pts) as the instant's share of [0, T].
   double peak_torque_s = 0.0;   // at the peak torque
   double torque_speed_s = 0.0;  // on the torque–speed line below the peak

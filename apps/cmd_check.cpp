@@ -1,0 +1,81 @@
+// seareq check ACTUATOR.toml [CONFIG]: does this actuator do the study's task, gait by gait (docs/check.md).
+#include <cstdlib>
+#include <iostream>
+#include <numbers>
+
+#include "command.hpp"
+#include "seareq/core/error.hpp"
+#include "seareq/io/actuator_file.hpp"
+#include "seareq/io/check_results.hpp"
+#include "seareq/io/config.hpp"
+#include "seareq/study/check.hpp"
+
+namespace seareq::app {
+namespace {
+
+struct CheckArgs {
+  std::string actuator_file;
+  std::string config_file;
+  std::string output_dir = "seareq-out/check";
+  std::string study_dir;
+  int threads = 0;
+};
+
+void setup_check(CLI::App& root) {
+  auto args = std::make_shared<CheckArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "check",
+      "Check an actuator against the study's task: run every ok gait with it and judge each against the study's "
+      "criterion; writes check.json and check.csv and prints a one-line verdict. Exit status: 0 the actuator "
+      "passes, 1 it does not (a result: the files are written), 2 bad input (nothing written)");
+  cmd->add_option("actuator", args->actuator_file,
+                  "actuator file (TOML): [ankle], [knee] (and [hip]) or [all]; model = parametric|physical|ideal")
+      ->required();
+  cmd->add_option("config", args->config_file, "study config (TOML, docs/config.md); default: the paper study");
+  cmd->add_option("-o,--output", args->output_dir, "directory for check.json and check.csv")->capture_default_str();
+  cmd->add_option("--study", args->study_dir,
+                  "results of a finished `seareq run`: its last round's threshold and the margins to its requirements");
+  cmd->add_option("--threads", args->threads, "worker threads (0: all cores); results do not depend on it")
+      ->capture_default_str();
+  cmd->callback([args] {
+    if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
+    // Everything is read and validated before anything runs or is written.
+    const sim::ActuatorSet actuators = io::load_actuator_file(args->actuator_file);
+    actuators.validate();
+    const study::StudyConfig config =
+        args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+    std::optional<io::StudyRequirements> study;
+    study::CheckOptions options;
+    options.threads = args->threads;
+    if (!args->study_dir.empty()) {
+      study = io::read_study_requirements(args->study_dir);
+      options.threshold_m = study->threshold_m;
+      options.threshold_source = study->threshold_source;
+    }
+    const study::CheckResult result = study::run_check(config, actuators, options);
+    io::write_check(result, actuators, study, args->output_dir);
+    for (int j = 0; j < 3; ++j) {
+      const sim::JointActuator& a = actuators.joints[j];
+      if (a.model != sim::ActuatorModel::physical) continue;
+      const actuator::Equivalent eq = actuator::equivalent_parametric(a.physical);
+      std::cout << sim::kJointNames[j] << ": physical SEA, Eqs. 6-9 give omega_n "
+                << format_number(eq.params.omega_n_rad_s / (2.0 * std::numbers::pi)) << " Hz, xi "
+                << format_number(eq.params.xi) << ", Ks " << format_number(eq.params.ks_nm_per_rad) << " N*m/rad, rho "
+                << format_number(eq.params.rho_per_s) << " 1/s\n";
+      for (const std::string& w : eq.warnings) std::cerr << "seareq: warning: " << sim::kJointNames[j] << ": " << w << '\n';
+    }
+    std::cout << "threshold: " << result.threshold_source << '\n';
+    std::cout << study::check_verdict(result) << '\n';
+    std::cout << "results: " << args->output_dir << '\n';
+    if (!result.pass) {
+      std::cout.flush();
+      std::exit(1);  // a failing actuator is a result: the files are written, the status says so
+    }
+  });
+}
+
+}  // namespace
+
+SEAREQ_COMMAND(35, setup_check);
+
+}  // namespace seareq::app

@@ -1,0 +1,166 @@
+#include "seareq/io/check_results.hpp"
+
+#include <fstream>
+#include <numbers>
+
+#include "seareq/core/error.hpp"
+
+namespace seareq::io {
+namespace {
+
+double rad_s_to_hz(double omega) { return omega / (2.0 * std::numbers::pi); }
+
+// The Eq. 10 point a joint's actuator corresponds to (its own, or a physical SEA's Eqs. 6–9).
+std::optional<actuator::SeaParams> parametric_point(const sim::JointActuator& a) {
+  if (a.model == sim::ActuatorModel::parametric) return a.parametric.sea;
+  if (a.model == sim::ActuatorModel::physical) return actuator::equivalent_parametric(a.physical).params;
+  return std::nullopt;
+}
+
+nlohmann::json point_json(const actuator::SeaParams& p) {
+  return {{"omega_n_hz", rad_s_to_hz(p.omega_n_rad_s)},
+          {"xi", p.xi},
+          {"ks", p.ks_nm_per_rad},
+          {"rho", p.rho_per_s},
+          {"bandwidth_hz", actuator::torque_bandwidth_hz(p)}};
+}
+
+nlohmann::json limits_json(const actuator::ActuatorLimits& l) {
+  return {{"peak_torque_nm", l.peak_torque_nm},
+          {"no_load_speed_rad_s", l.no_load_speed_rad_s},
+          {"max_deflection_rad", l.max_deflection_rad}};
+}
+
+// The actuator's point against each requirement of the study: margin ≥ 1 meets it.
+nlohmann::json margins_json(const sim::ActuatorSet& actuators, const nlohmann::json& requirements) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int j = 0; j < 3; ++j) {
+    const auto point = parametric_point(actuators.joints[j]);
+    if (!point) continue;
+    const nlohmann::json values = point_json(*point);
+    for (const char* key : {"omega_n_hz", "xi", "ks", "rho"}) {
+      if (!requirements.contains(key)) continue;
+      const nlohmann::json& r = requirements[key];
+      const double value = values[key].get<double>();
+      nlohmann::json m = {{"actuator", value}};
+      if (r.contains("min")) {
+        const double bound = r["min"].get<double>();
+        m["required_min"] = bound;
+        m["margin"] = value / bound;
+        m["meets"] = value >= bound;
+      } else if (r.contains("max")) {
+        const double bound = r["max"].get<double>();
+        m["required_max"] = bound;
+        m["margin"] = value > 0.0 ? bound / value : INFINITY;
+        m["meets"] = value <= bound;
+      }
+      out[std::string(sim::kJointNames[j])][key] = m;
+    }
+  }
+  return out;
+}
+
+const char* kUsageColumns[] = {"peak_motor_torque_nm", "peak_motor_speed_rad_s", "peak_deflection_rad",
+                               "peak_torque_limited_s", "torque_speed_limited_s"};
+
+std::array<double, 5> usage_values(const sim::JointUsage& u) {
+  return {u.peak_motor_torque_nm, u.peak_motor_speed_rad_s, u.peak_deflection_rad, u.peak_torque_s,
+          u.torque_speed_s};
+}
+
+}  // namespace
+
+StudyRequirements read_study_requirements(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "requirements.json";
+  std::ifstream in(file);
+  if (!in) throw InputError("--study", dir.string(), "a results directory of `seareq run` (with requirements.json)");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception&) {
+    throw InputError("--study", file.string(), "a readable requirements.json");
+  }
+  StudyRequirements out;
+  const nlohmann::json* last = nullptr;
+  if (j.contains("rounds") && j["rounds"].is_array()) {
+    for (const nlohmann::json& r : j["rounds"])
+      if (r.value("ran", false) && r.contains("criterion") && r["criterion"].contains("threshold_m")) last = &r;
+  }
+  if (last == nullptr) throw InputError("--study", dir.string(), "a study with a round that ran");
+  out.threshold_m = (*last)["criterion"]["threshold_m"].get<double>();
+  out.threshold_source = "study " + dir.string() + ", round " + (*last).value("name", std::string("?")) + " (" +
+                         (*last)["criterion"].value("kind", std::string("?")) + ")";
+  out.requirements = j.value("requirements", nlohmann::json::object());
+  return out;
+}
+
+nlohmann::json actuators_json(const sim::ActuatorSet& actuators) {
+  nlohmann::json out = nlohmann::json::object();
+  for (int j = 0; j < 3; ++j) {
+    const sim::JointActuator& a = actuators.joints[j];
+    nlohmann::json aj = {{"model", std::string(sim::to_string(a.model))}};
+    if (a.model == sim::ActuatorModel::parametric) {
+      aj["parameters"] = point_json(a.parametric.sea);
+      aj["limits"] = limits_json(a.parametric.limits);
+    } else if (a.model == sim::ActuatorModel::physical) {
+      const actuator::PhysicalSea& s = a.physical.sea;
+      aj["parameters"] = {{"jm_kg_m2", s.jm_kg_m2},         {"bm_nms_per_rad", s.bm_nms_per_rad},
+                          {"ks_nm_per_rad", s.ks_nm_per_rad}, {"kp", s.kp},
+                          {"kd", s.kd},                     {"ka", s.ka}};
+      // JSON has no infinity: an unfiltered derivative is null.
+      aj["parameters"]["derivative_filter_hz"] =
+          std::isinf(a.physical.derivative_filter_hz) ? nlohmann::json(nullptr) : nlohmann::json(a.physical.derivative_filter_hz);
+      aj["limits"] = limits_json(a.physical.limits);
+      const actuator::Equivalent eq = actuator::equivalent_parametric(a.physical);
+      aj["equivalent"] = point_json(eq.params);
+      aj["warnings"] = eq.warnings;
+    }
+    out[std::string(sim::kJointNames[j])] = aj;
+  }
+  return out;
+}
+
+void write_check(const study::CheckResult& result, const sim::ActuatorSet& actuators,
+                 const std::optional<StudyRequirements>& study, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  nlohmann::json j;
+  j["actuators"] = actuators_json(actuators);
+  j["threshold_m"] = result.threshold_m;
+  j["threshold_source"] = result.threshold_source;
+  j["pooled_rmse_m"] = result.pooled_rmse_m;
+  j["pass"] = result.pass;
+  j["verdict"] = study::check_verdict(result);
+  j["gaits"] = {{"checked", result.n_gaits}, {"pass", result.n_pass}, {"fail", result.n_gaits - result.n_pass}};
+  j["reasons"] = result.reason_counts;
+  if (study) j["margins"] = margins_json(actuators, study->requirements);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const study::GaitCheck& g : result.gaits) {
+    nlohmann::json row = {{"id", g.id},         {"status", std::string(sim::to_string(g.status))},
+                          {"rmse_m", g.rmse_m}, {"pass", g.pass},
+                          {"reason", g.reason}, {"stance_time_s", g.stance_time_s}};
+    for (int k = 0; k < 3; ++k) {
+      const auto values = usage_values(g.usage[k]);
+      for (int c = 0; c < 5; ++c) row[std::string(sim::kJointNames[k])][kUsageColumns[c]] = values[c];
+    }
+    rows.push_back(row);
+  }
+  j["per_gait"] = rows;
+  std::ofstream json(dir / "check.json");
+  json << j.dump(2) << '\n';
+
+  std::ofstream csv(dir / "check.csv");
+  csv << "id,status,rmse_m,pass,reason,stance_time_s";
+  for (int k = 0; k < 3; ++k)
+    for (const char* c : kUsageColumns) csv << ',' << sim::kJointNames[k] << '_' << c;
+  csv << '\n';
+  for (const study::GaitCheck& g : result.gaits) {
+    csv << g.id << ',' << sim::to_string(g.status) << ',' << format_number(g.rmse_m) << ','
+        << (g.pass ? "true" : "false") << ',' << g.reason << ',' << format_number(g.stance_time_s);
+    for (int k = 0; k < 3; ++k)
+      for (double v : usage_values(g.usage[k])) csv << ',' << format_number(v);
+    csv << '\n';
+  }
+  if (!json || !csv) throw InputError("-o", dir.string(), "a writable directory");
+}
+
+}  // namespace seareq::io

@@ -1,0 +1,39 @@
+#pragma once
+// The result files of `seareq check` (docs/method.md §5–6) and what it reads from a finished study.
+//
+//   check.json  the actuators (each joint's model, parameters, limits; a physical SEA's equivalent (ωn, ξ, Ks, ρ)
+//               of Eqs. 6–9 and its approximation warnings), the threshold and where it came from, the pooled
+//               RMSE, the verdict, counts per failure reason, per gait the row of check.csv, and with a study
+//               the margins of the actuator's (ωn, ξ, Ks, ρ) to the study's requirements
+//   check.csv   one row per gait: id, status, rmse_m, pass, reason, stance_time_s, then per joint (ankle, knee,
+//               hip) peak_motor_torque_nm, peak_motor_speed_rad_s, peak_deflection_rad, peak_torque_limited_s,
+//               torque_speed_limited_s
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "seareq/sim/actuated_trial.hpp"
+#include "seareq/study/check.hpp"
+
+namespace seareq::io {
+
+// What `--study DIR` gives: the threshold of the last round that ran and the requirements (requirements.json).
+struct StudyRequirements {
+  double threshold_m = 0.0;
+  std::string threshold_source;
+  nlohmann::json requirements;  // requirements.json's "requirements" object
+};
+// Throws InputError naming "--study" when DIR/requirements.json is missing, unreadable or has no round that ran.
+StudyRequirements read_study_requirements(const std::filesystem::path& dir);
+
+// Each joint's actuator as JSON (model, parameters in file units, limits, equivalent point and warnings).
+nlohmann::json actuators_json(const sim::ActuatorSet& actuators);
+
+// Writes check.json and check.csv into dir (created if needed). `study` adds the margins.
+void write_check(const study::CheckResult& result, const sim::ActuatorSet& actuators,
+                 const std::optional<StudyRequirements>& study, const std::filesystem::path& dir);
+
+}  // namespace seareq::io

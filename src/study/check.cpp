@@ -1,0 +1,162 @@
+#include "seareq/study/check.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include "seareq/core/error.hpp"
+#include "seareq/core/units.hpp"
+#include "seareq/study/pipeline.hpp"
+
+namespace seareq::study {
+namespace {
+
+// The value of an axis at its least demanding end, as axis_values (pipeline.cpp) computes that end.
+double least_demanding_end(const Axis& axis, Demanding d) {
+  if (d == Demanding::lower) return axis.max.value;
+  return (axis.min.value * (axis.points - 1) + axis.max.value * 0) / (axis.points - 1);
+}
+
+// The first round's threshold over the ok gaits, as run_study computes it.
+double first_round_threshold(const StudyConfig& config, const StudyResult& stages, const std::vector<int>& ok,
+                             std::string& source) {
+  if (config.rounds.empty()) {
+    throw InputError("CONFIG", "a study without rounds", "a study with a round (its criterion is the threshold)");
+  }
+  const RoundSpec& round = config.rounds.front();
+  const Criterion& criterion = round.criterion;
+  if (criterion.kind == Criterion::Kind::rmse_max) {
+    source = "round " + round.name + ": rmse_max_m " + format_number(criterion.value);
+    return criterion.value;
+  }
+  // reduction_min (the first round cannot refer to an earlier one): the reference at the least demanding corner.
+  std::array<double, 4> v{};
+  v[static_cast<int>(round.x.param)] = least_demanding_end(round.x, config.demanding[static_cast<int>(round.x.param)]);
+  v[static_cast<int>(round.y.param)] = least_demanding_end(round.y, config.demanding[static_cast<int>(round.y.param)]);
+  for (const FixedValue& f : round.fixed) v[static_cast<int>(f.param)] = f.value.value;
+  const actuator::SeaParams sea{hz_to_rad_s(v[0]), v[1], v[2], v[3]};
+  sea.validate("rounds." + round.name);
+  std::vector<double> per_sample(ok.size());
+  std::vector<int> ids(ok.size());
+  tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
+    const SampleOutcome& o = stages.outcomes[ok[s]];
+    per_sample[s] = sim::run_sea_leg(config.leg, {sea, sea, config.sea_initial, config.ideal_actuators_in_rounds},
+                                     o.params, o.slip, o.leg)
+                        .rmse_m;
+    ids[s] = o.id;
+  });
+  GridPoint reference;
+  pool_rmse(per_sample, ids, reference);
+  char text[160];
+  std::snprintf(text, sizeof text, "round %s: reduction_min %s of %.4g mm (pooled RMSE at omega_n %s Hz, xi %s, Ks %s, rho %s)",
+                round.name.c_str(), format_number(criterion.value).c_str(), reference.rmse_m * 1e3,
+                format_number(v[0]).c_str(), format_number(v[1]).c_str(), format_number(v[2]).c_str(),
+                format_number(v[3]).c_str());
+  source = text;
+  return (1.0 - criterion.value) * reference.rmse_m;
+}
+
+void judge(const sim::ActuatorSet& actuators, double threshold_m, GaitCheck& g) {
+  std::vector<std::string> reasons;
+  if (g.status != sim::SeaStatus::ok) reasons.emplace_back(sim::to_string(g.status));
+  if (!(g.rmse_m <= threshold_m)) reasons.emplace_back("tracking");
+  bool torque = false, speed = false, deflection = false;
+  for (int j = 0; j < 3; ++j) {
+    const actuator::ActuatorLimits& l = actuators.joints[j].limits();
+    torque = torque || g.usage[j].peak_torque_s > 0.0;
+    speed = speed || g.usage[j].torque_speed_s > 0.0;
+    deflection = deflection || (l.max_deflection_rad > 0.0 && g.usage[j].peak_deflection_rad > l.max_deflection_rad);
+  }
+  if (deflection) reasons.emplace_back("deflection");
+  g.pass = reasons.empty();
+  if (g.pass) return;
+  if (torque) reasons.emplace_back("torque");
+  if (speed) reasons.emplace_back("speed");
+  for (const std::string& r : reasons) g.reason.append(g.reason.empty() ? "" : ";").append(r);
+}
+
+}  // namespace
+
+CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuators, const CheckOptions& options) {
+  actuators.validate();
+  std::optional<tbb::global_control> threads;
+  if (options.threads > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(options.threads));
+
+  // Stages 1–3 exactly as the study runs them.
+  StudyConfig stages_only = config;
+  stages_only.rounds.clear();
+  RunOptions run_options;
+  run_options.threads = options.threads;
+  const StudyResult stages = run_study(stages_only, run_options);
+  std::vector<int> ok;
+  for (int k = 0; k < static_cast<int>(stages.outcomes.size()); ++k)
+    if (stages.outcomes[k].slip.status == slip::SlipStatus::ok && stages.outcomes[k].leg.status == sim::LegStatus::ok)
+      ok.push_back(k);
+
+  CheckResult result;
+  if (options.threshold_m) {
+    result.threshold_m = *options.threshold_m;
+    result.threshold_source = options.threshold_source;
+  } else {
+    result.threshold_m = first_round_threshold(config, stages, ok, result.threshold_source);
+  }
+
+  result.gaits.resize(ok.size());
+  tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
+    const SampleOutcome& o = stages.outcomes[ok[s]];
+    const sim::ActuatedLegTrial trial = sim::run_actuated_leg(config.leg, actuators, o.params, o.slip, o.leg, true);
+    GaitCheck& g = result.gaits[s];
+    g.id = o.id;
+    g.stance_time_s = o.leg.stance_time_s;
+    g.status = trial.status;
+    g.rmse_m = trial.rmse_m;
+    g.usage = trial.usage;
+    judge(actuators, result.threshold_m, g);
+  });
+
+  // Pooled in id order, as the study pools (fixed order, whatever the threads).
+  std::vector<double> per_sample;
+  std::vector<int> ids;
+  bool hard_failure = false;
+  for (const GaitCheck& g : result.gaits) {
+    per_sample.push_back(g.rmse_m);
+    ids.push_back(g.id);
+    if (g.pass) ++result.n_pass;
+    hard_failure = hard_failure || g.status != sim::SeaStatus::ok || g.reason.find("deflection") != std::string::npos;
+    std::size_t start = 0;
+    while (!g.reason.empty() && start <= g.reason.size()) {
+      const std::size_t end = std::min(g.reason.find(';', start), g.reason.size());
+      ++result.reason_counts[g.reason.substr(start, end - start)];
+      start = end + 1;
+    }
+  }
+  result.n_gaits = static_cast<int>(result.gaits.size());
+  GridPoint pooled;
+  pool_rmse(per_sample, ids, pooled);
+  result.pooled_rmse_m = pooled.rmse_m;
+  result.pass = result.n_gaits > 0 && result.pooled_rmse_m <= result.threshold_m && !hard_failure;
+  return result;
+}
+
+std::string check_verdict(const CheckResult& r) {
+  char head[200];
+  std::snprintf(head, sizeof head, "%s: pooled RMSE %.4g mm %s threshold %.4g mm; %d of %d gaits within it",
+                r.pass ? "PASS" : "FAIL", r.pooled_rmse_m * 1e3, r.pooled_rmse_m <= r.threshold_m ? "<=" : ">",
+                r.threshold_m * 1e3, r.n_pass, r.n_gaits);
+  std::string out = head;
+  if (!r.reason_counts.empty()) {
+    out += " (failing: ";
+    bool first = true;
+    for (const auto& [reason, count] : r.reason_counts) {
+      out.append(first ? "" : ", ").append(reason).append(" ").append(std::to_string(count));
+      first = false;
+    }
+    out += ")";
+  }
+  return out;
+}
+
+}  // namespace seareq::study

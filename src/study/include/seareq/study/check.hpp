@@ -1,0 +1,60 @@
+#pragma once
+// `seareq check` (docs/method.md §5–6): does *this* actuator do the task? Every gait that is ok at stage 3 of
+// the study (its sampling, Shooting K and ideal leg, exactly as run_study computes them) is run with the given
+// actuators (sim::run_actuated_leg) and judged against the study's criterion.
+//
+// The threshold is the study's, computed as the study computes it: by default from the study's first round —
+// rmse_max: its value; reduction_min: (1 − value)·(pooled RMSE of the ok gaits at that round's least demanding
+// corner, run with the paper's SEA as the round runs it); a finished study's threshold (from its results) can be
+// passed instead (CheckOptions::threshold_m).
+//
+// Per gait: pass = the run completed, its RMSE ≤ threshold and its spring stayed within its travel. The reason
+// of a failing gait lists, separated by ';': the run's status when it failed, "tracking" (RMSE above the
+// threshold), "deflection" (travel exceeded), and the limits that acted during the stance: "torque" (at the peak
+// torque), "speed" (on the torque–speed line). Overall: pass = the pooled RMSE (Eq. 11) over the gaits meets the
+// threshold — the study's own criterion — and no gait failed its run or exceeded its travel.
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seareq/sim/actuated_trial.hpp"
+#include "seareq/study/config.hpp"
+
+namespace seareq::study {
+
+struct CheckOptions {
+  int threads = 0;                      // 0: oneTBB's default
+  std::optional<double> threshold_m;    // a finished study's threshold; else computed from the first round
+  std::string threshold_source;         // how threshold_m was obtained (for the report)
+};
+
+struct GaitCheck {
+  int id = 0;                           // the sample's 1-based id, as in samples.csv
+  double stance_time_s = 0.0;
+  sim::SeaStatus status = sim::SeaStatus::ok;
+  double rmse_m = 0.0;
+  bool pass = false;
+  std::string reason;                   // "" when it passes
+  std::array<sim::JointUsage, 3> usage{};
+};
+
+struct CheckResult {
+  double threshold_m = 0.0;
+  std::string threshold_source;         // e.g. "round I: reduction_min 0.939 of 8.24 mm at its least demanding corner"
+  double pooled_rmse_m = 0.0;           // Eq. 11 over the checked gaits
+  int n_gaits = 0, n_pass = 0;
+  bool pass = false;
+  std::map<std::string, int> reason_counts;  // gaits per reason token
+  std::vector<GaitCheck> gaits;         // ascending id
+};
+
+// Throws InputError for invalid actuators (ActuatorSet::validate) or a study without rounds and no threshold.
+CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuators, const CheckOptions& options = {});
+
+// The one-line verdict a person reads.
+std::string check_verdict(const CheckResult& result);
+
+}  // namespace seareq::study

@@ -1,0 +1,77 @@
+// `seareq check` end to end: exit status (0 pass, 1 fail, 2 bad input with nothing written), the files and the
+// one-line verdict.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/run_binary.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("seareq_check_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+// A small study (24 gaits) so the test stays quick.
+const char* kSmallStudy = "[sampling]\nn = 24\n";
+
+TEST(CheckCli, AFastActuatorPassesWithStatusZero) {
+  const fs::path dir = scratch("pass");
+  const fs::path actuator = write(dir, "fast.toml",
+                                  "[all]\nmodel = \"parametric\"\nomega_n_hz = 60\nxi = 1.0\nks_nm_per_rad = 100\n"
+                                  "rho_per_s = 5\n");
+  const fs::path config = write(dir, "study.toml", kSmallStudy);
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "'");
+  EXPECT_EQ(run.status, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("PASS: pooled RMSE"), std::string::npos) << run.out;
+  const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
+  EXPECT_TRUE(json.at("pass").get<bool>());
+  const auto lines = seareq::test::lines_of(seareq::test::read_file(dir / "out" / "check.csv"));
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_EQ(lines[0].rfind("id,status,rmse_m,pass,reason,stance_time_s,ankle_peak_motor_torque_nm", 0), 0u) << lines[0];
+  EXPECT_EQ(static_cast<int>(lines.size()) - 1, json.at("gaits").at("checked").get<int>());
+}
+
+TEST(CheckCli, AFailingActuatorIsAResultWithStatusOne) {
+  const fs::path dir = scratch("fail");
+  const fs::path actuator = write(dir, "slow.toml",
+                                  "[all]\nmodel = \"parametric\"\nomega_n_hz = 10\nxi = 0.3\nks_nm_per_rad = 100\n"
+                                  "rho_per_s = 5\npeak_torque_nm = 3\n");
+  const fs::path config = write(dir, "study.toml", kSmallStudy);
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "'");
+  EXPECT_EQ(run.status, 1) << run.out << run.err;
+  EXPECT_NE(run.out.find("FAIL: pooled RMSE"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("torque"), std::string::npos) << run.out;
+  EXPECT_TRUE(fs::exists(dir / "out" / "check.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "check.json"));
+}
+
+TEST(CheckCli, BadInputIsStatusTwoAndWritesNothing) {
+  const fs::path dir = scratch("bad");
+  const fs::path actuator = write(dir, "bad.toml", "[all]\nmodel = \"parametric\"\nomega_n_hz = 35\nxi = 0\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' -o '" + (dir / "out").string() + "'");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_NE(run.err.find("bad.toml:4:6: key 'all.xi'"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const auto missing = seareq::test::run_seareq("check '" + (dir / "none.toml").string() + "'");
+  EXPECT_EQ(missing.status, 2);
+}
+
+}  // namespace

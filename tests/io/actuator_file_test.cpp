@@ -1,0 +1,112 @@
+// The actuator file of `seareq check` (io/actuator_file.hpp): tables, models, units, and positioned errors.
+#include "seareq/io/actuator_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "seareq/core/error.hpp"
+#include "seareq/core/units.hpp"
+
+namespace seareq::io {
+namespace {
+
+// The message of the InputError the text raises ("" when it loads).
+std::string error_of(const std::string& text) {
+  try {
+    load_actuator_text(text, "act.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ActuatorFile, AllTableSetsKneeAndAnkleAndLeavesTheHipIdeal) {
+  const sim::ActuatorSet set = load_actuator_text(
+      "[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = 0.65\nks_nm_per_rad = 100\nrho_per_s = 5\n", "a.toml");
+  for (int j = 0; j < 2; ++j) {
+    ASSERT_EQ(set.joints[j].model, sim::ActuatorModel::parametric);
+    EXPECT_EQ(set.joints[j].parametric.sea.omega_n_rad_s, hz_to_rad_s(35.0));
+    EXPECT_EQ(set.joints[j].parametric.sea.xi, 0.65);
+    EXPECT_EQ(set.joints[j].parametric.sea.ks_nm_per_rad, 100.0);
+    EXPECT_EQ(set.joints[j].parametric.sea.rho_per_s, 5.0);
+    EXPECT_EQ(set.joints[j].parametric.limits.peak_torque_nm, 0.0);
+  }
+  EXPECT_EQ(set.joints[2].model, sim::ActuatorModel::ideal);
+}
+
+TEST(ActuatorFile, BandwidthIsConvertedWithOmegaOfXi) {
+  const sim::ActuatorSet set = load_actuator_text(
+      "[all]\nmodel = \"parametric\"\nbandwidth_hz = 60.0\nxi = 0.65\nks_nm_per_rad = 100\nrho_per_s = 5\n", "a.toml");
+  EXPECT_NEAR(actuator::torque_bandwidth_hz(set.joints[1].parametric.sea), 60.0, 1e-12);
+  EXPECT_NEAR(set.joints[1].parametric.sea.omega_n_rad_s, hz_to_rad_s(60.0 / 1.986), 0.1);  // Ω(0.65) = 1.986 to 4 digits
+}
+
+TEST(ActuatorFile, PhysicalReflectsTheRotorAndReadsLimitsAndFilter) {
+  const sim::ActuatorSet set = load_actuator_text(
+      "[knee]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100\nrotor_damping_nms_per_rad = 5e-5\n"
+      "ks_nm_per_rad = 100\nkp = 48\nkd = 0.28\nka = 1\nderivative_filter_hz = 2000\npeak_torque_nm = 20\n"
+      "no_load_speed_rad_s = 12\nmax_deflection_rad = 0.2\n"
+      "[ankle]\nmodel = \"ideal\"\n[hip]\nmodel = \"ideal\"\n",
+      "a.toml");
+  const sim::JointActuator& knee = set.joints[1];
+  ASSERT_EQ(knee.model, sim::ActuatorModel::physical);
+  EXPECT_DOUBLE_EQ(knee.physical.sea.jm_kg_m2, 0.1);
+  EXPECT_DOUBLE_EQ(knee.physical.sea.bm_nms_per_rad, 0.5);
+  EXPECT_EQ(knee.physical.derivative_filter_hz, 2000.0);
+  EXPECT_EQ(knee.physical.limits.peak_torque_nm, 20.0);
+  EXPECT_EQ(knee.physical.limits.no_load_speed_rad_s, 12.0);
+  EXPECT_EQ(knee.physical.limits.max_deflection_rad, 0.2);
+  EXPECT_EQ(set.joints[0].model, sim::ActuatorModel::ideal);
+}
+
+TEST(ActuatorFile, AbsentFilterIsNoFilterAndInfIsAccepted) {
+  const std::string body = "model = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100\n"
+                           "rotor_damping_nms_per_rad = 0\nks_nm_per_rad = 100\nkp = 48\nkd = 0.28\nka = 1\n";
+  EXPECT_TRUE(std::isinf(load_actuator_text("[all]\n" + body, "a").joints[0].physical.derivative_filter_hz));
+  EXPECT_TRUE(std::isinf(
+      load_actuator_text("[all]\n" + body + "derivative_filter_hz = inf\n", "a").joints[0].physical.derivative_filter_hz));
+}
+
+TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
+  EXPECT_EQ(error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = -1\nks_nm_per_rad = 100\nrho_per_s = 5\n"),
+            "act.toml:4:6: key 'all.xi': -1 is out of range; expected a finite number > 0");
+  EXPECT_EQ(error_of("[knee]\nmodel = \"motor\"\n[ankle]\nmodel = \"ideal\"\n"),
+            "act.toml:2:9: key 'knee.model': \"motor\" is not a model; expected \"parametric\", \"physical\" or \"ideal\"");
+  const std::string missing = error_of("[knee]\nmodel = \"ideal\"\n");
+  EXPECT_NE(missing.find("key 'ankle': missing"), std::string::npos) << missing;
+  const std::string unknown = error_of("[all]\nmodel = \"ideal\"\nxi = 1\n");
+  EXPECT_NE(unknown.find("act.toml:3:1: key 'all.xi': unknown key for this model"), std::string::npos) << unknown;
+  const std::string both = error_of("[all]\nmodel = \"ideal\"\n[knee]\nmodel = \"ideal\"\n");
+  EXPECT_NE(both.find("key 'knee': given with [all]"), std::string::npos) << both;
+  const std::string wn = error_of("[all]\nmodel = \"parametric\"\nxi = 1\nks_nm_per_rad = 1\nrho_per_s = 1\n");
+  EXPECT_NE(wn.find("'all.omega_n_hz': missing; expected exactly one of omega_n_hz and bandwidth_hz"), std::string::npos)
+      << wn;
+  const std::string limited = error_of(
+      "[all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100\nrotor_damping_nms_per_rad = 0\n"
+      "ks_nm_per_rad = 100\nkp = 48\nkd = 0.28\nka = 1\npeak_torque_nm = 10\n");
+  EXPECT_NE(limited.find("key 'all.derivative_filter_hz'"), std::string::npos) << limited;
+  const std::string line = error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = 0.65\nks_nm_per_rad = 100\n"
+                                    "rho_per_s = 5\nno_load_speed_rad_s = 10\n");
+  EXPECT_NE(line.find("act.toml:7:23: key 'all.no_load_speed_rad_s'"), std::string::npos) << line;
+  EXPECT_NE(error_of("[all\n").find("act.toml:1:"), std::string::npos);
+  // Every problem at once, one per line.
+  const std::string several = error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = -3\nxi = 0\nks_nm_per_rad = 1\nrho_per_s = 1\n");
+  EXPECT_NE(several.find('\n'), std::string::npos) << several;
+}
+
+TEST(ActuatorFile, TheExamplesLoad) {
+  const std::filesystem::path dir = std::filesystem::path(SEAREQ_TEST_DATA_DIR) / ".." / ".." / "examples" / "actuators";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    SCOPED_TRACE(entry.path().string());
+    const sim::ActuatorSet set = load_actuator_file(entry.path());
+    EXPECT_NO_THROW(set.validate());
+    ++count;
+  }
+  EXPECT_GE(count, 4);
+}
+
+}  // namespace
+}  // namespace seareq::io

@@ -1,0 +1,83 @@
+// `seareq check`'s computation (study/check.hpp): the paper's Eq. 10 point reproduces the study's per-sample RMSE
+// and threshold exactly, results do not depend on the thread count, and binding limits fail gaits with reasons.
+#include "seareq/study/check.hpp"
+
+#include <gtest/gtest.h>
+
+#include "seareq/core/units.hpp"
+#include "seareq/study/pipeline.hpp"
+#include "support/small_study.hpp"
+
+namespace seareq::study {
+namespace {
+
+actuator::SeaParams sea_of(const GridPoint& g) { return {hz_to_rad_s(g.values[0]), g.values[1], g.values[2], g.values[3]}; }
+
+TEST(Check, ThePapersPointReproducesTheStudysPerSampleRmseAndThreshold) {
+  const StudyConfig config = test::small_paper_study(24, 3);
+  const StudyResult study = run_study(config);
+  const RoundResult& round = study.rounds.front();
+  ASSERT_TRUE(round.ran);
+  std::vector<int> ok_ids;
+  for (const SampleOutcome& o : study.outcomes)
+    if (o.slip.status == slip::SlipStatus::ok && o.leg.status == sim::LegStatus::ok) ok_ids.push_back(o.id);
+  ASSERT_GE(ok_ids.size(), 4u);
+  for (std::size_t p : {std::size_t{0}, std::size_t{4}, round.grid.size() - 1}) {
+    const GridPoint& g = round.grid[p];
+    const actuator::SeaParams sea = sea_of(g);
+    const CheckResult check = run_check(config, sim::paper_actuators(sea, sea, config.sea_initial));
+    ASSERT_EQ(check.gaits.size(), ok_ids.size());
+    EXPECT_EQ(check.threshold_m, round.requirement.threshold_m);
+    for (std::size_t s = 0; s < ok_ids.size(); ++s) {
+      EXPECT_EQ(check.gaits[s].id, ok_ids[s]);
+      EXPECT_EQ(check.gaits[s].rmse_m, g.per_sample_rmse_m[s]) << "point " << p << ", sample " << ok_ids[s];
+    }
+    EXPECT_EQ(check.pooled_rmse_m, g.rmse_m);
+    EXPECT_EQ(check.pass, g.rmse_m <= round.requirement.threshold_m);
+  }
+}
+
+TEST(Check, ResultsDoNotDependOnTheThreadCount) {
+  const StudyConfig config = test::small_paper_study(24, 3);
+  sim::ActuatorSet set = sim::paper_actuators({hz_to_rad_s(35.0), 0.65, 100.0, 5.0}, {hz_to_rad_s(35.0), 0.65, 100.0, 5.0});
+  set.joints[1].parametric.limits = {6.0, 15.0, 0.05};
+  CheckOptions options;
+  options.threads = 1;
+  const CheckResult one = run_check(config, set, options);
+  options.threads = 2;
+  const CheckResult two = run_check(config, set, options);
+  ASSERT_EQ(one.gaits.size(), two.gaits.size());
+  EXPECT_EQ(one.pooled_rmse_m, two.pooled_rmse_m);
+  for (std::size_t s = 0; s < one.gaits.size(); ++s) {
+    EXPECT_EQ(one.gaits[s].rmse_m, two.gaits[s].rmse_m);
+    EXPECT_EQ(one.gaits[s].reason, two.gaits[s].reason);
+    EXPECT_EQ(one.gaits[s].usage[1].peak_motor_speed_rad_s, two.gaits[s].usage[1].peak_motor_speed_rad_s);
+  }
+}
+
+TEST(Check, BindingLimitsFailGaitsAndSayWhy) {
+  const StudyConfig config = test::small_paper_study(24, 3);
+  const actuator::SeaParams fast{hz_to_rad_s(60.0), 1.0, 100.0, 5.0};
+  const CheckResult free_run = run_check(config, sim::paper_actuators(fast, fast));
+  EXPECT_TRUE(free_run.pass) << check_verdict(free_run);
+  EXPECT_EQ(free_run.n_pass, free_run.n_gaits) << check_verdict(free_run);
+
+  sim::ActuatorSet weak = sim::paper_actuators(fast, fast);
+  weak.joints[1].parametric.limits = {2.0, 0.0, 0.0};  // far below the knee's need
+  const CheckResult torque = run_check(config, weak);
+  EXPECT_FALSE(torque.pass);
+  EXPECT_LT(torque.n_pass, torque.n_gaits);
+  EXPECT_GT(torque.reason_counts.at("tracking"), 0);
+  EXPECT_GT(torque.reason_counts.at("torque"), 0);
+  EXPECT_NE(check_verdict(torque).find("FAIL"), std::string::npos);
+
+  sim::ActuatorSet short_travel = sim::paper_actuators(fast, fast);
+  short_travel.joints[0].parametric.limits = {0.0, 0.0, 1e-3};  // 1 mrad of travel: ~0.1 N·m at Ks = 100
+  const CheckResult deflection = run_check(config, short_travel);
+  EXPECT_FALSE(deflection.pass);
+  EXPECT_EQ(deflection.reason_counts.at("deflection"), deflection.n_gaits);
+  EXPECT_EQ(deflection.pooled_rmse_m, free_run.pooled_rmse_m);  // travel is checked, not simulated
+}
+
+}  // namespace
+}  // namespace seareq::study

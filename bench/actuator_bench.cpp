@@ -57,6 +57,16 @@ void BM_ActuatedLeg_PhysicalFiltered2kHzLimited(benchmark::State& state) {
 }
 BENCHMARK(BM_ActuatedLeg_PhysicalFiltered2kHzLimited)->Unit(benchmark::kMicrosecond);
 
+// The paper's actuators under an impedance controller sampled at 1 kHz (target: ≤ 8× the continuous trial), with
+// perfect sensors and with a 4096-count encoder, 1e-4 rad noise and a 300 Hz velocity filter.
+void BM_ActuatedLeg_Parametric1kHz(benchmark::State& state) {
+  sim::ActuatorSet set = sim::paper_actuators(kPaperPoint, kPaperPoint);
+  set.controller.rate_hz = 1000.0;
+  if (state.range(0) == 1) set.controller.sensors = {4096.0, 1e-4, 300.0};
+  run_trial(state, set);
+}
+BENCHMARK(BM_ActuatedLeg_Parametric1kHz)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // `seareq check examples/actuators/paper-point.toml` without the file writing: stages 1–3 of the paper's
 // study, the first round's reference (81 trials) and the 81 detailed checked trials. /0: all cores, /1: one.
 void BM_CheckPaperPoint(benchmark::State& state) {

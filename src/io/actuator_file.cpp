@@ -53,6 +53,15 @@ class Reader {
   }
   const std::vector<std::string>& errors() const { return errors_; }
 
+  // A validate() error "<table>.<key>: <value> is not allowed; expected <allowed>", at the key's position.
+  void error_from(const InputError& e, const toml::table& t, const std::string& table) {
+    const std::string message = e.what();
+    const std::size_t value_at = message.find(": ") + 2, expected_at = message.find("; expected ");
+    const toml::node* at = t.get(e.key().substr(table.size() + 1));
+    error(at ? at->source() : t.source(), e.key(), message.substr(value_at, expected_at - value_at),
+          message.substr(expected_at + 11));
+  }
+
   // A number; nullopt when absent (required: reported) or invalid (reported).
   std::optional<double> number(const toml::table& t, const std::string& joint, std::string_view key, Range range,
                                bool required) {
@@ -151,15 +160,34 @@ class Reader {
       try {
         out.validate(name);
       } catch (const InputError& e) {
-        const toml::node* at = t.get(e.key().substr(name.size() + 1));
-        // what() is "<key>: <value> is not allowed; expected <allowed>": keep its two parts.
-        const std::string message = e.what();
-        const std::size_t value_at = message.find(": ") + 2, expected_at = message.find("; expected ");
-        error(at ? at->source() : t.source(), e.key(), message.substr(value_at, expected_at - value_at),
-              message.substr(expected_at + 11));
+        error_from(e, t, name);
       }
     }
     return out;
+  }
+
+  sim::ControllerSampling controller(const toml::table& t) {
+    check_keys(t, "controller", {"rate_hz", "delay_samples", "encoder_counts_per_rev", "angle_noise_rad",
+                                 "velocity_filter_hz"});
+    sim::ControllerSampling c;
+    const std::size_t errors_before = errors_.size();
+    c.rate_hz = number(t, "controller", "rate_hz", Range::non_negative, false).value_or(0.0);
+    const double delay = number(t, "controller", "delay_samples", Range::non_negative, false).value_or(0.0);
+    if (const toml::node* d = t.get("delay_samples"); d != nullptr && (!d->is_integer() || delay > 64.0)) {
+      error(d->source(), "controller.delay_samples", "not an integer in range", "an integer in [0, 64]");
+    }
+    c.delay_samples = static_cast<int>(delay);
+    c.sensors.encoder_counts_per_rev = number(t, "controller", "encoder_counts_per_rev", Range::non_negative, false).value_or(0.0);
+    c.sensors.angle_noise_rad = number(t, "controller", "angle_noise_rad", Range::non_negative, false).value_or(0.0);
+    c.sensors.velocity_filter_hz = number(t, "controller", "velocity_filter_hz", Range::non_negative, false).value_or(0.0);
+    if (errors_.size() == errors_before) {
+      try {
+        c.validate();
+      } catch (const InputError& e) {
+        error_from(e, t, "controller");
+      }
+    }
+    return c;
   }
 
  private:
@@ -186,8 +214,13 @@ sim::ActuatorSet load_actuator_text(std::string_view text, const std::string& so
     int joint = -1;
     for (int j = 0; j < 3; ++j)
       if (sim::kJointNames[j] == name) joint = j;
+    if (name == "controller") {
+      if (const toml::table* t = node.as_table()) set.controller = reader.controller(*t);
+      else reader.error(node.source(), name, "not a table", "a table of controller keys");
+      continue;
+    }
     if (name != "all" && joint < 0) {
-      reader.error(key.source(), name, "unknown table", "[all], or [ankle], [knee] and optionally [hip]");
+      reader.error(key.source(), name, "unknown table", "[all], or [ankle], [knee] and optionally [hip], and [controller]");
       continue;
     }
     const toml::table* t = node.as_table();

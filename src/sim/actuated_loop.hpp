@@ -62,6 +62,13 @@ struct ActuatedSystem {
   std::array<JointCoefficients, 3> joints;
   bool* singular_flag = nullptr;
   LastHipPosition<kSize>* last_hip = nullptr;
+  // A sampled controller's held command (zero-order hold): the actuators follow it instead of the controller's
+  // continuous output, which then serves only the dynamics' identity below.
+  const control::JointTorques* held = nullptr;
+
+  const control::JointTorques& command(const Evaluation& e) const {
+    return held != nullptr ? *held : e.control.joint_torque_nm;
+  }
 
   Eigen::Vector2d hip_position_at(const State& x) const {
     if (last_hip != nullptr && last_hip->valid && last_hip->x == x) return last_hip->hip_m;
@@ -73,9 +80,10 @@ struct ActuatedSystem {
     leg::compute_chain_terms(chain, phi, phidot, e.chain);
     control::impedance_control(rule, task, gains, e.chain, phi, phidot, e.control);
     const auto theta = joint_angles(x);
-    for (int j = 0; j < 3; ++j)
-      e.delivered_nm[j] = delivered_torque(joints[j], x, j, e.control.joint_torque_nm[j], theta[j]);
-    // As LegSystem: φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des), with the same operations in the same order.
+    const control::JointTorques& tau_d = command(e);
+    for (int j = 0; j < 3; ++j) e.delivered_nm[j] = delivered_torque(joints[j], x, j, tau_d[j], theta[j]);
+    // As LegSystem: φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des), with the same operations in the same order. It is
+    // M φ̈ = Q(τ) − h − G for any delivered τ, so it holds for a held command too.
     const leg::Vec<3> dq = leg::generalized_forces_from_joint_torques<3>(e.delivered_nm - e.control.joint_torque_nm);
     e.phi_ddot = e.control.phi_ddot_des + e.chain.mass.inverse() * dq;
   }
@@ -86,7 +94,7 @@ struct ActuatedSystem {
     for (int j = 0; j < 3; ++j) {
       const std::size_t k = slot(j);
       const JointCoefficients& c = joints[j];
-      const double tau_d = e.control.joint_torque_nm[j];
+      const double tau_d = command(e)[j];
       if (c.model == ActuatorModel::parametric) {
         const actuator::SeaState s{x[k], x[k + 1]};
         const double command = actuator::sea_limited_command(c.sea, c.limits, s, tau_d, theta[j]).tau_nm;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "actuated_loop.hpp"
 #include "seareq/core/error.hpp"
@@ -32,8 +33,27 @@ void JointActuator::validate(std::string_view context) const {
   if (model == ActuatorModel::physical) physical.validate(context);
 }
 
+void ControllerSampling::validate() const {
+  auto check = [](bool ok, const char* key, double value, const char* allowed) {
+    if (!ok) throw InputError(std::string("controller.") + key, format_number(value), allowed);
+  };
+  check(std::isfinite(rate_hz) && rate_hz >= 0.0, "rate_hz", rate_hz, "a rate >= 0 Hz (0: continuous)");
+  check(delay_samples >= 0 && delay_samples <= kMaxDelaySamples, "delay_samples", delay_samples,
+        "an integer in [0, 64]");
+  check(std::isfinite(sensors.encoder_counts_per_rev) && sensors.encoder_counts_per_rev >= 0.0,
+        "encoder_counts_per_rev", sensors.encoder_counts_per_rev, "a count >= 0 (0: infinite resolution)");
+  check(std::isfinite(sensors.angle_noise_rad) && sensors.angle_noise_rad >= 0.0, "angle_noise_rad",
+        sensors.angle_noise_rad, "a standard deviation >= 0 rad");
+  check(std::isfinite(sensors.velocity_filter_hz) && sensors.velocity_filter_hz >= 0.0, "velocity_filter_hz",
+        sensors.velocity_filter_hz, "a corner >= 0 Hz (0: unfiltered)");
+  const bool sensing = sensors.encoder_counts_per_rev > 0.0 || sensors.angle_noise_rad > 0.0 ||
+                       sensors.velocity_filter_hz > 0.0 || delay_samples > 0;
+  check(sampled() || !sensing, "rate_hz", rate_hz, "a rate > 0 when sensors or a delay are given");
+}
+
 void ActuatorSet::validate() const {
   for (int j = 0; j < 3; ++j) joints[j].validate(kJointNames[j]);
+  controller.validate();
 }
 
 ActuatorSet paper_actuators(const actuator::SeaParams& ankle, const actuator::SeaParams& knee,
@@ -141,18 +161,87 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
   }
 }
 
+// The sampled impedance controller of ControllerSampling: sensors, velocity estimate, Eq. 3 at the measured
+// state, the delay line. Inert (and never asked for a command) when the controller is continuous.
+template <class Rule>
+class SampledController {
+ public:
+  State state;  // the leg's state at the current sample instant (where the next period's integration starts)
+
+  SampledController(const LegSetup& setup, const Rule& rule, const ActuatedSystem<Rule>& system,
+                    const ControllerSampling& sampling, const actuator::NoiseKey& key, const LegSample& first,
+                    const State& x0)
+      : state(x0), setup_(setup), rule_(rule), system_(system), sampling_(sampling), key_(key) {
+    if (!sampling.sampled()) return;
+    period_s_ = 1.0 / sampling.rate_hz;
+    gain_ = actuator::velocity_filter_gain(sampling.sensors.velocity_filter_hz, period_s_);
+    for (int j = 0; j < 3; ++j) touchdown_[j] = first.torque_nm[j];
+    const leg::Vec<3> omega = leg::relative_joint_rates<3>(detail::rates(x0));
+    for (int j = 0; j < 3; ++j) rate_estimate_[j] = omega[j];
+  }
+
+  // The command held over sample period k (from t_k = k/rate): measures at `state`, then reads the delay line.
+  control::JointTorques command(long k, bool& singular) {
+    const actuator::SensorSpec& sensors = sampling_.sensors;
+    const auto theta = detail::joint_angles(state);
+    std::array<double, 3> measured{};
+    for (int j = 0; j < 3; ++j) {
+      measured[j] = actuator::quantize_angle(theta[j], sensors.encoder_counts_per_rev);
+      if (sensors.angle_noise_rad > 0.0) {
+        measured[j] += sensors.angle_noise_rad *
+                       actuator::counter_gaussian(key_, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(j));
+      }
+      if (k > 0) {  // backward difference through the filter; at k = 0 the touchdown rates
+        const double raw = (measured[j] - previous_[j]) / period_s_;
+        rate_estimate_[j] = gain_ == 1.0 ? raw : rate_estimate_[j] + gain_ * (raw - rate_estimate_[j]);
+      }
+    }
+    previous_ = measured;
+    // Absolute link angles from the relative joint angles (θ = (φ2 − φ1, φ3 − φ2, −φ3)).
+    leg::Vec<3> phi, phidot;
+    phi[2] = -measured[2];
+    phi[1] = phi[2] - measured[1];
+    phi[0] = phi[1] - measured[0];
+    phidot[2] = -rate_estimate_[2];
+    phidot[1] = phidot[2] - rate_estimate_[1];
+    phidot[0] = phidot[1] - rate_estimate_[0];
+    leg::ChainTerms<3> chain;
+    leg::compute_chain_terms(setup_.chain, phi, phidot, chain);
+    control::ControlOutput out;
+    control::impedance_control(rule_, system_.task, system_.gains, chain, phi, phidot, out);
+    if (out.singular) singular = true;
+    const int line = sampling_.delay_samples + 1;
+    ring_[static_cast<std::size_t>(k % line)] = out.joint_torque_nm;
+    if (k < sampling_.delay_samples) return touchdown_;
+    return ring_[static_cast<std::size_t>((k - sampling_.delay_samples) % line)];
+  }
+
+ private:
+  const LegSetup& setup_;
+  const Rule& rule_;
+  const ActuatedSystem<Rule>& system_;
+  const ControllerSampling& sampling_;
+  actuator::NoiseKey key_;
+  double period_s_ = 0.0, gain_ = 1.0;
+  control::JointTorques touchdown_ = control::JointTorques::Zero();
+  std::array<double, 3> previous_{}, rate_estimate_{};
+  std::array<control::JointTorques, ControllerSampling::kMaxDelaySamples + 1> ring_{};
+};
+
 template <class Rule>
 ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, const ActuatorSet& actuators,
                                     const slip::SlipParams& p, const slip::SlipRecord& record,
-                                    const IdealLegTrial& ideal, bool detailed) {
+                                    const IdealLegTrial& ideal, bool detailed, const actuator::NoiseKey& noise) {
   ActuatedLegTrial out;
   const leg::Reach reach = rule.reach(setup.chain);
   bool singular = false;
   detail::LastHipPosition<detail::kActuatedStateSize> last_hip;
   std::array<JointCoefficients, 3> joints;
   for (int j = 0; j < 3; ++j) joints[j] = detail::joint_coefficients(actuators.joints[j]);
+  control::JointTorques held = control::JointTorques::Zero();  // a sampled controller's command
   const ActuatedSystem<Rule> system{setup.chain, rule,  {record.k_opt_n_per_m, p.l0_m, setup.chain.body_mass_kg,
-                                    setup.chain.gravity_m_s2}, setup.gains, joints, &singular, &last_hip};
+                                    setup.chain.gravity_m_s2}, setup.gains, joints, &singular, &last_hip,
+                                    actuators.controller.sampled() ? &held : nullptr};
 
   // The same touchdown as the ideal run; each actuator starts from the torque the controller asks for there.
   const LegSample& first = ideal.trajectory.front();
@@ -174,7 +263,13 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
     }
   }
 
-  ode::DenseRun<detail::kActuatedStateSize> run(setup.sea_tolerances);
+  // A sampled controller restarts the integration at every sample instant, each period's steps at most one
+  // period long (so most periods take one step); a continuous one integrates in one piece.
+  const ControllerSampling& sampling = actuators.controller;
+  ode::Tolerances tolerances = setup.sea_tolerances;
+  const double period_s = sampling.sampled() ? 1.0 / sampling.rate_hz : 0.0;
+  if (sampling.sampled()) tolerances.initial_step_s = tolerances.max_step_s = std::min(tolerances.max_step_s, period_s);
+  ode::DenseRun<detail::kActuatedStateSize> run(tolerances);
   run.start(x0, 0.0);
   ode::DenseHistory<detail::kActuatedStateSize> history;  // detailed runs only
   const std::size_t n = ideal.trajectory.size();
@@ -204,16 +299,29 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
 
   out.status = SeaStatus::ok;
   ode::StepStatus status = ode::StepStatus::ok;
-  while (next < n) {
-    status = run.step(system);
-    ++out.steps;
-    if (singular) out.status = SeaStatus::singular;
-    else if (status != ode::StepStatus::ok) out.status = SeaStatus::integration_failed;
-    else if (!in_workspace(run.current_state())) out.status = SeaStatus::left_workspace;
-    if (out.status != SeaStatus::ok) break;
-    if (detailed) history.append(run);
-    const double t1 = run.current_time();
-    while (next < n && ideal.trajectory[next].t_s <= t1) take(ideal.trajectory[next].t_s, run.state_at(ideal.trajectory[next].t_s));
+  SampledController controller(setup, rule, system, sampling, noise, first, x0);
+  for (long k = 0; next < n && out.status == SeaStatus::ok; ++k) {
+    double period_end = std::numeric_limits<double>::infinity();
+    if (sampling.sampled()) {
+      period_end = static_cast<double>(k + 1) * period_s;
+      if (k > 0) run.start(controller.state, static_cast<double>(k) * period_s);
+      held = controller.command(k, singular);
+    }
+    while (next < n) {
+      status = run.step(system);
+      ++out.steps;
+      if (singular) out.status = SeaStatus::singular;
+      else if (status != ode::StepStatus::ok) out.status = SeaStatus::integration_failed;
+      else if (!in_workspace(run.current_state())) out.status = SeaStatus::left_workspace;
+      if (out.status != SeaStatus::ok) break;
+      if (detailed) history.append(run);
+      const double t1 = std::min(run.current_time(), period_end);
+      while (next < n && ideal.trajectory[next].t_s <= t1) take(ideal.trajectory[next].t_s, run.state_at(ideal.trajectory[next].t_s));
+      if (run.current_time() >= period_end) {
+        controller.state = run.state_at(period_end);
+        break;
+      }
+    }
   }
   if (out.status != SeaStatus::ok) {
     // As run_sea_leg: a failed leg is scored holding its last good position.
@@ -234,10 +342,13 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
 }  // namespace
 
 ActuatedLegTrial run_actuated_leg(const LegSetup& setup, const ActuatorSet& actuators, const slip::SlipParams& params,
-                                  const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed) {
+                                  const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed,
+                                  const actuator::NoiseKey& noise) {
   if (ideal.status != LegStatus::ok || ideal.trajectory.empty()) return ActuatedLegTrial{};
   return std::visit(
-      [&](const auto& rule) { return integrate_actuated(setup, rule, actuators, params, record, ideal, detailed); },
+      [&](const auto& rule) {
+        return integrate_actuated(setup, rule, actuators, params, record, ideal, detailed, noise);
+      },
       setup.posture);
 }
 

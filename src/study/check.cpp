@@ -107,7 +107,10 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
   result.gaits.resize(ok.size());
   tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
     const SampleOutcome& o = stages.outcomes[ok[s]];
-    const sim::ActuatedLegTrial trial = sim::run_actuated_leg(config.leg, actuators, o.params, o.slip, o.leg, true);
+    // The sensors' noise is keyed by (study seed, sample id, grid point 0): the same whatever the threads.
+    const actuator::NoiseKey noise{static_cast<std::uint64_t>(config.sampling.seed), static_cast<std::uint64_t>(o.id), 0};
+    const sim::ActuatedLegTrial trial =
+        sim::run_actuated_leg(config.leg, actuators, o.params, o.slip, o.leg, true, noise);
     GaitCheck& g = result.gaits[s];
     g.id = o.id;
     g.stance_time_s = o.leg.stance_time_s;

@@ -69,6 +69,24 @@ TEST(ActuatorFile, AbsentFilterIsNoFilterAndInfIsAccepted) {
       load_actuator_text("[all]\n" + body + "derivative_filter_hz = inf\n", "a").joints[0].physical.derivative_filter_hz));
 }
 
+TEST(ActuatorFile, ControllerTableSetsTheSampledController) {
+  const std::string all = "[all]\nmodel = \"ideal\"\n";
+  const sim::ActuatorSet set = load_actuator_text(
+      all + "[controller]\nrate_hz = 1000\ndelay_samples = 2\nencoder_counts_per_rev = 4096\n"
+            "angle_noise_rad = 1e-4\nvelocity_filter_hz = 200\n",
+      "a.toml");
+  EXPECT_EQ(set.controller.rate_hz, 1000.0);
+  EXPECT_EQ(set.controller.delay_samples, 2);
+  EXPECT_EQ(set.controller.sensors.encoder_counts_per_rev, 4096.0);
+  EXPECT_EQ(set.controller.sensors.angle_noise_rad, 1e-4);
+  EXPECT_EQ(set.controller.sensors.velocity_filter_hz, 200.0);
+  EXPECT_EQ(error_of(all + "[controller]\nangle_noise_rad = 1e-4\n"),
+            "act.toml:3:1: key 'controller.rate_hz': 0 is not allowed; expected a rate > 0 when sensors or a delay "
+            "are given");
+  EXPECT_NE(error_of(all + "[controller]\nrate_hz = 1000\ndelay_samples = 1.5\n").find("controller.delay_samples"),
+            std::string::npos);
+}
+
 TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
   EXPECT_EQ(error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = -1\nks_nm_per_rad = 100\nrho_per_s = 5\n"),
             "act.toml:4:6: key 'all.xi': -1 is out of range; expected a finite number > 0");

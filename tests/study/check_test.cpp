@@ -41,6 +41,7 @@ TEST(Check, ResultsDoNotDependOnTheThreadCount) {
   const StudyConfig config = test::small_paper_study(24, 3);
   sim::ActuatorSet set = sim::paper_actuators({hz_to_rad_s(35.0), 0.65, 100.0, 5.0}, {hz_to_rad_s(35.0), 0.65, 100.0, 5.0});
   set.joints[1].parametric.limits = {6.0, 15.0, 0.05};
+  set.controller = {.rate_hz = 1000.0, .delay_samples = 1, .sensors = {8192.0, 2e-4, 300.0}};  // noise too
   CheckOptions options;
   options.threads = 1;
   const CheckResult one = run_check(config, set, options);

@@ -3,6 +3,9 @@
 //
 //   [ankle], [knee]   required unless [all] is given; [hip] optional (ideal when absent)
 //   [all]             instead of [ankle] and [knee]: the same actuator at both SEA joints (the hip stays ideal)
+//   [controller]      optional, the sampled impedance controller (sim::ControllerSampling): rate_hz (0:
+//                     continuous), delay_samples, encoder_counts_per_rev, angle_noise_rad, velocity_filter_hz.
+//                     (Until the study config has these keys; they then move to its [controller].)
 //
 // Keys of a joint table (units in the names; docs/check.md lists them with their ranges):
 //   model = "parametric" | "physical" | "ideal"

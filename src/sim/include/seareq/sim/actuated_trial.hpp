@@ -15,6 +15,7 @@
 
 #include "seareq/actuator/limits.hpp"
 #include "seareq/actuator/physical_dynamics.hpp"
+#include "seareq/actuator/sensors.hpp"
 #include "seareq/sim/leg_trial.hpp"
 
 namespace seareq::sim {
@@ -33,10 +34,28 @@ struct JointActuator {
   void validate(std::string_view context) const;
 };
 
+// The impedance controller sampled at rate_hz (0: continuous, reading the true state at every instant, today's
+// behaviour). At each sample instant t_k = k/rate_hz it reads the joint angles through the sensors (encoder
+// resolution, then Gaussian noise drawn by actuator::counter_gaussian for (key, k, joint)), estimates the joint
+// rates by a backward difference of the measured angles through a first-order filter (the touchdown rates at
+// k = 0, as if the sensors had run before), computes Eq. 3 at the measured state, and holds the command
+// computed delay_samples samples earlier (the touchdown command before that) until t_{k+1} (zero-order hold).
+// The integration restarts at every sample instant, so no step straddles the jump of the command.
+struct ControllerSampling {
+  double rate_hz = 0.0;
+  int delay_samples = 0;  // ≥ 0, ≤ kMaxDelaySamples
+  actuator::SensorSpec sensors{};
+  static constexpr int kMaxDelaySamples = 64;
+  bool sampled() const { return rate_hz > 0.0; }
+  // Throws seareq::InputError naming "controller.<key>" for a value out of range.
+  void validate() const;
+};
+
 struct ActuatorSet {
   std::array<JointActuator, 3> joints{};  // ankle, knee, hip (kJointNames)
   actuator::SeaInitial initial = actuator::SeaInitial::steady;
-  void validate() const;  // each joint, with its name as the context
+  ControllerSampling controller{};
+  void validate() const;  // each joint, with its name as the context, and the controller
 };
 
 // The paper's actuators: the SEA of Eq. 10 with `sea` at ankle and knee, no limits, the hip ideal.
@@ -69,7 +88,11 @@ struct ActuatedLegTrial {
 
 // Runs the leg with `actuators` (validated) over the ideal trial's stance time T from the same touchdown.
 // The RMSE alone allocates nothing; `detailed` adds the trajectory and the usage.
+// `noise` keys the sensors' noise draws (the study seed, the sample's id, the grid point).
+// A sampled run's usage is refined on the stored steps, whose last one in a sample period may reach past the
+// period's end (the part past it is discarded for the motion and the RMSE, not for the usage's refinement).
 ActuatedLegTrial run_actuated_leg(const LegSetup& setup, const ActuatorSet& actuators, const slip::SlipParams& params,
-                                  const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed = false);
+                                  const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed = false,
+                                  const actuator::NoiseKey& noise = {});
 
 }  // namespace seareq::sim

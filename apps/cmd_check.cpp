@@ -26,8 +26,8 @@ void setup_check(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "check",
       "Check an actuator against the study's task: run every ok gait with it and judge each against the study's "
-      "criterion; writes check.json and check.csv and prints a one-line verdict. Exit status: 0 the actuator "
-      "passes, 1 it does not (a result: the files are written), 2 bad input (nothing written)");
+      "criterion (docs/check.md); writes check.json and check.csv and prints a one-line verdict. Exit status: "
+      "0 the actuator passes, 1 it does not (a result: the files are written), 2 bad input (nothing written)");
   cmd->add_option("actuator", args->actuator_file,
                   "actuator file (TOML): [ankle], [knee] (and [hip]) or [all]; model = parametric|physical|ideal")
       ->required();

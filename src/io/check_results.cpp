@@ -60,12 +60,14 @@ nlohmann::json margins_json(const sim::ActuatorSet& actuators, const nlohmann::j
   return out;
 }
 
-const char* kUsageColumns[] = {"peak_motor_torque_nm", "peak_motor_speed_rad_s", "peak_deflection_rad",
-                               "peak_torque_limited_s", "torque_speed_limited_s"};
+constexpr int kUsageCount = 7;
+const char* kUsageColumns[kUsageCount] = {"peak_motor_torque_nm", "peak_motor_speed_rad_s", "peak_deflection_rad",
+                                          "peak_spring_torque_nm", "rms_spring_torque_nm", "peak_torque_limited_s",
+                                          "torque_speed_limited_s"};
 
-std::array<double, 5> usage_values(const sim::JointUsage& u) {
-  return {u.peak_motor_torque_nm, u.peak_motor_speed_rad_s, u.peak_deflection_rad, u.peak_torque_s,
-          u.torque_speed_s};
+std::array<double, kUsageCount> usage_values(const sim::JointUsage& u) {
+  return {u.peak_motor_torque_nm, u.peak_motor_speed_rad_s, u.peak_deflection_rad, u.peak_spring_torque_nm,
+          u.rms_spring_torque_nm, u.peak_torque_s, u.torque_speed_s};
 }
 
 }  // namespace
@@ -140,11 +142,21 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
                           {"reason", g.reason}, {"stance_time_s", g.stance_time_s}};
     for (int k = 0; k < 3; ++k) {
       const auto values = usage_values(g.usage[k]);
-      for (int c = 0; c < 5; ++c) row[std::string(sim::kJointNames[k])][kUsageColumns[c]] = values[c];
+      for (int c = 0; c < kUsageCount; ++c) row[std::string(sim::kJointNames[k])][kUsageColumns[c]] = values[c];
     }
     rows.push_back(row);
   }
   j["per_gait"] = rows;
+  // The envelope a motor is chosen by, per SEA joint over the gaits whose run completed.
+  const study::ActuatorEnvelope env = study::actuator_envelope(result.gaits);
+  for (int k = 0; k < 3; ++k) {
+    if (actuators.joints[k].model == sim::ActuatorModel::ideal) continue;
+    nlohmann::json e;
+    const auto values = usage_values(env.max[k]);
+    for (int c = 0; c < kUsageCount; ++c) e[kUsageColumns[c]] = values[c];
+    e["peak_motor_torque_gait"] = env.peak_motor_torque_gait[k];
+    j["envelope"][std::string(sim::kJointNames[k])] = e;
+  }
   std::ofstream json(dir / "check.json");
   json << j.dump(2) << '\n';
 

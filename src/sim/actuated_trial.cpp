@@ -77,6 +77,7 @@ using State = std::array<double, detail::kActuatedStateSize>;
 struct JointReading {
   double motor_torque_nm, motor_speed_rad_s, deflection_rad;
   actuator::LimitActive active;
+  double spring_torque_nm;  // what the joint receives
 };
 
 template <class Rule>
@@ -93,7 +94,7 @@ JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int 
     const actuator::LimitedTorque command = actuator::sea_limited_command(c.sea, c.limits, s, tau_d, theta_l);
     const double ks = c.sea.ks;
     const double speed = ks > 0.0 ? actuator::sea_derivative(c.sea, s, command.tau_nm, theta_l).x1 / ks : rate_l;
-    return {tau_s, speed, ks > 0.0 ? tau_s / ks : 0.0, command.active};
+    return {tau_s, speed, ks > 0.0 ? tau_s / ks : 0.0, command.active, tau_s};
   }
   if (c.model == ActuatorModel::physical) {
     const actuator::PhysicalState s{x[k], x[k + 1], x[k + 2]};
@@ -101,7 +102,7 @@ JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int 
     const double deflection = tau_s / c.physical.ks;
     if (c.physical.omega_f > 0.0) {
       const actuator::LimitedTorque tau_m = actuator::physical_motor_torque(c.physical, s, tau_d, theta_l);
-      return {tau_m.tau_nm, speed, deflection, tau_m.active};
+      return {tau_m.tau_nm, speed, deflection, tau_m.active, tau_s};
     }
     // Unfiltered: τm contains dτd/dt, a directional derivative of the controller along the flow (central
     // difference; h is small against the stance's time scales and large against rounding).
@@ -119,9 +120,9 @@ JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int 
     const double tau_d_rate = (ea.control.joint_torque_nm[j] - eb.control.joint_torque_nm[j]) / (2.0 * h);
     const double tau_m =
         actuator::physical_motor_torque_unfiltered(c.physical, s, tau_d, theta_l, tau_d_rate, rate_l);
-    return {tau_m, speed, deflection, actuator::LimitActive::none};
+    return {tau_m, speed, deflection, actuator::LimitActive::none, tau_s};
   }
-  return {tau_d, rate_l, 0.0, actuator::LimitActive::none};
+  return {tau_d, rate_l, 0.0, actuator::LimitActive::none, tau_d};
 }
 
 // Detailed runs: each joint's usage over the covered span (peaks refined as JointEnvelope's, bound times counted
@@ -136,7 +137,7 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
     t.push_back(time);
   }
   const double share_s = stance_time_s / static_cast<double>(std::max<std::size_t>(instants.size() - 1, 1));
-  std::vector<double> torque(t.size()), speed(t.size()), deflection(t.size());
+  std::vector<double> torque(t.size()), speed(t.size()), deflection(t.size()), spring(t.size());
   for (int j = 0; j < 3; ++j) {
     if (system.joints[j].model == ActuatorModel::ideal) continue;  // the study's envelope has those
     JointUsage& u = out.usage[j];
@@ -145,8 +146,11 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
       torque[i] = std::fabs(r.motor_torque_nm);
       speed[i] = std::fabs(r.motor_speed_rad_s);
       deflection[i] = std::fabs(r.deflection_rad);
+      spring[i] = std::fabs(r.spring_torque_nm);
       // Each instant stands for its share of [0, T]; held instants of a failed run count as the last one.
-      const double weight = i + 1 == t.size() ? share_s * static_cast<double>(instants.size() - i) : share_s;
+      const double count = i + 1 == t.size() ? static_cast<double>(instants.size() - i) : 1.0;
+      const double weight = share_s * count;
+      u.rms_spring_torque_nm += count * spring[i] * spring[i];
       if (r.active == actuator::LimitActive::peak_torque) u.peak_torque_s += weight;
       if (r.active == actuator::LimitActive::torque_speed) u.torque_speed_s += weight;
     }
@@ -158,6 +162,8 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
     u.peak_motor_torque_nm = refined(torque, [](const JointReading& r) { return r.motor_torque_nm; });
     u.peak_motor_speed_rad_s = refined(speed, [](const JointReading& r) { return r.motor_speed_rad_s; });
     u.peak_deflection_rad = refined(deflection, [](const JointReading& r) { return r.deflection_rad; });
+    u.peak_spring_torque_nm = refined(spring, [](const JointReading& r) { return r.spring_torque_nm; });
+    u.rms_spring_torque_nm = std::sqrt(u.rms_spring_torque_nm / static_cast<double>(instants.size()));
   }
 }
 

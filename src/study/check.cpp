@@ -144,6 +144,28 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
   return result;
 }
 
+ActuatorEnvelope actuator_envelope(const std::vector<GaitCheck>& gaits) {
+  ActuatorEnvelope env;
+  for (const GaitCheck& g : gaits) {
+    if (g.status != sim::SeaStatus::ok) continue;
+    for (int j = 0; j < 3; ++j) {
+      sim::JointUsage& m = env.max[j];
+      const sim::JointUsage& u = g.usage[j];
+      if (u.peak_motor_torque_nm > m.peak_motor_torque_nm || env.peak_motor_torque_gait[j] == 0) {
+        m.peak_motor_torque_nm = u.peak_motor_torque_nm;
+        env.peak_motor_torque_gait[j] = g.id;
+      }
+      m.peak_motor_speed_rad_s = std::max(m.peak_motor_speed_rad_s, u.peak_motor_speed_rad_s);
+      m.peak_deflection_rad = std::max(m.peak_deflection_rad, u.peak_deflection_rad);
+      m.peak_spring_torque_nm = std::max(m.peak_spring_torque_nm, u.peak_spring_torque_nm);
+      m.rms_spring_torque_nm = std::max(m.rms_spring_torque_nm, u.rms_spring_torque_nm);
+      m.peak_torque_s = std::max(m.peak_torque_s, u.peak_torque_s);
+      m.torque_speed_s = std::max(m.torque_speed_s, u.torque_speed_s);
+    }
+  }
+  return env;
+}
+
 std::string check_verdict(const CheckResult& r) {
   char head[200];
   std::snprintf(head, sizeof head, "%s: pooled RMSE %.4g mm %s threshold %.4g mm; %d of %d gaits within it",

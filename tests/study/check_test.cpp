@@ -80,5 +80,29 @@ TEST(Check, BindingLimitsFailGaitsAndSayWhy) {
   EXPECT_EQ(deflection.pooled_rmse_m, free_run.pooled_rmse_m);  // travel is checked, not simulated
 }
 
+// The envelope a motor is chosen by: a fast SEA delivers nearly the ideal leg's torques, so its spring-torque
+// envelope is the study's ideal joint envelope (computed independently, from the ideal runs).
+TEST(Check, TheEnvelopeOfAFastSeaIsTheIdealLegs) {
+  const StudyConfig config = test::small_paper_study(24, 3);
+  const actuator::SeaParams fast{hz_to_rad_s(200.0), 1.0, 100.0, 5.0};
+  const CheckResult check = run_check(config, sim::paper_actuators(fast, fast));
+  StudyConfig stages = config;
+  stages.rounds.clear();
+  const StudyResult study = run_study(stages);
+  const ActuatorEnvelope env = actuator_envelope(check.gaits);
+  for (int j = 0; j < 2; ++j) {
+    SCOPED_TRACE(sim::kJointNames[j]);
+    EXPECT_NEAR(env.max[j].peak_spring_torque_nm, study.envelopes.max.peak_torque_nm[j],
+                0.02 * study.envelopes.max.peak_torque_nm[j]);
+    EXPECT_NEAR(env.max[j].rms_spring_torque_nm, study.envelopes.max.rms_torque_nm[j],
+                0.02 * study.envelopes.max.rms_torque_nm[j]);
+    EXPECT_LE(env.max[j].rms_spring_torque_nm, env.max[j].peak_spring_torque_nm);
+    // Parametric: the motor torque column is the spring torque.
+    EXPECT_EQ(env.max[j].peak_motor_torque_nm, env.max[j].peak_spring_torque_nm);
+    EXPECT_GT(env.peak_motor_torque_gait[j], 0);
+  }
+  EXPECT_EQ(env.max[2].peak_motor_torque_nm, 0.0);  // the ideal hip is not an SEA
+}
+
 }  // namespace
 }  // namespace seareq::study

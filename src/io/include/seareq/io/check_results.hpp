@@ -4,10 +4,12 @@
 //   check.json  the actuators (each joint's model, parameters, limits; a physical SEA's equivalent (ωn, ξ, Ks, ρ)
 //               of Eqs. 6–9 and its approximation warnings), the threshold and where it came from, the pooled
 //               RMSE, the verdict, counts per failure reason, per gait the row of check.csv, and with a study
-//               the margins of the actuator's (ωn, ξ, Ks, ρ) to the study's requirements
+//               the margins of the actuator's (ωn, ξ, Ks, ρ) to the study's requirements;
 //   check.csv   one row per gait: id, status, rmse_m, pass, reason, stance_time_s, then per joint (ankle, knee,
-//               hip) peak_motor_torque_nm, peak_motor_speed_rad_s, peak_deflection_rad, peak_torque_limited_s,
-//               torque_speed_limited_s
+//               hip) peak_motor_torque_nm, peak_motor_speed_rad_s, peak_deflection_rad, peak_spring_torque_nm,
+//               rms_spring_torque_nm, peak_torque_limited_s, torque_speed_limited_s
+//   check.json also has "envelope": per SEA joint the largest of those over the gaits whose run completed
+//               (study::actuator_envelope), and the gait that set the peak motor torque
 
 #include <filesystem>
 #include <optional>

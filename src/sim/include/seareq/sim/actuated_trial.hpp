@@ -70,6 +70,8 @@ struct JointUsage {
                                         // parametric: |τs| (it has no motor torque)
   double peak_motor_speed_rad_s = 0.0;  // |θ̇m| (parametric θ̇m = θ̇l + τ̇s/Ks; θ̇l when Ks = 0)
   double peak_deflection_rad = 0.0;     // |θm − θl| = |τs|/Ks; 0 for Ks = 0
+  double peak_spring_torque_nm = 0.0;   // |τs|, what the joint receives
+  double rms_spring_torque_nm = 0.0;    // over the output instants (a motor's continuous rating is chosen by it)
   // Both SEA models start with the motor at rest (sea.hpp's and physical_dynamics.hpp's initial states), so the
   // peak motor torque includes accelerating the rotor to the joint's touchdown speed.
   // Time a bound acted, counted at the output instants (N_pts) as the instant's share of [0, T].

@@ -51,6 +51,15 @@ struct CheckResult {
   std::vector<GaitCheck> gaits;         // ascending id
 };
 
+// The envelope a motor is chosen by, per joint over the checked gaits whose run completed: the largest of each
+// JointUsage field (peaks, RMS spring torque, times at the bounds) and the gait that set the peak motor torque.
+// For the study's requirements as well (issue 18 item 4): it needs only the gaits' usage.
+struct ActuatorEnvelope {
+  std::array<sim::JointUsage, 3> max{};
+  std::array<int, 3> peak_motor_torque_gait{};  // id; 0 when no gait completed
+};
+ActuatorEnvelope actuator_envelope(const std::vector<GaitCheck>& gaits);
+
 // Throws InputError for invalid actuators (ActuatorSet::validate) or a study without rounds and no threshold.
 CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuators, const CheckOptions& options = {});
 

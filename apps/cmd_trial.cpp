@@ -10,6 +10,7 @@
 #include "command.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
+#include "seareq/io/config.hpp"
 #include "seareq/sim/leg_trial.hpp"
 #include "seareq/slip/shooting.hpp"
 #include "trial_output.hpp"
@@ -18,6 +19,7 @@ namespace seareq::app {
 namespace {
 
 struct TrialArgs {
+  std::string config_file;
   double l0_m = 0.0, u_m_s = 0.0, v_m_s = 0.0, theta0_deg = 0.0;
   double mass_kg = 3.0, gravity_m_s2 = kStandardGravity;
   double min_fold_deg = 10.0;
@@ -48,8 +50,28 @@ void validate(const TrialArgs& a) {
     throw InputError("--sea-initial", a.sea_initial, "steady or unloaded");
 }
 
-sim::LegSetup leg_setup(const TrialArgs& a) {
-  sim::LegSetup setup;
+// The leg of the config (robot, controller, integration), or the paper's; explicit flags override it.
+sim::LegSetup leg_setup(const TrialArgs& a, const study::StudyConfig& config, const CLI::App& cmd) {
+  const bool given = [&] {
+    for (const char* flag : {"--mass", "--g", "--min-fold-deg", "--knee"})
+      if (cmd.count(flag) > 0) return true;
+    return false;
+  }();
+  if (!a.config_file.empty() && !given) return config.leg;
+  sim::LegSetup setup = config.leg;
+  if (!a.config_file.empty()) {
+    // A config's robot with some flags changed: its links and controller, the flags' mass, gravity, posture.
+    const leg::ChainModel<3>& c = config.leg.chain;
+    const double mass = cmd.count("--mass") > 0 ? a.mass_kg : c.body_mass_kg;
+    const double g = cmd.count("--g") > 0 ? a.gravity_m_s2 : c.gravity_m_s2;
+    setup.chain = leg::make_chain<3>(c.links, mass, g);
+    auto pantograph = std::get<leg::Pantograph>(config.leg.posture);
+    if (cmd.count("--knee") > 0)
+      pantograph.knee = a.knee == "forward" ? leg::KneeBranch::forward : leg::KneeBranch::backward;
+    if (cmd.count("--min-fold-deg") > 0) pantograph.min_fold_rad = deg_to_rad(a.min_fold_deg);
+    setup.posture = pantograph;
+    return setup;
+  }
   // The paper leg (Table 2) carrying the trial's body mass.
   const leg::ChainModel<3> paper = leg::paper_leg(leg::MassModel::distal_point, a.gravity_m_s2);
   setup.chain = leg::make_chain<3>(paper.links, a.mass_kg, a.gravity_m_s2);
@@ -64,6 +86,9 @@ void setup_trial(CLI::App& root) {
       "trial",
       "Run one gait sample through the stages: Shooting K (slip), the ideal leg (leg) and, with --sea, the SEA "
       "leg (sea); prints one JSON object");
+  cmd->add_option("config", args->config_file,
+                  "study config (TOML, docs/config.md) for the robot, controller, integration and SEA settings; "
+                  "default: the paper study's");
   cmd->add_option("--l0", args->l0_m, "SLIP rest leg length [m]")->required();
   cmd->add_option("--u", args->u_m_s, "horizontal touchdown velocity, forward positive [m/s]")->required();
   cmd->add_option("--v", args->v_m_s, "vertical touchdown velocity, up positive [m/s]")->required();
@@ -76,17 +101,19 @@ void setup_trial(CLI::App& root) {
   cmd->add_option("--knee", args->knee, "knee branch: forward (cat-like) or backward")->capture_default_str();
   cmd->add_option("--trajectory", args->trajectory_path, "write the time histories to this CSV file");
   CLI::Option* sea_option = cmd->add_option(
-      "--sea", args->sea_spec, "SEA of knee and ankle (Eq. 10): wn_hz=W,xi=X,ks=K,rho=R [Hz, -, N*m/rad, 1/s]");
+      "--sea", args->sea_spec, "SEA of knee and ankle (Eq. 10): omega_n_hz=W,xi=X,ks=K,rho=R [Hz, -, N*m/rad, 1/s] (wn_hz also accepted)");
   cmd->add_option("--sea-initial", args->sea_initial, "SEA initial state: steady or unloaded")->capture_default_str();
-  cmd->callback([args, sea_option] {
+  cmd->callback([args, sea_option, cmd] {
     validate(*args);
+    const study::StudyConfig study_config =
+        args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+    const sim::LegSetup setup = leg_setup(*args, study_config, *cmd);
     const slip::SlipParams params{args->l0_m, args->u_m_s, args->v_m_s, deg_to_rad(args->theta0_deg),
-                                  args->mass_kg, args->gravity_m_s2};
+                                  setup.chain.body_mass_kg, setup.chain.gravity_m_s2};
     const std::optional<actuator::SeaParams> sea =
         sea_option->count() == 0 ? std::nullopt : std::optional(parse_sea_spec(args->sea_spec));
-    const sim::LegSetup setup = leg_setup(*args);
 
-    const slip::SlipRecord record = slip::shoot_k(params);
+    const slip::SlipRecord record = slip::shoot_k(params, study_config.shooting);
     nlohmann::json out;
     out["slip"] = slip_json(record);
     std::optional<sim::IdealLegTrial> ideal;
@@ -95,9 +122,11 @@ void setup_trial(CLI::App& root) {
       ideal = sim::run_ideal_leg(setup, params, record);
       out["leg"] = leg_json(*ideal);
       if (sea) {
-        const sim::SeaConfig config{*sea, *sea,
-                                    args->sea_initial == "steady" ? actuator::SeaInitial::steady
-                                                                  : actuator::SeaInitial::unloaded};
+        const actuator::SeaInitial initial =
+            cmd->count("--sea-initial") == 0 ? study_config.sea_initial
+            : args->sea_initial == "steady"  ? actuator::SeaInitial::steady
+                                             : actuator::SeaInitial::unloaded;
+        const sim::SeaConfig config{*sea, *sea, initial, false};
         if (ideal->status == sim::LegStatus::ok) {
           sea_trial = sim::run_sea_leg(setup, config, params, record, *ideal, /*detailed=*/true);
         }

@@ -11,35 +11,39 @@
 namespace seareq::app {
 
 actuator::SeaParams parse_sea_spec(const std::string& spec) {
-  const char* allowed = "wn_hz=W,xi=X,ks=K,rho=R with wn_hz > 0, xi > 0, ks >= 0, rho >= 0";
+  const char* allowed = "omega_n_hz=W,xi=X,ks=K,rho=R with omega_n_hz > 0, xi > 0, ks >= 0, rho >= 0 (wn_hz: omega_n_hz)";
   std::map<std::string, double> values;
+  std::map<std::string, std::string> typed_as;  // the name the user typed, for the messages
   std::stringstream items(spec);
   std::string item;
   while (std::getline(items, item, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw InputError("--sea", spec, allowed);
-    const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
-    if (key != "wn_hz" && key != "xi" && key != "ks" && key != "rho")
-      throw InputError("--sea key '" + key + "'", spec, allowed);
-    if (values.contains(key)) throw InputError("--sea " + key, spec, "each key given once");
+    // The config's key names (omega_n_hz); wn_hz is the older name, still accepted.
+    const std::string typed = item.substr(0, eq), text = item.substr(eq + 1);
+    const std::string key = typed == "wn_hz" ? "omega_n_hz" : typed;
+    if (key != "omega_n_hz" && key != "xi" && key != "ks" && key != "rho")
+      throw InputError("--sea key '" + typed + "'", spec, allowed);
+    if (values.contains(key)) throw InputError("--sea " + typed, spec, "each key given once");
+    typed_as[key] = typed;
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || end != text.data() + text.size() || !std::isfinite(value))
-      throw InputError("--sea " + key, text.empty() ? "(empty)" : text, "a number");
+      throw InputError("--sea " + typed, text.empty() ? "(empty)" : text, "a number");
     values[key] = value;
   }
-  for (const char* key : {"wn_hz", "xi", "ks", "rho"}) {
+  for (const char* key : {"omega_n_hz", "xi", "ks", "rho"}) {
     if (!values.contains(key)) throw InputError("--sea " + std::string(key), "(missing)", allowed);
   }
   // Ranges checked here so the message names the key the user typed (SeaParams::validate names its fields).
   auto require = [&](const char* key, bool ok, const char* range) {
-    if (!ok) throw InputError("--sea " + std::string(key), format_number(values[key]), range);
+    if (!ok) throw InputError("--sea " + typed_as[key], format_number(values[key]), range);
   };
-  require("wn_hz", values["wn_hz"] > 0.0, "wn_hz > 0 Hz");
+  require("omega_n_hz", values["omega_n_hz"] > 0.0, "omega_n_hz (wn_hz) > 0 Hz");
   require("xi", values["xi"] > 0.0, "xi > 0");
   require("ks", values["ks"] >= 0.0, "ks >= 0 N*m/rad");
   require("rho", values["rho"] >= 0.0, "rho >= 0 1/s");
-  const actuator::SeaParams params{hz_to_rad_s(values["wn_hz"]), values["xi"], values["ks"], values["rho"]};
+  const actuator::SeaParams params{hz_to_rad_s(values["omega_n_hz"]), values["xi"], values["ks"], values["rho"]};
   params.validate("--sea");
   return params;
 }

@@ -1,6 +1,7 @@
 #include "seareq/io/results.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -54,41 +55,163 @@ nlohmann::json corner_json(const study::Corner& c, const study::RoundResult& r) 
 std::vector<ParameterRequirement> final_requirements(const study::StudyResult& result) {
   std::vector<ParameterRequirement> out;
   for (SeaParam p : study::kSeaParams) {
-    for (auto r = result.rounds.rbegin(); r != result.rounds.rend(); ++r) {
-      if (!r->ran || !r->requirement.chosen) continue;
-      const bool is_x = r->spec.x.param == p, is_y = r->spec.y.param == p;
-      if (!is_x && !is_y) continue;
-      ParameterRequirement req{p, result.config.demanding[static_cast<int>(p)],
-                               is_x ? r->requirement.chosen->x : r->requirement.chosen->y, r->spec.name, std::nullopt};
+    if (const study::RoundResult* r = study::requirement_round(result, p)) {
+      const study::FrontierLine& line = r->frontier[static_cast<std::size_t>(r->point.line)];
+      const study::Demanding d = result.config.demanding[static_cast<int>(p)];
+      ParameterRequirement req;
+      req.param = p;
+      req.direction = d;
+      req.bound = r->point.values[static_cast<int>(p)];
+      req.round = r->spec.name;
+      req.at = r->point.values;
+      const bool is_bound = line.param == p;
+      req.refined = is_bound && line.refined();
+      req.grid = req.refined ? line.grid_holding : req.bound;
+      const study::Axis& axis = r->spec.x.param == p ? r->spec.x : r->spec.y;
+      const double least = d == study::Demanding::higher ? axis.min.value : axis.max.value;
+      req.edge = !req.refined && req.bound == least;
+      if (req.refined && !std::isnan(line.ci95_lo)) req.ci95 = std::array<double, 2>{line.ci95_lo, line.ci95_hi};
+      if (req.refined) req.bound_for_any = r->point.bound_for_any;
       if (p == SeaParam::omega_n) {
-        // The bandwidth depends on ξ too: take the ξ that holds at this corner.
-        const auto& g = r->grid[static_cast<std::size_t>(r->requirement.chosen->i) * r->y_values.size() +
-                                r->requirement.chosen->j];
-        req.bandwidth_hz = actuator::torque_bandwidth_ratio(g.values[1]) * req.bound;
+        // The bandwidth depends on ξ too: take the ξ that holds at this point.
+        const double ratio = actuator::torque_bandwidth_ratio(r->point.values[1]);
+        req.bandwidth_hz = ratio * req.bound;
+        if (req.ci95) req.bandwidth_ci95 = std::array<double, 2>{ratio * (*req.ci95)[0], ratio * (*req.ci95)[1]};
       }
       out.push_back(req);
-      break;
     }
   }
   return out;
 }
 
-std::string requirement_statement(const study::StudyResult& result) {
-  const auto reqs = final_requirements(result);
+namespace {
+
+std::string value_with_unit(SeaParam p, double v) { return fixed_precision(v, 4) + unit(p); }
+
+std::string range_text(const study::Axis& a) {
+  return std::string("[") + fixed_precision(a.min.value, 6) + ", " + fixed_precision(a.max.value, 6) + "]" + unit(a.param);
+}
+
+const study::Axis& axis_of(const study::RoundSpec& spec, SeaParam p) { return spec.x.param == p ? spec.x : spec.y; }
+
+std::string op(study::Demanding d) { return d == study::Demanding::higher ? " ≥ " : " ≤ "; }
+
+// "ωn ≥ 46.5 Hz [45.9, 47.1]" for a refined crossing, "no bound on ωn within [10, 60] Hz" for an edge.
+std::string bound_text(const study::FrontierLine& line, const study::RoundSpec& spec,
+                       const std::array<study::Demanding, 4>& demanding, double xi) {
+  const SeaParam p = line.param;
+  if (!line.refined()) return std::string("no bound on ") + symbol(p) + " within " + range_text(axis_of(spec, p));
+  std::string s = symbol(p) + op(demanding[static_cast<int>(p)]) + value_with_unit(p, line.crossing);
+  if (!std::isnan(line.ci95_lo)) s += std::string(" [") + fixed_precision(line.ci95_lo, 4) + ", " + fixed_precision(line.ci95_hi, 4) + "]";
+  if (p == SeaParam::omega_n)
+    s += std::string(" (bandwidth") + op(demanding[0]) + fixed_precision(actuator::torque_bandwidth_ratio(xi) * line.crossing, 4) + " Hz)";
+  return s;
+}
+
+// ξ on a line of round r (fixed or swept), for the bandwidth.
+double xi_on(const study::RoundResult& r, const study::FrontierLine& line) {
+  if (line.fixed_param == SeaParam::xi) return line.fixed_value;
+  for (const study::FixedValue& f : r.spec.fixed)
+    if (f.param == SeaParam::xi) return f.value.value;
+  return r.point.values[1];  // ξ varies along the line: the point's
+}
+
+std::string fixed_text(const study::RoundResult& r) {
   std::string s;
-  for (const ParameterRequirement& r : reqs) {
-    if (!s.empty()) s += ", ";
-    s += symbol(r.param) + (r.direction == study::Demanding::higher ? " ≥ " : " ≤ ") + fixed_precision(r.bound, 6) +
-         unit(r.param);
-    if (r.bandwidth_hz) s += " (bandwidth ≥ " + fixed_precision(*r.bandwidth_hz, 4) + " Hz)";
+  for (const study::FixedValue& f : r.spec.fixed)
+    s.append(s.empty() ? "" : ", ").append(symbol(f.param)).append(" = ").append(value_with_unit(f.param, f.value.value));
+  return s;
+}
+
+// One round's requirement: the bound, the condition on the other swept parameter, the fixed values.
+std::string round_statement(const study::RoundResult& r, const std::array<study::Demanding, 4>& demanding) {
+  const study::FrontierLine& line = r.frontier[static_cast<std::size_t>(r.point.line)];
+  const SeaParam q = line.fixed_param;
+  const study::Axis& qa = axis_of(r.spec, q);
+  const double least_q = demanding[static_cast<int>(q)] == study::Demanding::higher ? qa.min.value : qa.max.value;
+  std::string s = bound_text(line, r.spec, demanding, xi_on(r, line));
+  const std::string any_q = std::string("for any ") + symbol(q) + " in " + range_text(qa);
+  if (!line.refined()) {
+    s += line.fixed_value == least_q ? std::string(" and no bound on ") + symbol(q) + " within " + range_text(qa)
+                                     : std::string(" at ") + symbol(q) + " = " + value_with_unit(q, line.fixed_value);
+  } else if (line.fixed_value == least_q && r.point.bound_for_any &&
+             std::fabs(*r.point.bound_for_any - line.crossing) <= 1e-3 * std::fabs(line.crossing)) {
+    s += " " + any_q;
+  } else {
+    s += std::string(" at ") + symbol(q) + " = " + value_with_unit(q, line.fixed_value);
+    if (r.point.bound_for_any)
+      s += std::string(" (") + any_q + ": " + symbol(line.param) + op(demanding[static_cast<int>(line.param)]) +
+           value_with_unit(line.param, *r.point.bound_for_any) + ")";
+    else
+      s += std::string(" (at some ") + symbol(q) + " in " + range_text(qa) + " no " + symbol(line.param) + " in range suffices)";
+  }
+  return s + " — at " + fixed_text(r);
+}
+
+}  // namespace
+
+std::string requirement_statement(const study::StudyResult& result) {
+  std::vector<std::string> rounds_used;
+  for (const ParameterRequirement& p : final_requirements(result))
+    if (std::find(rounds_used.begin(), rounds_used.end(), p.round) == rounds_used.end()) rounds_used.push_back(p.round);
+  std::string s;
+  for (const study::RoundResult& r : result.rounds) {
+    if (std::find(rounds_used.begin(), rounds_used.end(), r.spec.name) == rounds_used.end()) continue;
+    s.append(s.empty() ? "" : "; ").append(round_statement(r, result.config.demanding));
   }
   for (const study::RoundResult& r : result.rounds) {
     if (!r.ran) s += (s.empty() ? "" : "; ") + std::string("round ") + r.spec.name + " skipped: " + r.skipped_because;
-    else if (!r.requirement.chosen)
-      s += (s.empty() ? "" : "; ") + std::string("round ") + r.spec.name + ": no corner of the grid meets the criterion";
+    else if (r.point.line < 0)
+      s += (s.empty() ? "" : "; ") + std::string("round ") + r.spec.name +
+           ": the criterion holds on no grid line up to its demanding end";
   }
   return s.empty() ? "no requirement: the study has no rounds" : s;
 }
+
+std::string lookup_statement(const study::RoundResult& r, const std::array<study::Demanding, 4>& demanding) {
+  if (!r.ran || r.frontier.empty()) return "round " + r.spec.name + ": not run";
+  const SeaParam p = r.spec.x.param, q = r.spec.y.param;
+  std::string s = "round " + r.spec.name + ", " + symbol(p) + " against " + symbol(q) + ":";
+  for (const study::FrontierLine& line : r.frontier) {
+    if (line.param != p) continue;
+    s += std::string("\n  ") + symbol(q) + " = " + value_with_unit(q, line.fixed_value) + ": ";
+    if (line.refined()) s += bound_text(line, r.spec, demanding, xi_on(r, line));
+    else if (line.status == study::LineStatus::holds_everywhere) s += std::string("no bound on ") + symbol(p) + " within " + range_text(r.spec.x);
+    else s += std::string("no ") + symbol(p) + " within " + range_text(r.spec.x) + " suffices";
+    if (line.status == study::LineStatus::crossed_more_than_once) s += " (crosses more than once)";
+  }
+  return s + "\n  at " + fixed_text(r);
+}
+
+namespace {
+
+nlohmann::json number_or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+
+nlohmann::json values_json(const std::array<double, 4>& v, std::optional<SeaParam> skip = std::nullopt) {
+  nlohmann::json j = nlohmann::json::object();
+  for (SeaParam p : study::kSeaParams)
+    if (p != skip) j[std::string(study::key_of(p))] = v[static_cast<int>(p)];
+  return j;
+}
+
+nlohmann::json frontier_json(const study::RoundResult& r) {
+  nlohmann::json lines = nlohmann::json::array();
+  for (const study::FrontierLine& l : r.frontier) {
+    nlohmann::json flagged = nlohmann::json::array();
+    for (const study::LineEvaluation& e : l.points)
+      if (e.decided_by_failed) flagged.push_back({{"value", e.value}, {"failed_ids", e.failed_ids}});
+    lines.push_back({{"param", std::string(study::key_of(l.param))},
+                     {"fixed_param", std::string(study::key_of(l.fixed_param))},
+                     {"fixed_value", l.fixed_value},
+                     {"status", std::string(study::to_string(l.status))},
+                     {"crossing", number_or_null(l.crossing)},
+                     {"ci95", std::isnan(l.ci95_lo) ? nlohmann::json(nullptr) : nlohmann::json({l.ci95_lo, l.ci95_hi})},
+                     {"decided_by_failed_runs", flagged}});
+  }
+  return lines;
+}
+
+}  // namespace
 
 nlohmann::json requirements_json(const study::StudyResult& result) {
   nlohmann::json j;
@@ -97,12 +220,39 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     nlohmann::json p;
     p[r.direction == study::Demanding::higher ? "min" : "max"] = r.bound;
     p["direction"] = r.direction == study::Demanding::higher ? "higher_is_harder" : "lower_is_harder";
+    p["grid"] = r.grid;
+    p["edge"] = r.edge;
+    p["refined"] = r.refined;
+    p["at"] = values_json(r.at, r.param);
+    p["ci95"] = r.ci95 ? nlohmann::json(*r.ci95) : nlohmann::json(nullptr);
     p["round"] = r.round;
-    if (r.bandwidth_hz) p["bandwidth_hz_min"] = *r.bandwidth_hz;
+    if (r.refined) p["for_any_other"] = r.bound_for_any ? nlohmann::json(*r.bound_for_any) : nlohmann::json(nullptr);
+    if (r.bandwidth_hz) {
+      p["bandwidth_hz_min"] = *r.bandwidth_hz;
+      p["bandwidth_ci95"] = r.bandwidth_ci95 ? nlohmann::json(*r.bandwidth_ci95) : nlohmann::json(nullptr);
+    }
     params[std::string(study::key_of(r.param))] = p;
   }
   j["requirements"] = params;
   j["statement"] = requirement_statement(result);
+  nlohmann::json lookups = nlohmann::json::array();
+  for (const study::RoundResult& r : result.rounds) {
+    if (!r.spec.lookup || !r.ran) continue;
+    nlohmann::json table = nlohmann::json::array();
+    const std::string p = std::string(study::key_of(r.spec.x.param)), q = std::string(study::key_of(r.spec.y.param));
+    const bool higher = result.config.demanding[static_cast<int>(r.spec.x.param)] == study::Demanding::higher;
+    for (const study::FrontierLine& l : r.frontier) {
+      if (l.param != r.spec.x.param) continue;
+      table.push_back({{q, l.fixed_value},
+                       {higher ? "min" : "max", l.refined() ? nlohmann::json(l.crossing) : nlohmann::json(nullptr)},
+                       {"ci95", std::isnan(l.ci95_lo) ? nlohmann::json(nullptr) : nlohmann::json({l.ci95_lo, l.ci95_hi})},
+                       {"status", std::string(study::to_string(l.status))}});
+    }
+    nlohmann::json at = nlohmann::json::object();
+    for (const study::FixedValue& f : r.spec.fixed) at[std::string(study::key_of(f.param))] = f.value.value;
+    lookups.push_back({{"round", r.spec.name}, {"param", p}, {"as_function_of", q}, {"at", at}, {"table", table}});
+  }
+  j["lookup"] = lookups;
   nlohmann::json rounds = nlohmann::json::array();
   for (const study::RoundResult& r : result.rounds) {
     nlohmann::json rj;
@@ -110,6 +260,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     rj["file"] = "round-" + r.spec.name + ".csv";
     rj["swept"] = {std::string(study::key_of(r.spec.x.param)), std::string(study::key_of(r.spec.y.param))};
     rj["ran"] = r.ran;
+    rj["lookup"] = r.spec.lookup;
     if (!r.ran) {
       rj["skipped_because"] = r.skipped_because;
       rounds.push_back(rj);
@@ -120,13 +271,30 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     for (const study::FixedValue& f : r.spec.fixed) rj["fixed"][std::string(study::key_of(f.param))] = f.value.value;
     rj["criterion"] = {{"kind", std::string(study::to_string(r.spec.criterion.kind))},
                        {"value", r.spec.criterion.value},
+                       {"statistic", std::string(study::to_string(r.spec.criterion.statistic))},
                        {"threshold_m", r.requirement.threshold_m}};
-    if (r.spec.criterion.kind == study::Criterion::Kind::reduction_min)
+    if (r.spec.criterion.kind == study::Criterion::Kind::reduction_min) {
       rj["criterion"]["reference_rmse_m"] = r.requirement.reference_rmse_m;
+      rj["criterion"]["reference"] = values_json(r.reference_values);
+      rj["criterion"]["reference_evaluated"] = r.reference_evaluated;
+    }
     if (r.spec.criterion.kind == study::Criterion::Kind::rmse_of_round) rj["criterion"]["round"] = r.spec.criterion.round;
     rj["chosen"] = r.requirement.chosen ? corner_json(*r.requirement.chosen, r) : nlohmann::json(nullptr);
     rj["pareto"] = nlohmann::json::array();
     for (const study::Corner& c : r.requirement.pareto) rj["pareto"].push_back(corner_json(c, r));
+    rj["frontier_file"] = "round-" + r.spec.name + "-frontier.csv";
+    if (r.point.line >= 0) {
+      const study::FrontierLine& l = r.frontier[static_cast<std::size_t>(r.point.line)];
+      rj["requirement_point"] = {{"values", values_json(r.point.values)},
+                                 {"demand", r.point.demand},
+                                 {"line", {{"param", std::string(study::key_of(l.param))},
+                                           {"fixed_param", std::string(study::key_of(l.fixed_param))},
+                                           {"fixed_value", l.fixed_value},
+                                           {"status", std::string(study::to_string(l.status))}}}};
+    } else {
+      rj["requirement_point"] = nullptr;
+    }
+    rj["frontier"] = frontier_json(r);
     rounds.push_back(rj);
   }
   j["rounds"] = rounds;
@@ -152,7 +320,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
 }
 
 void write_samples_csv(std::ostream& out, const study::StudyResult& result) {
-  out << "id,l0,u,v,theta0_deg,slip_status,k_opt,stance_time,r_min,vaulting,leg_status,"
+  out << "id,l0_m,u_m_s,v_m_s,theta0_deg,slip_status,k_opt_n_per_m,stance_time_s,r_min_m,vaulting,leg_status,"
          "peak_torque_ankle_nm,peak_torque_knee_nm,peak_torque_hip_nm\n";
   for (const study::SampleOutcome& o : result.outcomes) {
     const bool slip_ok = o.slip.status == slip::SlipStatus::ok;
@@ -178,6 +346,26 @@ void write_round_csv(std::ostream& out, const study::RoundResult& round) {
   }
 }
 
+void write_frontier_csv(std::ostream& out, const study::RoundResult& round) {
+  out << "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status,grid_holding,grid_failing,sign_changes,"
+         "evaluations,converged,bootstrap_undetermined,failed_decided\n";
+  const auto maybe = [](double v) { return std::isnan(v) ? std::string() : num(v); };
+  for (const study::FrontierLine& l : round.frontier) {
+    std::string flagged;
+    for (const study::LineEvaluation& e : l.points) {
+      if (!e.decided_by_failed) continue;
+      flagged.append(flagged.empty() ? "" : ";").append(num(e.value)).append(":");
+      for (std::size_t k = 0; k < e.failed_ids.size(); ++k)
+        flagged.append(k ? " " : "").append(std::to_string(e.failed_ids[k]));
+    }
+    out << study::key_of(l.fixed_param) << ',' << num(l.fixed_value) << ',' << study::key_of(l.param) << ','
+        << maybe(l.crossing) << ',' << maybe(l.ci95_lo) << ',' << maybe(l.ci95_hi) << ',' << study::to_string(l.status)
+        << ',' << maybe(l.grid_holding) << ',' << maybe(l.grid_failing) << ',' << l.sign_changes << ','
+        << l.refine_evaluations << ',' << (l.converged ? "true" : "false") << ',' << l.bootstrap_undetermined << ','
+        << flagged << '\n';
+  }
+}
+
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path temporary = path.string() + ".partial";
   {
@@ -199,6 +387,9 @@ void write_results(const study::StudyResult& result, const std::filesystem::path
     std::ostringstream round;
     write_round_csv(round, r);
     write_file_atomically(dir / ("round-" + r.spec.name + ".csv"), round.str());
+    std::ostringstream frontier;
+    write_frontier_csv(frontier, r);
+    write_file_atomically(dir / ("round-" + r.spec.name + "-frontier.csv"), frontier.str());
   }
   write_file_atomically(dir / "requirements.json", requirements_json(result).dump(2) + "\n");
 }
@@ -216,12 +407,19 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
     for (const auto& g : r.grid) failed += g.n_failed;
     out << "round " << r.spec.name << ": " << r.x_values.size() << " x " << r.y_values.size() << " points, threshold "
         << fixed_precision(r.requirement.threshold_m * 1e3, 4) << " mm, " << failed << " failed SEA runs";
-    if (r.requirement.chosen)
-      out << ", chosen " << study::key_of(r.spec.x.param) << " = " << num(r.requirement.chosen->x) << ", "
-          << study::key_of(r.spec.y.param) << " = " << num(r.requirement.chosen->y);
+    int crossed = 0, evaluations = 0, flagged = 0;
+    for (const auto& l : r.frontier) {
+      crossed += l.refined();
+      evaluations += l.refine_evaluations;
+      for (const auto& e : l.points) flagged += e.decided_by_failed;
+    }
+    out << ", " << crossed << " of " << r.frontier.size() << " lines crossed (" << evaluations << " SEA points refined)";
+    if (flagged > 0) out << ", " << flagged << " verdicts decided by failed runs (see round-" << r.spec.name << "-frontier.csv)";
     out << '\n';
   }
   out << "requirement: " << requirement_statement(result) << '\n';
+  for (const study::RoundResult& r : result.rounds)
+    if (r.spec.lookup) out << "lookup " << lookup_statement(r, result.config.demanding) << '\n';
   if (timings) {
     out << "timings (CPU: all threads together):\n";
     out << "  stage               wall s     CPU s    trials   trials/s   CPU us/trial\n";

@@ -26,7 +26,7 @@ std::string coverage_figure(const ResultsData& data, int figure_number) {
   std::string out = "<figure class=\"figure\" id=\"fig-coverage\">";
   if (s.rows.empty()) return out.append("<p class=\"empty\">samples.csv has no samples.</p></figure>");
   const std::array<std::pair<const char*, const char*>, 4> params{
-      {{"l0", "l0 [m]"}, {"u", "u [m/s]"}, {"v", "v [m/s]"}, {"theta0_deg", "θ0 [deg]"}}};
+      {{"l0_m", "l0 [m]"}, {"u_m_s", "u [m/s]"}, {"v_m_s", "v [m/s]"}, {"theta0_deg", "θ0 [deg]"}}};
   std::array<std::size_t, 4> col{};
   std::array<std::array<double, 2>, 4> range{};
   for (int k = 0; k < 4; ++k) {

@@ -112,7 +112,7 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
   const auto csv = [&dir](const std::string& name, const std::vector<std::string>& required) {
     return parse_csv(read_text(dir / name), (dir / name).string(), required);
   };
-  data.samples = csv("samples.csv", {"id", "l0", "u", "v", "theta0_deg", "slip_status", "leg_status"});
+  data.samples = csv("samples.csv", {"id", "l0_m", "u_m_s", "v_m_s", "theta0_deg", "slip_status", "leg_status"});
   const std::vector<std::string> grid_columns{"omega_n_hz", "xi", "ks", "rho", "rmse_m"};
   for (const nlohmann::json& r : data.requirements.at("rounds")) {
     if (!member(r, "ran", req_file).get<bool>()) continue;

@@ -51,13 +51,28 @@ std::vector<int> stage3_ok_ids(const StudyResult& result) {
   return ids;
 }
 
+bool same_values(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (relative_change(a[k], b[k]) > 1e-9) return false;
+  return true;
+}
+
 void compare_round(const RoundResult& a, const RoundResult& ref, const std::vector<int>& ids, ResultChanges& c) {
-  const auto& qa = a.requirement.chosen;
-  const auto& qr = ref.requirement.chosen;
-  if (a.ran != ref.ran || qa.has_value() != qr.has_value() || (qa && (qa->x != qr->x || qa->y != qr->y)))
+  if (a.ran != ref.ran || a.point.line != ref.point.line || a.frontier.size() != ref.frontier.size()) {
     c.same_requirements = false;
-  if (a.grid.size() != ref.grid.size() || a.x_values != ref.x_values || a.y_values != ref.y_values) {
-    c.same_requirements = false;
+    return;
+  }
+  for (std::size_t l = 0; l < a.frontier.size(); ++l) {
+    const FrontierLine &x = a.frontier[l], &r = ref.frontier[l];
+    if (x.status != r.status) c.same_requirements = false;
+    else if (x.refined()) c.crossing = std::max(c.crossing, relative_change(x.crossing, r.crossing));
+  }
+  // A round whose grid comes from an earlier round's refined crossing sits at slightly different points in
+  // the two runs: its per-sample RMSEs are not comparable (its crossings are).
+  if (a.grid.size() != ref.grid.size() || !same_values(a.x_values, ref.x_values) ||
+      !same_values(a.y_values, ref.y_values) || a.spec.fixed[0].value.value != ref.spec.fixed[0].value.value ||
+      a.spec.fixed[1].value.value != ref.spec.fixed[1].value.value) {
     return;
   }
   for (std::size_t p = 0; p < a.grid.size(); ++p) {

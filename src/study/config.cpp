@@ -1,5 +1,6 @@
 #include "seareq/study/config.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "seareq/core/error.hpp"
@@ -31,35 +32,82 @@ std::string_view to_string(Criterion::Kind kind) {
   return "?";
 }
 
+std::string_view to_string(Statistic s) {
+  switch (s) {
+    case Statistic::pooled: return "pooled";
+    case Statistic::p95: return "p95";
+    case Statistic::max: return "max";
+  }
+  return "?";
+}
+
 std::string_view to_string(Demanding d) { return d == Demanding::higher ? "higher" : "lower"; }
 
 StudyConfig paper_study() {
   StudyConfig c;
   const auto literal = [](double v) { return ValueSource{v, ""}; };
   const auto from = [](const char* round) { return ValueSource{0.0, round}; };
-  const Criterion paper_reduction{Criterion::Kind::reduction_min, 0.939, ""};
+  const auto criterion = [](Criterion::Kind kind, double value, const char* round) {
+    Criterion made;
+    made.kind = kind;
+    made.value = value;
+    made.round = round;
+    return made;
+  };
+  const Criterion paper_reduction = criterion(Criterion::Kind::reduction_min, 0.939, "");
   // Round I (Table 3): ωn ∈ 2π·[10, 60] rad/s × ξ ∈ [0.3, 1.0], Ks = 100 N·m/rad, ρ = 5 1/s [choice, docs/method.md §5].
   c.rounds.push_back({"I",
                       {SeaParam::omega_n, literal(10.0), literal(60.0), 5},
                       {SeaParam::xi, literal(0.3), literal(1.0), 5},
                       {FixedValue{SeaParam::ks, literal(100.0)}, FixedValue{SeaParam::rho, literal(5.0)}},
-                      paper_reduction});
+                      paper_reduction,
+                      /*lookup=*/false});
   // Round II (Table 4): narrowed to [ωn*, 60 Hz] × [ξ*, 1.0], against round I's 10 Hz reference.
   c.rounds.push_back({"II",
                       {SeaParam::omega_n, from("I"), literal(60.0), 5},
                       {SeaParam::xi, from("I"), literal(1.0), 5},
                       {FixedValue{SeaParam::ks, literal(100.0)}, FixedValue{SeaParam::rho, literal(5.0)}},
-                      {Criterion::Kind::reduction_min, 0.939, "I"}});
+                      criterion(Criterion::Kind::reduction_min, 0.939, "I"),
+                      /*lookup=*/false});
   // Round III (Table 5): Ks ∈ [10, 500] N·m/rad × ρ ∈ [1, 10] 1/s at (ωn*, ξ*), no worse than round II's choice.
   c.rounds.push_back({"III",
                       {SeaParam::ks, literal(10.0), literal(500.0), 5},
                       {SeaParam::rho, literal(1.0), literal(10.0), 5},
                       {FixedValue{SeaParam::omega_n, from("II")}, FixedValue{SeaParam::xi, from("II")}},
-                      {Criterion::Kind::rmse_of_round, 0.0, "II"}});
+                      criterion(Criterion::Kind::rmse_of_round, 0.0, "II"),
+                      /*lookup=*/false});
+  // Round IV (beyond the paper, a lookup): ωn × Ks at the required ξ and ρ, against round II's threshold, so
+  // that its frontier gives the ωn a spring stiffness needs; the ranges hold the frontier inside.
+  c.rounds.push_back({"IV",
+                      {SeaParam::omega_n, literal(10.0), literal(150.0), 5},
+                      {SeaParam::ks, literal(10.0), literal(500.0), 5},
+                      {FixedValue{SeaParam::rho, from("III")}, FixedValue{SeaParam::xi, from("II")}},
+                      criterion(Criterion::Kind::rmse_of_round, 0.0, "II"),
+                      /*lookup=*/false});  // a lookup by is_lookup's rule
   return c;
 }
 
+bool is_lookup(const std::vector<RoundSpec>& rounds, std::size_t index) {
+  const RoundSpec& r = rounds[index];
+  if (r.lookup) return true;
+  const auto swept_before = [&](SeaParam p) {
+    for (std::size_t k = 0; k < index; ++k)
+      if (rounds[k].x.param == p || rounds[k].y.param == p) return true;
+    return false;
+  };
+  return swept_before(r.x.param) && swept_before(r.y.param) && !r.fixed[0].value.from_round.empty() &&
+         !r.fixed[1].value.from_round.empty();
+}
+
 void validate_rounds(const StudyConfig& config) {
+  const FrontierOptions& options = config.frontier;
+  if (!(options.rel_tol > 0.0 && options.rel_tol < 0.1))
+    throw InputError("frontier.rel_tol", format_number(options.rel_tol), "a relative tolerance in (0, 0.1)");
+  if (options.max_evaluations < 1)
+    throw InputError("frontier.max_evaluations", std::to_string(options.max_evaluations), "an integer >= 1");
+  if (options.bootstrap_resamples < 0 || options.bootstrap_resamples > 1000000)
+    throw InputError("frontier.bootstrap_resamples", std::to_string(options.bootstrap_resamples),
+                     "an integer in [0, 1000000] (0: no bootstrap)");
   std::set<std::string> earlier;
   for (std::size_t r = 0; r < config.rounds.size(); ++r) {
     const RoundSpec& round = config.rounds[r];
@@ -86,6 +134,19 @@ void validate_rounds(const StudyConfig& config) {
     if (round.criterion.kind == Criterion::Kind::rmse_of_round) {
       if (!earlier.contains(round.criterion.round))
         throw InputError(key + ".criterion.rmse_of_round", round.criterion.round, "the name of an earlier round");
+    }
+    for (SeaParam p : kSeaParams) {
+      const auto& v = round.criterion.reference[static_cast<int>(p)];
+      if (!v) continue;
+      if (round.criterion.kind != Criterion::Kind::reduction_min)
+        throw InputError(key + ".criterion.reference", std::string(key_of(p)), "a reference only with reduction_min");
+      if (p != round.x.param && p != round.y.param)
+        throw InputError(key + ".criterion.reference." + std::string(key_of(p)), format_number(*v),
+                         "a value of a swept parameter (" + std::string(key_of(round.x.param)) + " or " +
+                             std::string(key_of(round.y.param)) + ")");
+      if (!std::isfinite(*v) || *v < 0.0 || (p == SeaParam::omega_n && *v <= 0.0) || (p == SeaParam::xi && *v <= 0.0))
+        throw InputError(key + ".criterion.reference." + std::string(key_of(p)), format_number(*v),
+                         "a valid SEA parameter value");
     }
     earlier.insert(round.name);
   }

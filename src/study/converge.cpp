@@ -6,72 +6,83 @@
 #include "seareq/core/error.hpp"
 
 namespace seareq::study {
-namespace {
 
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-double stddev(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = mean(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
-
-}  // namespace
-
-ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, double tolerance,
-                                  const RunOptions& options) {
+ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, int replicates,
+                                  double tolerance, const RunOptions& options) {
   if (config.rounds.empty()) throw InputError("rounds", "(none)", "at least one round for the convergence test");
   if (sample_counts.empty()) throw InputError("--n", "(empty)", "a list of sample counts, e.g. 25,50,100");
-  if (!(tolerance > 0.0)) throw InputError("--tolerance", format_number(tolerance), "a relative change > 0");
+  if (!(tolerance > 0.0)) throw InputError("--tolerance", format_number(tolerance), "a relative spread > 0");
+  if (replicates < 2) throw InputError("--replicates", std::to_string(replicates), "at least 2 designs per N");
   for (int n : sample_counts)
     if (n < 2) throw InputError("--n", std::to_string(n), "sample counts of at least 2");
 
-  StudyConfig coarse = config;
-  coarse.rounds.resize(1);
-  RoundSpec& round = coarse.rounds[0];
-  round.x.points = round.y.points = 2;
-
   ConvergenceResult result;
   result.tolerance = tolerance;
-  const std::string x = std::string(key_of(round.x.param)), y = std::string(key_of(round.y.param));
-  result.metric_names = {"k_opt_mean_n_per_m", "k_opt_std_n_per_m", "leg_ok_fraction"};
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j)
-      result.metric_names.push_back("rmse_m@" + x + (i ? "=max" : "=min") + "," + y + (j ? "=max" : "=min"));
-
+  result.replicates = replicates;
+  // Per N and design: the refined bound (and its interval) on each parameter, NaN where none.
+  struct Design {
+    std::array<double, 4> bound, half_width;
+    double feasible;
+  };
+  std::vector<std::vector<Design>> designs;
+  std::array<bool, 4> tracked{true, false, false, false};
   for (int n : sample_counts) {
-    coarse.sampling.n = n;
-    const StudyResult study = run_study(coarse, options);
-    std::vector<double> k;
-    for (const SampleOutcome& o : study.outcomes)
-      if (o.slip.status == slip::SlipStatus::ok) k.push_back(o.slip.k_opt_n_per_m);
-    const int leg_ok = study.leg_counts.contains("ok") ? study.leg_counts.at("ok") : 0;
-    ConvergenceRow row{n, {mean(k), stddev(k), static_cast<double>(leg_ok) / n}, {}};
-    for (const GridPoint& g : study.rounds[0].grid) row.metrics.push_back(g.rmse_m);
-    if (!result.rows.empty()) {
-      const auto& previous = result.rows.back().metrics;
-      for (std::size_t m = 0; m < row.metrics.size(); ++m) {
-        const double scale = std::max(std::fabs(previous[m]), 1e-300);
-        row.relative_change.push_back(std::fabs(row.metrics[m] - previous[m]) / scale);
+    std::vector<Design> row;
+    for (int r = 0; r < replicates; ++r) {
+      StudyConfig c = config;
+      c.sampling.n = n;
+      c.sampling.seed = 1 + (config.sampling.seed - 1 + r) % 2147483646;
+      const StudyResult study = run_study(c, options);
+      Design d{};
+      d.bound.fill(NAN);
+      d.half_width.fill(NAN);
+      for (SeaParam p : kSeaParams) {
+        const RoundResult* round = requirement_round(study, p);
+        if (round == nullptr) continue;
+        const FrontierLine& line = round->frontier[static_cast<std::size_t>(round->point.line)];
+        if (line.param != p || !line.refined()) continue;
+        d.bound[static_cast<int>(p)] = line.crossing;
+        d.half_width[static_cast<int>(p)] = 0.5 * (line.ci95_hi - line.ci95_lo);
+        tracked[static_cast<int>(p)] = true;
       }
+      const int ok = study.leg_counts.contains("ok") ? study.leg_counts.at("ok") : 0;
+      d.feasible = static_cast<double>(ok) / n;
+      row.push_back(d);
     }
-    result.rows.push_back(std::move(row));
+    designs.push_back(std::move(row));
   }
-  // The first N after which every later change stays below the tolerance.
-  for (std::size_t r = 0; r + 1 < result.rows.size(); ++r) {
-    bool settled = true;
-    for (std::size_t later = r + 1; later < result.rows.size() && settled; ++later)
-      for (double c : result.rows[later].relative_change) settled = settled && c < tolerance;
-    if (settled) {
-      result.chosen_n = result.rows[r].n;
-      break;
+  for (SeaParam p : kSeaParams)
+    if (tracked[static_cast<int>(p)]) result.params.push_back(p);
+
+  for (std::size_t k = 0; k < sample_counts.size(); ++k) {
+    ConvergenceRow row;
+    row.n = sample_counts[k];
+    row.settled = true;
+    for (const Design& d : designs[k]) row.feasible_fraction += d.feasible / replicates;
+    for (SeaParam p : result.params) {
+      BoundSpread b;
+      b.param = p;
+      double sum = 0.0, half = 0.0;
+      for (const Design& d : designs[k]) {
+        const double v = d.bound[static_cast<int>(p)];
+        b.values.push_back(v);
+        if (std::isnan(v)) continue;
+        ++b.found;
+        sum += v;
+        half += d.half_width[static_cast<int>(p)];
+      }
+      b.mean = b.found > 0 ? sum / b.found : NAN;
+      b.mean_ci_half_width = b.found > 0 ? half / b.found : NAN;
+      double ss = 0.0;
+      for (double v : b.values)
+        if (!std::isnan(v)) ss += (v - b.mean) * (v - b.mean);
+      b.sd = b.found > 1 ? std::sqrt(ss / (b.found - 1)) : NAN;
+      b.spread95_rel = 1.96 * b.sd / std::fabs(b.mean);
+      row.settled = row.settled && b.found == replicates && b.spread95_rel < tolerance;
+      row.bounds.push_back(std::move(b));
     }
+    if (row.settled && !result.chosen_n) result.chosen_n = row.n;
+    result.rows.push_back(std::move(row));
   }
   return result;
 }

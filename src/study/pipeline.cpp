@@ -3,14 +3,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <numeric>
+
+#include <atomic>
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
+#include "seareq/study/bootstrap.hpp"
 
 namespace seareq::study {
 namespace {
@@ -32,24 +37,19 @@ actuator::SeaParams sea_params(const std::array<double, 4>& v) {
   return {value_in_si(SeaParam::omega_n, v[0]), v[1], v[2], v[3]};
 }
 
+// lo + k·(hi − lo)/(n − 1), snapped to 12 significant digits so that a grid the user wrote in decimals has
+// decimal values (0.3, not 0.30000000000000004); the ends are exact.
 std::vector<double> axis_values(const Axis& axis) {
   std::vector<double> values(axis.points);
+  const double lo = axis.min.value, hi = axis.max.value;
   for (int k = 0; k < axis.points; ++k) {
-    // Weighted form: exact at both ends and at exact midpoints (0.65, not 0.6499999999999999).
-    values[k] = (axis.min.value * (axis.points - 1 - k) + axis.max.value * k) / (axis.points - 1);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", lo + k * (hi - lo) / (axis.points - 1));
+    values[k] = std::strtod(text, nullptr);
   }
-  values.back() = axis.max.value;
+  values.front() = lo;
+  values.back() = hi;
   return values;
-}
-
-// The requirement a finished round sets on `param`: its chosen corner's value, or its fixed value.
-std::optional<double> round_value(const RoundResult& round, SeaParam param) {
-  if (!round.ran || !round.requirement.chosen) return std::nullopt;
-  if (round.spec.x.param == param) return round.requirement.chosen->x;
-  if (round.spec.y.param == param) return round.requirement.chosen->y;
-  for (const FixedValue& f : round.spec.fixed)
-    if (f.param == param) return f.value.value;
-  return std::nullopt;
 }
 
 const RoundResult* find_round(const std::vector<RoundResult>& done, const std::string& name) {
@@ -59,33 +59,258 @@ const RoundResult* find_round(const std::vector<RoundResult>& done, const std::s
 }
 
 // Fills in the values a round takes from earlier rounds; returns the reason if one has no requirement.
-std::string resolve(RoundSpec& spec, const std::vector<RoundResult>& done) {
+std::string resolve(RoundSpec& spec, const std::vector<RoundResult>& done, const std::array<Demanding, 4>& demanding) {
   std::string missing;
-  auto fill = [&](ValueSource& s, SeaParam p) {
+  auto fill = [&](ValueSource& s, SeaParam p, ValueUse use) {
     if (s.from_round.empty()) return;
     const RoundResult* r = find_round(done, s.from_round);
-    const auto v = r ? round_value(*r, p) : std::nullopt;
+    const auto v = r ? round_value(*r, p, use) : std::nullopt;
     if (v) s.value = *v;
     else if (missing.empty()) missing = "round " + s.from_round + " set no requirement on " + std::string(key_of(p));
   };
-  fill(spec.x.min, spec.x.param);
-  fill(spec.x.max, spec.x.param);
-  fill(spec.y.min, spec.y.param);
-  fill(spec.y.max, spec.y.param);
-  for (FixedValue& f : spec.fixed) fill(f.value, f.param);
+  for (Axis* axis : {&spec.x, &spec.y}) {
+    const bool higher = demanding[static_cast<int>(axis->param)] == Demanding::higher;
+    fill(axis->min, axis->param, higher ? ValueUse::least_demanding_end : ValueUse::most_demanding_end);
+    fill(axis->max, axis->param, higher ? ValueUse::most_demanding_end : ValueUse::least_demanding_end);
+  }
+  for (FixedValue& f : spec.fixed) fill(f.value, f.param, ValueUse::fixed);
   if (spec.criterion.kind == Criterion::Kind::rmse_of_round) {
     const RoundResult* r = find_round(done, spec.criterion.round);
-    if (r && r->ran && r->requirement.chosen) {
-      const Corner& c = *r->requirement.chosen;
-      spec.criterion.value = r->grid[static_cast<std::size_t>(c.i) * r->y_values.size() + c.j].rmse_m;
-    } else if (missing.empty()) {
-      missing = "round " + spec.criterion.round + " has no chosen corner to compare with";
-    }
+    if (r && r->ran) spec.criterion.value = r->requirement.threshold_m;
+    else if (missing.empty()) missing = "round " + spec.criterion.round + " did not run, so it has no threshold";
   }
+  if (missing.empty() && !(spec.x.min.value < spec.x.max.value))
+    missing = "its " + std::string(key_of(spec.x.param)) + " range from earlier rounds is empty";
+  if (missing.empty() && !(spec.y.min.value < spec.y.max.value))
+    missing = "its " + std::string(key_of(spec.y.param)) + " range from earlier rounds is empty";
   return missing;
 }
 
+// Runs every stage-3 ok sample's SEA trial at one point (in parallel, written by index).
+class PointEvaluator {
+ public:
+  PointEvaluator(const StudyConfig& config, const std::vector<SampleOutcome>& outcomes, const std::vector<int>& ok)
+      : config_(config), outcomes_(outcomes), ok_(ok) {}
+
+  LineEvaluation operator()(const std::array<double, 4>& values) const {
+    const std::size_t m = ok_.size();
+    LineEvaluation e;
+    e.per_sample_rmse_m.assign(m, 0.0);
+    std::vector<char> failed(m, 0);
+    const actuator::SeaParams sea = sea_params(values);
+    tbb::parallel_for(std::size_t{0}, m, [&](std::size_t s) {
+      const SampleOutcome& o = outcomes_[ok_[s]];
+      const sim::SeaLegTrial trial = sim::run_sea_leg(
+          config_.leg, {sea, sea, config_.sea_initial, config_.ideal_actuators_in_rounds}, o.params, o.slip, o.leg);
+      e.per_sample_rmse_m[s] = trial.rmse_m;
+      failed[s] = trial.status != sim::SeaStatus::ok;
+    });
+    for (std::size_t s = 0; s < m; ++s)
+      if (failed[s]) e.failed_ids.push_back(outcomes_[ok_[s]].id);
+    trials_ += static_cast<long>(m);
+    return e;
+  }
+  long trials() const { return trials_; }
+
+ private:
+  const StudyConfig& config_;
+  const std::vector<SampleOutcome>& outcomes_;
+  const std::vector<int>& ok_;
+  mutable std::atomic<long> trials_{0};
+};
+
+// The statistic without the failed runs decides otherwise than with them (docs/method.md §5 scores a failed
+// run holding its last position; the flag says whose runs decided the verdict).
+void flag_failed(LineEvaluation& e, Statistic statistic, double threshold, const std::vector<int>& ok_ids) {
+  e.decided_by_failed = false;
+  if (e.failed_ids.empty()) return;
+  std::vector<double> kept;
+  for (std::size_t s = 0, f = 0; s < ok_ids.size(); ++s) {
+    while (f < e.failed_ids.size() && e.failed_ids[f] < ok_ids[s]) ++f;
+    if (f < e.failed_ids.size() && e.failed_ids[f] == ok_ids[s]) continue;
+    kept.push_back(e.per_sample_rmse_m[s]);
+  }
+  const bool with = e.statistic_m <= threshold;
+  const bool without = kept.empty() ? !with : statistic_of(statistic, kept) <= threshold;
+  e.decided_by_failed = with != without;
+}
+
+// The round's lines: along x at every y value, then along y at every x value, each with its grid points.
+std::vector<FrontierLine> grid_lines(const RoundResult& round) {
+  std::vector<FrontierLine> lines;
+  const std::size_t nx = round.x_values.size(), ny = round.y_values.size();
+  const auto point = [&](std::size_t i, std::size_t j, double value) {
+    const GridPoint& g = round.grid[i * ny + j];
+    LineEvaluation e;
+    e.value = value;
+    e.statistic_m = g.statistic_m;
+    e.per_sample_rmse_m = g.per_sample_rmse_m;
+    e.failed_ids = g.failed_ids;
+    e.on_grid = true;
+    return e;
+  };
+  for (std::size_t j = 0; j < ny; ++j) {
+    FrontierLine line;
+    line.param = round.spec.x.param;
+    line.fixed_param = round.spec.y.param;
+    line.fixed_value = round.y_values[j];
+    line.fixed_index = static_cast<int>(j);
+    for (std::size_t i = 0; i < nx; ++i) line.points.push_back(point(i, j, round.x_values[i]));
+    lines.push_back(std::move(line));
+  }
+  for (std::size_t i = 0; i < nx; ++i) {
+    FrontierLine line;
+    line.param = round.spec.y.param;
+    line.fixed_param = round.spec.x.param;
+    line.fixed_value = round.x_values[i];
+    line.fixed_index = static_cast<int>(i);
+    for (std::size_t j = 0; j < ny; ++j) line.points.push_back(point(i, j, round.y_values[j]));
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+std::array<double, 4> values_on(const RoundResult& round, const FrontierLine& line, double v) {
+  std::array<double, 4> values{};
+  for (const FixedValue& f : round.spec.fixed) values[static_cast<int>(f.param)] = f.value.value;
+  values[static_cast<int>(line.fixed_param)] = line.fixed_value;
+  values[static_cast<int>(line.param)] = v;
+  return values;
+}
+
+void sort_points(FrontierLine& line) {
+  std::stable_sort(line.points.begin(), line.points.end(),
+                   [](const LineEvaluation& a, const LineEvaluation& b) { return a.value < b.value; });
+}
+
+// Brackets every line on its grid points and refines its crossing by new SEA runs (lines in parallel; each
+// line's runs are sequential, so the result does not depend on the schedule).
+void find_frontier(RoundResult& round, const StudyConfig& config, const PointEvaluator& evaluate) {
+  const Statistic statistic = round.spec.criterion.statistic;
+  const double threshold = round.requirement.threshold_m;
+  round.frontier = grid_lines(round);
+  tbb::parallel_for(std::size_t{0}, round.frontier.size(), [&](std::size_t l) {
+    FrontierLine& line = round.frontier[l];
+    const Demanding d = config.demanding[static_cast<int>(line.param)];
+    std::vector<double> stat;
+    for (const LineEvaluation& p : line.points) stat.push_back(p.statistic_m);
+    const Bracket b = find_bracket(stat, threshold, d);
+    line.status = b.status;
+    line.sign_changes = b.sign_changes;
+    if (b.status == LineStatus::holds_everywhere) {
+      line.crossing = line.grid_holding = line.grid_failing = line.points[b.holding].value;
+    } else if (line.refined()) {
+      line.grid_holding = line.points[b.holding].value;
+      line.grid_failing = line.points[b.failing].value;
+      std::vector<LineEvaluation> runs;
+      const auto statistic_at = [&](double v) {
+        LineEvaluation e = evaluate(values_on(round, line, v));
+        e.value = v;
+        e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
+        runs.push_back(std::move(e));
+        return runs.back().statistic_m;
+      };
+      const Crossing c = refine_crossing(statistic_at, line.grid_holding, stat[b.holding], line.grid_failing,
+                                         stat[b.failing], threshold, config.frontier);
+      line.crossing = c.value;
+      line.converged = c.converged;
+      line.refine_evaluations = c.evaluations;
+      for (LineEvaluation& e : runs) line.points.push_back(std::move(e));
+      sort_points(line);
+    }
+  });
+}
+
+// Adds SEA runs at each refined line's first-pass interval ends where no evaluated point is near, so that the
+// interpolation the bootstrap uses is anchored where its percentiles fall.
+void support_interval_ends(RoundResult& round, const PointEvaluator& evaluate) {
+  const Statistic statistic = round.spec.criterion.statistic;
+  tbb::parallel_for(std::size_t{0}, round.frontier.size(), [&](std::size_t l) {
+    FrontierLine& line = round.frontier[l];
+    if (!line.refined() || std::isnan(line.ci95_lo)) return;
+    const double width = line.ci95_hi - line.ci95_lo;
+    const double lo = line.points.front().value, hi = line.points.back().value;
+    for (double v : {line.ci95_lo, line.ci95_hi}) {
+      if (!(v > lo && v < hi)) continue;
+      bool near = false;
+      for (const LineEvaluation& p : line.points) near = near || std::fabs(p.value - v) <= 0.1 * width;
+      if (near) continue;
+      LineEvaluation e = evaluate(values_on(round, line, v));
+      e.value = v;
+      e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
+      line.points.push_back(std::move(e));
+      ++line.refine_evaluations;
+    }
+    sort_points(line);
+  });
+}
+
+void bootstrap_round(RoundResult& round, const StudyConfig& config, const Resamples& resamples) {
+  const Criterion& c = round.spec.criterion;
+  round.bootstrap_thresholds_m.assign(static_cast<std::size_t>(resamples.b), round.requirement.threshold_m);
+  if (c.kind == Criterion::Kind::reduction_min) {
+    for (int b = 0; b < resamples.b; ++b)
+      round.bootstrap_thresholds_m[b] =
+          (1.0 - c.value) * resampled_statistic(c.statistic, round.reference_per_sample_rmse_m, resamples.of(b));
+  }
+  for (FrontierLine& line : round.frontier) {
+    if (!line.refined()) continue;
+    bootstrap_line(line, c.statistic, config.demanding[static_cast<int>(line.param)], round.bootstrap_thresholds_m,
+                   resamples);
+  }
+}
+
+// The relative criterion's reference: explicit, an earlier round's, or this round's least demanding corner.
+void set_reference(RoundResult& round, const std::vector<RoundResult>& done, const StudyConfig& config,
+                   const PointEvaluator& evaluate) {
+  const Criterion& c = round.spec.criterion;
+  const std::size_t ny = round.y_values.size();
+  const auto least = [&](const Axis& a, const std::vector<double>& values) {
+    return config.demanding[static_cast<int>(a.param)] == Demanding::higher ? std::size_t{0} : values.size() - 1;
+  };
+  const bool explicit_reference = std::any_of(c.reference.begin(), c.reference.end(), [](auto v) { return v.has_value(); });
+  if (explicit_reference) {
+    std::array<double, 4> v{};
+    for (const FixedValue& f : round.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
+    v[static_cast<int>(round.spec.x.param)] = round.x_values[least(round.spec.x, round.x_values)];
+    v[static_cast<int>(round.spec.y.param)] = round.y_values[least(round.spec.y, round.y_values)];
+    for (SeaParam p : kSeaParams)
+      if (c.reference[static_cast<int>(p)]) v[static_cast<int>(p)] = *c.reference[static_cast<int>(p)];
+    round.reference_values = v;
+    for (const GridPoint& g : round.grid)
+      if (g.values == v) round.reference_per_sample_rmse_m = g.per_sample_rmse_m;
+    if (round.reference_per_sample_rmse_m.empty() && !round.grid.empty() && !round.grid.front().per_sample_rmse_m.empty()) {
+      sea_params(v).validate("rounds." + round.spec.name + ".criterion.reference");
+      round.reference_per_sample_rmse_m = evaluate(v).per_sample_rmse_m;
+      round.reference_evaluated = true;
+    }
+  } else if (const RoundResult* base = c.round.empty() ? nullptr : find_round(done, c.round)) {
+    round.reference_values = base->reference_values;
+    round.reference_per_sample_rmse_m = base->reference_per_sample_rmse_m;
+  } else {
+    const GridPoint& g = round.grid[least(round.spec.x, round.x_values) * ny + least(round.spec.y, round.y_values)];
+    round.reference_values = g.values;
+    round.reference_per_sample_rmse_m = g.per_sample_rmse_m;
+  }
+}
+
 }  // namespace
+
+std::optional<double> round_value(const RoundResult& round, SeaParam param, ValueUse use) {
+  if (!round.ran || round.point.line < 0) return std::nullopt;
+  const FrontierLine& line = round.frontier[static_cast<std::size_t>(round.point.line)];
+  if (line.param == param && use != ValueUse::fixed && line.refined())
+    return use == ValueUse::least_demanding_end ? line.grid_failing : line.grid_holding;
+  return round.point.values[static_cast<int>(param)];
+}
+
+const RoundResult* requirement_round(const StudyResult& result, SeaParam param) {
+  for (auto r = result.rounds.rbegin(); r != result.rounds.rend(); ++r) {
+    if (r->spec.lookup || !r->ran || r->point.line < 0) continue;
+    if (r->spec.x.param == param || r->spec.y.param == param) return &*r;
+  }
+  return nullptr;
+}
 
 StageClock::StageClock(std::string stage)
     : stage_(std::move(stage)), wall_start_(std::chrono::steady_clock::now()), cpu_start_(std::clock()) {}
@@ -168,14 +393,21 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       m.peak_power_w[j] = std::max(m.peak_power_w[j], e.peak_power_w[j]);
     }
   }
-  std::vector<int> ok_ids;
+  std::vector<int>& ok_ids = result.ok_ids;
   for (int k : ok) ok_ids.push_back(result.outcomes[k].id);
+  const std::size_t m = ok.size();
+  const PointEvaluator evaluate(config, result.outcomes, ok);
+  const int resample_count = m > 0 ? config.frontier.bootstrap_resamples : 0;
+  const Resamples resamples =
+      draw_resamples(resample_count, static_cast<int>(m), bootstrap_seed(config));
 
   // Stage 4 and 5: the rounds, in order, each resolved against the ones before.
-  for (const RoundSpec& spec : config.rounds) {
+  for (std::size_t index = 0; index < config.rounds.size(); ++index) {
+    const RoundSpec& spec = config.rounds[index];
     RoundResult round;
     round.spec = spec;
-    round.skipped_because = resolve(round.spec, result.rounds);
+    round.spec.lookup = is_lookup(config.rounds, index);
+    round.skipped_because = resolve(round.spec, result.rounds, config.demanding);
     if (!round.skipped_because.empty()) {
       result.rounds.push_back(std::move(round));
       continue;
@@ -193,7 +425,6 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       for (const FixedValue& f : round.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
       sea_params(v).validate("rounds." + spec.name);
     }
-    const std::size_t m = ok.size();
     std::vector<double> rmse(points * m, 0.0);
     std::vector<char> failed(points * m, 0);
     parallel_indexed("round " + spec.name, static_cast<long>(points * m), options, [&](long t) {
@@ -205,30 +436,55 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       rmse[t] = trial.rmse_m;
       failed[t] = trial.status != sim::SeaStatus::ok;
     });
-    std::vector<double> pooled(points);
+    const Criterion& criterion = round.spec.criterion;
+    std::vector<double> statistic(points);
     for (std::size_t p = 0; p < points; ++p) {
       GridPoint& g = round.grid[p];
       const std::vector<double> per_sample(rmse.begin() + p * m, rmse.begin() + (p + 1) * m);
-      g.n_failed = static_cast<int>(std::count(failed.begin() + p * m, failed.begin() + (p + 1) * m, 1));
+      for (std::size_t s = 0; s < m; ++s)
+        if (failed[p * m + s]) g.failed_ids.push_back(ok_ids[s]);
+      g.n_failed = static_cast<int>(g.failed_ids.size());
       g.n_ok = static_cast<int>(m) - g.n_failed;
       pool_rmse(per_sample, ok_ids, g);
       g.per_sample_rmse_m = per_sample;
-      pooled[p] = m == 0 ? NAN : g.rmse_m;
+      g.statistic_m = criterion.statistic == Statistic::pooled ? g.rmse_m
+                      : criterion.statistic == Statistic::p95  ? g.rmse_p95_m
+                                                               : g.rmse_max_m;
+      statistic[p] = m == 0 ? NAN : g.statistic_m;
+    }
+    result.timings.push_back(round_clock.stop(static_cast<long>(points * m)));
+
+    // Stage 5: the threshold, the grid corners, the frontier, its requirement point and its uncertainty.
+    StageClock frontier_clock("round " + spec.name + " frontier");
+    const long trials_before = evaluate.trials();
+    double threshold = criterion.value;
+    double reference = 0.0;
+    if (criterion.kind == Criterion::Kind::reduction_min) {
+      set_reference(round, result.rounds, config, evaluate);
+      reference = m == 0 ? NAN : statistic_of(criterion.statistic, round.reference_per_sample_rmse_m);
+      threshold = (1.0 - criterion.value) * reference;
     }
     const Demanding dx = config.demanding[static_cast<int>(round.spec.x.param)];
     const Demanding dy = config.demanding[static_cast<int>(round.spec.y.param)];
-    double threshold = round.spec.criterion.value;
-    double reference = 0.0;
-    if (round.spec.criterion.kind == Criterion::Kind::reduction_min) {
-      reference = least_demanding_rmse(round.x_values, round.y_values, pooled, dx, dy);
-      if (const RoundResult* base = find_round(result.rounds, round.spec.criterion.round)) {
-        reference = base->requirement.reference_rmse_m;
-      }
-      threshold = (1.0 - round.spec.criterion.value) * reference;
-    }
-    round.requirement = find_requirement(round.x_values, round.y_values, pooled, dx, dy, threshold);
+    round.requirement = find_requirement(round.x_values, round.y_values, statistic, dx, dy, threshold);
     round.requirement.reference_rmse_m = reference;
-    result.timings.push_back(round_clock.stop(static_cast<long>(points * m)));
+    if (m > 0) {
+      find_frontier(round, config, evaluate);
+      if (resamples.b > 0) {
+        bootstrap_round(round, config, resamples);
+        support_interval_ends(round, evaluate);
+        bootstrap_round(round, config, resamples);
+      }
+      for (FrontierLine& line : round.frontier)
+        for (LineEvaluation& e : line.points) flag_failed(e, criterion.statistic, threshold, ok_ids);
+      std::array<double, 4> fixed{};
+      for (const FixedValue& f : round.spec.fixed) fixed[static_cast<int>(f.param)] = f.value.value;
+      round.point = choose_requirement_point(round.frontier, round.spec.x.param, round.x_values.front(),
+                                             round.x_values.back(), round.spec.y.param, round.y_values.front(),
+                                             round.y_values.back(), fixed, config.demanding);
+    }
+    result.timings.push_back(frontier_clock.stop(evaluate.trials() - trials_before));
+    if (options.progress) options.progress("round " + spec.name + " frontier", 1, 1);
     result.rounds.push_back(std::move(round));
   }
   return result;

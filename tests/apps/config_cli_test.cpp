@@ -155,7 +155,7 @@ TEST_F(ConfigCli, EveryResultFileIsByteIdenticalForAnyThreadCount) {
     }
     ++compared;
   }
-  EXPECT_EQ(compared, 9);  // samples, two rounds, requirements, config, manifest, two figure data, report
+  EXPECT_EQ(compared, 11);  // samples, two rounds and their frontiers, requirements, config, manifest, two figure data, report
   const auto counts = nlohmann::json::parse(read(runs[0] / "manifest.json")).at("counts");
   EXPECT_GE(counts.at("leg").value("ok", 0), 3) << counts;
 }

@@ -314,7 +314,7 @@ TEST(TrialCli, HelpNamesTheOptionsAndUnits) {
   const seareq::test::RunResult run = run_seareq("trial --help");
   EXPECT_EQ(run.status, 0);
   for (const char* text : {"--l0", "--theta0-deg", "--min-fold-deg", "--posture", "--knee", "--trajectory", "--sea",
-                           "--sea-initial", "wn_hz=W,xi=X,ks=K,rho=R", "[m]", "[m/s]", "[deg]"}) {
+                           "--sea-initial", "omega_n_hz=W,xi=X,ks=K,rho=R", "wn_hz", "[m]", "[m/s]", "[deg]"}) {
     EXPECT_NE(run.out.find(text), std::string::npos) << text;
   }
 }

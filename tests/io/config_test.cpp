@@ -30,7 +30,7 @@ TEST(Config, EmptyFileIsThePaperStudy) {
   EXPECT_EQ(c.leg.chain.gravity_coefficient, paper.gravity_coefficient);
   EXPECT_EQ(c.sampling.n, 300);
   EXPECT_EQ(c.sampling.seed, 1);
-  ASSERT_EQ(c.rounds.size(), 3u);
+  ASSERT_EQ(c.rounds.size(), 4u);
   EXPECT_EQ(c.rounds[1].x.min.from_round, "I");
   EXPECT_EQ(c.output_dir, "seareq-out/paper");
 }

@@ -80,7 +80,9 @@ TEST(StudyGolden, SmallStudyMatchesTheGoldenFiles) {
   fs::remove_all(out);
   write_results(study::run_study(test::small_paper_study(20)), out);
   const fs::path golden = fs::path(SEAREQ_TEST_DATA_DIR) / "golden" / "small";
-  const std::vector<std::string> files{"samples.csv", "round-I.csv", "round-II.csv", "round-III.csv",
+  const std::vector<std::string> files{"samples.csv",          "round-I.csv",          "round-II.csv",
+                                       "round-III.csv",        "round-IV.csv",         "round-I-frontier.csv",
+                                       "round-II-frontier.csv", "round-III-frontier.csv", "round-IV-frontier.csv",
                                        "requirements.json"};
   if (std::getenv("SEAREQ_UPDATE_GOLDEN") != nullptr) {
     fs::create_directories(golden);
@@ -106,7 +108,7 @@ TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
   const auto samples = lines_of(read_file(out / "samples.csv"));
   ASSERT_EQ(samples.size(), 301u);
   EXPECT_EQ(samples[0],
-            "id,l0,u,v,theta0_deg,slip_status,k_opt,stance_time,r_min,vaulting,leg_status,"
+            "id,l0_m,u_m_s,v_m_s,theta0_deg,slip_status,k_opt_n_per_m,stance_time_s,r_min_m,vaulting,leg_status,"
             "peak_torque_ankle_nm,peak_torque_knee_nm,peak_torque_hip_nm");
   const nlohmann::json req = nlohmann::json::parse(read_file(out / "requirements.json"));
   EXPECT_EQ(req["counts"]["samples"], 300);
@@ -120,11 +122,35 @@ TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
   const double reachable = req["counts"]["leg_ok_fraction"].get<double>();
   EXPECT_GT(reachable, 0.2);
   EXPECT_LT(reachable, 0.34);
-  for (const char* round : {"I", "II", "III"}) {
+  for (const char* round : {"I", "II", "III", "IV"}) {
     const auto lines = lines_of(read_file(out / (std::string("round-") + round + ".csv")));
     ASSERT_EQ(lines.size(), 26u) << round;
     EXPECT_EQ(lines[0], "omega_n_hz,xi,ks,rho,rmse_m,rmse_max_m,rmse_p95_m,n_ok,n_failed,worst_ids");
+    const auto frontier = lines_of(read_file(out / (std::string("round-") + round + "-frontier.csv")));
+    ASSERT_EQ(frontier.size(), 11u) << round;  // 5 lines along each swept parameter
+    EXPECT_EQ(frontier[0],
+              "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status,grid_holding,grid_failing,sign_changes,"
+              "evaluations,converged,bootstrap_undetermined,failed_decided");
   }
+  // Issue 11: the ωn bound is a refined crossing strictly inside the grid cell [35, 47.5] Hz, with a bootstrap
+  // interval that contains it, and every number of the statement is conditioned.
+  const auto& wn = req["requirements"]["omega_n_hz"];
+  const double bound = wn["min"].get<double>();
+  EXPECT_GT(bound, 35.0);
+  EXPECT_LT(bound, 47.5);
+  EXPECT_FALSE(wn["edge"].get<bool>());
+  EXPECT_TRUE(wn["refined"].get<bool>());
+  ASSERT_TRUE(wn["ci95"].is_array());
+  EXPECT_LT(wn["ci95"][0].get<double>(), bound);
+  EXPECT_GT(wn["ci95"][1].get<double>(), bound);
+  EXPECT_EQ(wn["at"]["ks"], 100.0);
+  EXPECT_EQ(wn["at"]["rho"], 5.0);
+  ASSERT_TRUE(wn["bandwidth_ci95"].is_array());
+  const std::string statement = req["statement"].get<std::string>();
+  EXPECT_NE(statement.find("— at Ks = 100 N·m/rad, ρ = 5 1/s"), std::string::npos) << statement;
+  EXPECT_EQ(statement.find("ξ ≥ 0.3"), std::string::npos) << statement;  // a grid edge is never a bound
+  ASSERT_EQ(req["lookup"].size(), 1u);
+  EXPECT_EQ(req["lookup"][0]["round"], "IV");
   for (const char* p : {"omega_n_hz", "xi", "ks", "rho"}) EXPECT_TRUE(req["requirements"].contains(p)) << p;
   EXPECT_TRUE(req["requirements"]["omega_n_hz"].contains("bandwidth_hz_min"));
   // docs/method.md §6's expected shape: RMSE(35 Hz)/RMSE(10 Hz) ≈ 0.10 and RMSE(47.5 Hz)/RMSE(10 Hz) ≈ 0.06 at ξ = 0.3.

@@ -42,7 +42,7 @@ fs::path synthetic_dir(const std::string& name) {
   "counts": {"samples": 3, "slip": {"ok": 2, "no_symmetric_k": 1}, "leg": {"ok": 1, "unreachable": 1}, "vaulting": 0}
 })");
   write(dir / "samples.csv",
-        "id,l0,u,v,theta0_deg,slip_status,k_opt,stance_time,r_min,vaulting,leg_status,peak_torque_ankle_nm,"
+        "id,l0_m,u_m_s,v_m_s,theta0_deg,slip_status,k_opt_n_per_m,stance_time_s,r_min_m,vaulting,leg_status,peak_torque_ankle_nm,"
         "peak_torque_knee_nm,peak_torque_hip_nm\n"
         "1,0.35,2,0.1,40,ok,5000,0.2,0.3,false,ok,1,2,3\n"
         "2,0.38,2.5,-1,37,ok,4000,0.2,0.3,false,unreachable,,,\n"

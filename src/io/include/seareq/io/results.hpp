@@ -1,9 +1,11 @@
 #pragma once
-// The study's result files (issue 5): samples.csv, round-<name>.csv per round, requirements.json, and the
+// The study's result files (issue 5): samples.csv, round-<name>.csv and round-<name>-frontier.csv per round,
+// requirements.json, and the
 // summary printed at the end of a run. Every file is written to a temporary name and renamed into place, so
 // an interrupted run never leaves a truncated file that looks complete.
 
 #include <filesystem>
+#include <array>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -14,22 +16,44 @@
 
 namespace seareq::io {
 
-// The final requirement on one SEA parameter: the latest round that swept it and chose a corner.
+// The final requirement on one SEA parameter, from the latest non-lookup round that swept it and found a
+// requirement point (the least demanding point of its frontier, docs/method.md §6).
 struct ParameterRequirement {
-  study::SeaParam param;
-  study::Demanding direction;
-  double bound;                 // config units (Hz for ωn)
+  study::SeaParam param = study::SeaParam::omega_n;
+  study::Demanding direction = study::Demanding::higher;
+  double bound = 0.0;           // config units (Hz for ωn): the refined crossing, or the grid value of the point
   std::string round;
   std::optional<double> bandwidth_hz;  // ωn only: the −3 dB torque bandwidth at (ωn*, ξ*)
+  double grid = 0.0;            // the grid value it came from (the bracket's holding side for a crossing)
+  bool refined = false;         // a crossing refined on this parameter's line (else the line's grid value)
+  bool edge = false;            // at the grid's least demanding end: no requirement within the range
+  std::array<double, 4> at{};   // the requirement point (this parameter's entry is `bound`)
+  std::optional<std::array<double, 2>> ci95;            // refined only, with the bootstrap on
+  std::optional<std::array<double, 2>> bandwidth_ci95;  // ωn refined only
+  std::optional<double> bound_for_any;  // refined only: the bound over every grid value of the other parameter
 };
 std::vector<ParameterRequirement> final_requirements(const study::StudyResult& result);
 
-// "ωn ≥ 35 Hz (bandwidth ≥ 69.5 Hz), ξ ≥ 0.65, Ks ≤ 100 N·m/rad, ρ ≤ 5 1/s", or a statement of what was not found.
+// Per non-lookup round that sets a final requirement: "ωn ≥ 46.5 Hz [45.9, 47.1] (bandwidth ≥ 76.8 Hz) for
+// any ξ in [0.3, 1] — at Ks = 100 N·m/rad, ρ = 5 1/s", joined by "; ", then what was not found. An edge is
+// never printed as a bound: "no bound on Ks within [10, 500] N·m/rad".
 std::string requirement_statement(const study::StudyResult& result);
+
+// Per lookup round: "round IV: ωn ≥ 15.2 Hz [..] at Ks = 10 N·m/rad, ... (ξ = 0.3, ρ = 10 1/s)".
+std::string lookup_statement(const study::RoundResult& round, const std::array<study::Demanding, 4>& demanding);
 
 nlohmann::json requirements_json(const study::StudyResult& result);
 void write_samples_csv(std::ostream& out, const study::StudyResult& result);
 void write_round_csv(std::ostream& out, const study::RoundResult& round);
+// round-<name>-frontier.csv, one row per grid line (lines along x at every y value, then along y at every x):
+//   fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status,grid_holding,grid_failing,sign_changes,
+//   evaluations,converged,bootstrap_undetermined,failed_decided
+// crossing: the refined value (status crossed or crossed_more_than_once), the least demanding end
+// (holds_everywhere: no bound within the range) or empty (holds_nowhere); ci95_lo/hi: the 95 % percentile
+// bootstrap interval of a refined crossing (else empty); grid_holding/grid_failing: the bracket's grid values;
+// evaluations: SEA points run to refine it; failed_decided: the line's points whose verdict failed SEA runs
+// decide, as "value:id id ..." joined by ";" (empty when none). Parameters in config units.
+void write_frontier_csv(std::ostream& out, const study::RoundResult& round);
 
 // Writes every result file into dir (created if needed).
 void write_results(const study::StudyResult& result, const std::filesystem::path& dir);

@@ -25,12 +25,13 @@ struct ResultChanges {
   double slip_stance_time = 0.0;
   double leg_stance_time = 0.0;
   double peak_torque = 0.0;       // the ideal leg's, over all joints
-  double rmse = 0.0;              // per sample, at every grid point of every round
+  double rmse = 0.0;              // per sample, at every grid point of every round whose grid is the same
+  double crossing = 0.0;          // every refined frontier crossing
   double rmse_abs_m = 0.0;        // the largest absolute change of a per-sample RMSE
   double worst_rmse_m = 0.0;      // the reference RMSE where the relative change was largest ...
   std::string worst_rmse_where;   // ... and where: "round III, ωn 47.5 Hz, ξ 0.3, Ks 10, ρ 1, sample id 206"
   bool same_statuses = true;      // every sample's SLIP and leg status, every grid point's failure count
-  bool same_requirements = true;  // every round's grid and chosen corner
+  bool same_requirements = true;  // every round's line statuses and requirement point's line
 };
 
 ResultChanges compare_results(const StudyResult& result, const StudyResult& reference);

@@ -25,7 +25,12 @@ std::string_view key_of(SeaParam p);  // "omega_n_hz", "xi", "ks", "rho"
 std::optional<SeaParam> parse_sea_param(std::string_view key);
 
 // A number given literally or taken from an earlier round's requirement on the same parameter
-// (from_round non-empty; `value` is then filled in when that round has run).
+// (from_round non-empty; `value` is then filled in when that round has run). What an earlier round gives:
+//   - as a fixed value: its requirement point's value of the parameter (the refined crossing when the parameter
+//     is the one it bounds, else the grid line or fixed value the point lies on);
+//   - as an axis end: for the parameter it bounds, the grid value of the crossing's bracket on that end's side
+//     (the least demanding end takes the failing grid neighbour, the most demanding end the holding one), so
+//     the refining round's range contains the crossing; otherwise the value as for a fixed value.
 struct ValueSource {
   double value = 0.0;        // in the config's units (Hz for omega_n)
   std::string from_round;    // "" for a literal
@@ -42,15 +47,26 @@ struct FixedValue {
   ValueSource value;
 };
 
-// docs/method.md §6. rmse_max: RMSE ≤ value (m). reduction_min: RMSE ≤ (1 − value)·RMSE at the least demanding corner
-// of this round's grid, or of round `round`'s grid when given (a refining round keeps the first round's
-// reference: measured against its own, already good, corner the paper's 93.9 % could never be met).
-// rmse_of_round: RMSE ≤ the pooled RMSE at the chosen corner of round `round` ("no worse than before").
+// The statistic of the per-sample RMSEs at one SEA point that a criterion bounds (docs/method.md §6):
+// pooled is Eq. 11, sqrt(mean of squares); p95 the 95th percentile (linear interpolation); max the worst sample.
+enum class Statistic { pooled, p95, max };
+std::string_view to_string(Statistic s);
+
+// docs/method.md §6. rmse_max ("rmse_m"; "rmse_max_m" is the old name): statistic ≤ value (m).
+// reduction_min: statistic ≤ (1 − value)·statistic at the reference point: `reference` when any of its entries
+// is set (unset swept entries take the round's least demanding end, unset fixed ones the round's fixed value;
+// evaluated by its own SEA runs when not on the grid), else the least demanding corner of this round's grid,
+// or round `round`'s reference when given (a refining round keeps the first round's reference: measured against
+// its own, already good, corner the paper's 93.9 % could never be met).
+// rmse_of_round: statistic ≤ the threshold round `round` held its requirement to ("no worse than before": its
+// requirement point sits on its frontier, where the statistic equals that threshold).
 struct Criterion {
   enum class Kind { rmse_max, reduction_min, rmse_of_round };
   Kind kind = Kind::reduction_min;
   double value = 0.939;
   std::string round;
+  Statistic statistic = Statistic::pooled;
+  std::array<std::optional<double>, 4> reference{};  // per SeaParam, config units; all unset: the default
 };
 std::string_view to_string(Criterion::Kind kind);
 
@@ -59,11 +75,28 @@ struct RoundSpec {
   Axis x, y;                       // the swept pair
   std::array<FixedValue, 2> fixed; // the other two
   Criterion criterion;
+  // A lookup round maps a trade-off (its frontier, e.g. ωn_min as a function of Ks) and sets no final
+  // requirement: the study's requirement on a parameter comes from the latest non-lookup round sweeping it.
+  // Besides this flag, a round is a lookup when both its swept parameters were swept by earlier rounds and
+  // both its fixed values are taken from earlier rounds (it only re-maps requirements already set; see
+  // is_lookup), as the paper study's round IV.
+  bool lookup = false;
 };
+
+// The flag, or the structural rule above, for round `index` of `rounds`.
+bool is_lookup(const std::vector<RoundSpec>& rounds, std::size_t index);
 
 // Which way each parameter is harder to build (docs/method.md §6): ωn, ξ higher; Ks, ρ lower.
 enum class Demanding { higher, lower };
 std::string_view to_string(Demanding d);
+
+// How frontiers are refined and their uncertainty estimated (docs/method.md §6).
+struct FrontierOptions {
+  double rel_tol = 1e-4;         // TOMS 748 stops when the bracket is this narrow relative to the crossing
+  int max_evaluations = 40;      // per crossing; a bracket not narrowed by then is reported as it stands
+  int bootstrap_resamples = 1000;  // B of the percentile bootstrap; 0 turns it off (ci95 then absent)
+  long long bootstrap_seed = 0;  // 0: derived from sampling.seed
+};
 
 struct StudyConfig {
   sim::LegSetup leg{};                     // robot, posture, controller gains, tolerances, rmse_points
@@ -75,10 +108,12 @@ struct StudyConfig {
   bool ideal_actuators_in_rounds = false;  // diagnostic: every round must then give RMSE 0
   std::vector<RoundSpec> rounds;
   std::array<Demanding, 4> demanding{Demanding::higher, Demanding::higher, Demanding::lower, Demanding::lower};
+  FrontierOptions frontier{};
   std::string output_dir = "seareq-out/paper";
 };
 
-// The paper's study (docs/method.md §5–6): Table 1 box, N = 300 IHS (seed 1, D = 5), rounds I–III.
+// The paper's study (docs/method.md §5–6): Table 1 box, N = 300 IHS (seed 1, D = 5), rounds I–III, and the
+// lookup round IV (ωn × Ks at the required ξ and ρ, beyond the paper).
 StudyConfig paper_study();
 
 // Checks what the io layer cannot (round references); throws InputError naming the key.

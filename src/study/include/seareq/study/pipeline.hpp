@@ -9,11 +9,13 @@
 #include <ctime>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "seareq/sampling/draw.hpp"
 #include "seareq/study/config.hpp"
+#include "seareq/study/frontier.hpp"
 #include "seareq/study/requirements.hpp"
 
 namespace seareq::study {
@@ -31,10 +33,12 @@ struct GridPoint {
   double rmse_m = 0.0;             // sqrt(mean over samples of the per-sample mean squared error)
   double rmse_max_m = 0.0;         // largest per-sample RMSE
   double rmse_p95_m = 0.0;         // 95th percentile of the per-sample RMSE (linear interpolation)
+  double statistic_m = 0.0;        // the round criterion's statistic (one of the three above)
   int n_ok = 0;                    // samples whose SEA run completed
   int n_failed = 0;                // samples whose SEA run failed (scored holding their last position)
   std::vector<int> worst_ids;      // up to 3 sample ids, worst first
   std::vector<double> per_sample_rmse_m;  // in the order of the stage-3 ok samples (ascending id)
+  std::vector<int> failed_ids;     // samples whose SEA run failed here, ascending
 };
 
 struct RoundResult {
@@ -43,7 +47,16 @@ struct RoundResult {
   std::string skipped_because;     // when !ran: an earlier round it depends on had no admissible corner
   std::vector<double> x_values, y_values;
   std::vector<GridPoint> grid;     // x-major: index i·ny + j
+  // Grid corners (docs/method.md §6's corner rule, kept for the report's heat maps): threshold_m is the
+  // criterion as a bound on the statistic, reference_rmse_m the reference point's statistic (relative only).
   RequirementResult requirement;
+  // The relative criterion's reference point (also for criteria that copy it from an earlier round).
+  std::array<double, 4> reference_values{};
+  std::vector<double> reference_per_sample_rmse_m;
+  bool reference_evaluated = false;  // true: its own SEA runs (not a grid point of this round)
+  std::vector<FrontierLine> frontier;  // lines along x (one per y value), then along y (one per x value)
+  RequirementPoint point;              // the least demanding point of the frontier
+  std::vector<double> bootstrap_thresholds_m;  // per resample (the relative threshold recomputed)
 };
 
 struct JointEnvelopes {  // over all stage-3 ok samples, joints ankle, knee, hip
@@ -78,6 +91,7 @@ struct StudyResult {
   JointEnvelopes envelopes;
   std::map<std::string, int> slip_counts, leg_counts;  // per status name
   int vaulting = 0;
+  std::vector<int> ok_ids;  // the stage-3 ok samples, ascending: the order of every per-sample vector
   std::vector<StageTiming> timings;
 };
 
@@ -91,6 +105,16 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options = {})
 
 // The SLIP touchdown of a sample of the box (order l0, u, v, theta0_deg).
 slip::SlipParams slip_params_of(const sampling::SampleSet& samples, int index, const sim::LegSetup& leg);
+
+// The requirement a finished round sets on `param` (config units): its requirement point's value, or empty
+// when it has none. As an axis end (least_demanding_end or !least_demanding_end), the parameter the point
+// bounds gives its bracket's grid value on that side instead (ValueSource).
+enum class ValueUse { fixed, least_demanding_end, most_demanding_end };
+std::optional<double> round_value(const RoundResult& round, SeaParam param, ValueUse use = ValueUse::fixed);
+
+// The round the final requirement on `param` comes from: the latest non-lookup round that ran, swept it and
+// found a requirement point; nullptr when none did.
+const RoundResult* requirement_round(const StudyResult& result, SeaParam param);
 
 // Pooled statistics of per-sample RMSEs (Eq. 11): fills rmse, max, p95, worst ids of `point`.
 void pool_rmse(const std::vector<double>& per_sample_rmse, const std::vector<int>& ids, GridPoint& point);

@@ -10,9 +10,13 @@
 namespace seareq::io {
 namespace {
 
-constexpr const char* kSeaAllowed = "wn_hz=W,xi=X,ks=K,rho=R with wn_hz > 0, xi > 0, ks >= 0, rho >= 0";
+constexpr const char* kSeaAllowed =
+    "omega_n_hz=W,xi=X,ks=K,rho=R with omega_n_hz > 0, xi > 0, ks >= 0, rho >= 0 (wn_hz: omega_n_hz)";
 
-bool is_sea_key(const std::string& key) { return key == "wn_hz" || key == "xi" || key == "ks" || key == "rho"; }
+bool is_sea_key(const std::string& key) { return key == "omega_n_hz" || key == "xi" || key == "ks" || key == "rho"; }
+
+// The config's key names; wn_hz is the older name of omega_n_hz, still accepted.
+std::string canonical_sea_key(const std::string& typed) { return typed == "wn_hz" ? "omega_n_hz" : typed; }
 
 void require(bool ok, const std::string& key, double value, const char* allowed) {
   if (!ok) throw InputError(key, format_number(value), allowed);
@@ -83,34 +87,40 @@ actuator::SeaParams parse_sea_spec(const std::string& spec) {
   while (std::getline(items, item, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw InputError("--sea", spec, kSeaAllowed);
-    const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
-    if (!is_sea_key(key)) throw InputError("--sea key '" + key + "'", spec, kSeaAllowed);
-    if (values.contains(key)) throw InputError("--sea " + key, spec, "each key given once");
+    const std::string typed = item.substr(0, eq), text = item.substr(eq + 1), key = canonical_sea_key(typed);
+    if (!is_sea_key(key)) throw InputError("--sea key '" + typed + "'", spec, kSeaAllowed);
+    if (values.contains(key)) throw InputError("--sea " + typed, spec, "each key given once");
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc{} || end != text.data() + text.size() || !std::isfinite(value))
-      throw InputError("--sea " + key, text.empty() ? "(empty)" : text, "a number");
+      throw InputError("--sea " + typed, text.empty() ? "(empty)" : text, "a number");
     values[key] = value;
   }
   return checked_sea_params(values, "--sea", spec);
 }
 
-actuator::SeaParams checked_sea_params(const std::map<std::string, double>& values, const std::string& flag,
+actuator::SeaParams checked_sea_params(const std::map<std::string, double>& given, const std::string& flag,
                                        const std::string& shown) {
+  std::map<std::string, double> values;
+  for (const auto& [typed, value] : given) {
+    const std::string key = canonical_sea_key(typed);
+    if (values.contains(key)) throw InputError(flag + " " + typed, shown, "each key given once (wn_hz is omega_n_hz)");
+    values[key] = value;
+  }
   for (const auto& [key, value] : values) {
     if (!is_sea_key(key)) throw InputError(flag + " key '" + key + "'", shown, kSeaAllowed);
     if (!std::isfinite(value)) throw InputError(flag + " " + key, format_number(value), "a number");
   }
-  for (const char* key : {"wn_hz", "xi", "ks", "rho"}) {
+  for (const char* key : {"omega_n_hz", "xi", "ks", "rho"}) {
     if (!values.contains(key)) throw InputError(flag + " " + std::string(key), "(missing)", kSeaAllowed);
   }
   // Ranges checked here so the message names the key the user typed (SeaParams::validate names its fields).
   auto check = [&](const char* key, bool ok, const char* range) { require(ok, flag + " " + key, values.at(key), range); };
-  check("wn_hz", values.at("wn_hz") > 0.0, "wn_hz > 0 Hz");
+  check("omega_n_hz", values.at("omega_n_hz") > 0.0, "omega_n_hz (wn_hz) > 0 Hz");
   check("xi", values.at("xi") > 0.0, "xi > 0");
   check("ks", values.at("ks") >= 0.0, "ks >= 0 N*m/rad");
   check("rho", values.at("rho") >= 0.0, "rho >= 0 1/s");
-  const actuator::SeaParams params{hz_to_rad_s(values.at("wn_hz")), values.at("xi"), values.at("ks"), values.at("rho")};
+  const actuator::SeaParams params{hz_to_rad_s(values.at("omega_n_hz")), values.at("xi"), values.at("ks"), values.at("rho")};
   params.validate(flag);
   return params;
 }

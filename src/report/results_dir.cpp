@@ -123,7 +123,7 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
   const auto csv = [&dir](const std::string& name, const std::vector<std::string>& required) {
     return parse_csv(read_text(dir / name), (dir / name).string(), required);
   };
-  data.samples = csv("samples.csv", {"id", "l0", "u", "v", "theta0_deg", "slip_status", "leg_status"});
+  data.samples = csv("samples.csv", {"id", "l0_m", "u_m_s", "v_m_s", "theta0_deg", "slip_status", "leg_status"});
   const nlohmann::json& counts = member(data.requirements, "counts", req_file);
   if (data.samples.rows.size() != member(counts, "samples", req_file).get<std::size_t>()) {
     std::string what = "has ";
@@ -132,7 +132,7 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
     throw InputError(message(data.samples.file, what));
   }
   for (std::size_t row = 0; row < data.samples.rows.size(); ++row)
-    for (const char* c : {"l0", "u", "v", "theta0_deg"}) data.samples.number(row, data.samples.column(c));
+    for (const char* c : {"l0_m", "u_m_s", "v_m_s", "theta0_deg"}) data.samples.number(row, data.samples.column(c));
   const std::vector<std::string> grid_columns{"omega_n_hz", "xi", "ks", "rho", "rmse_m"};
   for (const nlohmann::json& r : data.requirements.at("rounds")) {
     if (!member(r, "ran", req_file).get<bool>()) continue;

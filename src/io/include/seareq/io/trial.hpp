@@ -16,10 +16,11 @@
 
 namespace seareq::io {
 
-// Parses "wn_hz=W,xi=X,ks=K,rho=R" (all four keys, any order); throws InputError naming the bad part.
+// Parses "omega_n_hz=W,xi=X,ks=K,rho=R" (all four keys, any order; wn_hz is accepted for omega_n_hz); throws
+// InputError naming the bad part.
 actuator::SeaParams parse_sea_spec(const std::string& spec);
 
-// The checks of parse_sea_spec on values given by key (wn_hz [Hz], xi [-], ks [N·m/rad], rho [1/s]): every key
+// The checks of parse_sea_spec on values given by key (omega_n_hz or wn_hz [Hz], xi [-], ks [N·m/rad], rho [1/s]): every key
 // once, nothing else, each in range. `flag` starts each message ("--sea"), `shown` is the value it shows for a
 // missing or unknown key. Returns the parameters with ωn in rad/s.
 actuator::SeaParams checked_sea_params(const std::map<std::string, double>& values, const std::string& flag,

@@ -53,7 +53,7 @@ Criterion kinds (docs/method.md §6):
 - `reduction_min`: `value` in (0, 1) (default 0.939), RMSE ≤ (1 − value)·RMSE at the least demanding corner of
   this round's grid, or of round `round`'s grid when `round` names an earlier round.
 - `rmse_max_m`: `value` in (0, 1] metres (required), RMSE ≤ value; takes no `round`.
-- `rmse_of_round`: `round` (required, an earlier round): RMSE ≤ the pooled RMSE at that round's chosen corner;
+- `rmse_of_round`: `round` (required, an earlier round): RMSE ≤ the threshold that round held its requirement to;
   takes no `value`.
 
 Default: the paper's rounds I (Table 3), II (Table 4) and III (Table 5); see `examples/paper.toml`.)"},

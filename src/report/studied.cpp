@@ -39,7 +39,7 @@ std::string criterion_text(const study::Criterion& c) {
       return s.append(c.round.empty() ? std::string("itself") : c.round);
     }
     case study::Criterion::Kind::rmse_of_round:
-      return std::string("pooled RMSE ≤ the pooled RMSE at round ").append(c.round).append("'s chosen corner");
+      return std::string("pooled RMSE ≤ the threshold round ").append(c.round).append(" held its requirement to");
   }
   return "";
 }

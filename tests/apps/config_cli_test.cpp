@@ -77,7 +77,7 @@ TEST_F(ConfigCli, PaperExampleIsTheEmbeddedStudy) {
 TEST_F(ConfigCli, BadConfigExitsTwoWithOneLinePerProblemAndCreatesNothing) {
   const fs::path out = dir_ / "never";
   const fs::path file = write("bad.toml", "[robot]\nbody_mass_kg = -3.0\nwings = 2\n[slip.box]\nu_m_s = [3.0, 1.5]\n"
-                                          "[sampling]\nmethod = \"sobol\"\n[output]\ndir = \"" + out.string() + "\"\n");
+                                          "[sampling]\nmethod = \"halton\"\n[output]\ndir = \"" + out.string() + "\"\n");
   for (const std::string& extra : {std::string(), " -o '" + (dir_ / "never2").string() + "'"}) {
     const auto run = run_seareq("run '" + file.string() + "'" + extra);
     EXPECT_EQ(run.status, 2);
@@ -160,7 +160,7 @@ TEST_F(ConfigCli, EveryResultFileIsByteIdenticalForAnyThreadCount) {
     }
     ++compared;
   }
-  EXPECT_EQ(compared, 11);  // samples, two rounds and their frontiers, requirements, config, manifest, two figure data, report
+  EXPECT_EQ(compared, 12);  // samples, two rounds and their frontiers, requirements, config, manifest, two figure data, report, marker
   const auto counts = nlohmann::json::parse(read(runs[0] / "manifest.json")).at("counts");
   EXPECT_GE(counts.at("leg").value("ok", 0), 3) << counts;
 }

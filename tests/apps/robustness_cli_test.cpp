@@ -22,10 +22,15 @@ const std::string kLegOk = "--l0 0.363 --u 1.95 --v 0.08 --theta0-deg 35.9";  //
 
 // Every number of a JSON document is finite (JSON has no NaN; nlohmann writes one as null).
 void expect_no_null(const nlohmann::json& j, const std::string& where) {
-  if (j.is_null()) ADD_FAILURE() << where << " is null";
-  if (j.is_number()) EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
-  if (j.is_structured())
+  if (j.is_null()) {
+    ADD_FAILURE() << where << " is null";
+  }
+  if (j.is_number()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
+  }
+  if (j.is_structured()) {
     for (auto it = j.begin(); it != j.end(); ++it) expect_no_null(*it, where + "." + (j.is_object() ? it.key() : "[]"));
+  }
 }
 
 // A loop so stiff that the SEA leg needs millions of steps: the step budget ends it with a status, and the

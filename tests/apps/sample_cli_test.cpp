@@ -155,12 +155,12 @@ TEST(SampleCli, BadArgumentsPrintOneLineAndExitTwo) {
       {"--method ihs --n 30000 --dims 4 --seed 1", "23171"},
       {"--method ihs --n 10000 --dims 16 --seed 1 --duplication 1000", "--duplication: 1000 is not allowed; expected an integer in [1, 625]"},
       // Empty values are errors, never a default.
-      {"--method ihs --n '' --dims 2 --seed 1", "--n: \"\""},
-      {"--method ihs --n 10 --dims '' --seed 1", "--dims: \"\""},
-      {"--method ihs --n 10 --dims 2 --seed ''", "--seed: \"\""},
-      {"--method ihs --n 10 --dims 2 --seed 1 --duplication ''", "--duplication: \"\""},
-      {"--method '' --n 10 --dims 2 --seed 1", "--method: \"\""},
-      {"--method ihs --n 10 --dims 2 --seed 1 --format ''", "--format: \"\""},
+      {"--method ihs --n '' --dims 2 --seed 1", "--n: an empty value is not allowed"},
+      {"--method ihs --n 10 --dims '' --seed 1", "--dims: an empty value is not allowed"},
+      {"--method ihs --n 10 --dims 2 --seed ''", "--seed: an empty value is not allowed"},
+      {"--method ihs --n 10 --dims 2 --seed 1 --duplication ''", "--duplication: an empty value is not allowed"},
+      {"--method '' --n 10 --dims 2 --seed 1", "--method: an empty value is not allowed"},
+      {"--method ihs --n 10 --dims 2 --seed 1 --format ''", "--format: an empty value is not allowed"},
   };
   for (const Case& c : cases) {
     const RunResult run = run_sample(c.args, /*capture_stderr=*/true);

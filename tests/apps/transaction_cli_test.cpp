@@ -198,10 +198,10 @@ pid_t spawn(const std::vector<std::string>& args) {
 TEST_F(RunTransaction, SignalsStopTheRunPromptlyAndLeaveTheDirectoryAsItWas) {
   ASSERT_EQ(run(config("a.toml", 3, false)).status, 0);
   const auto before = snapshot(out_);
-  // A study of a few seconds (300 samples, a 6 × 6 round).
-  std::string big = "[sampling]\nn = 300\n[[rounds]]\nname = \"I\"\n"
-                    "x = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 6 }\n"
-                    "y = { param = \"xi\", min = 0.3, max = 1.0, points = 6 }\nfixed = { ks = 100.0, rho = 5.0 }\n";
+  // A study of several seconds even on an idle machine (3000 samples, a 20 × 20 round); it is stopped long before.
+  std::string big = "[sampling]\nn = 3000\n[[rounds]]\nname = \"I\"\n"
+                    "x = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 20 }\n"
+                    "y = { param = \"xi\", min = 0.3, max = 1.0, points = 20 }\nfixed = { ks = 100.0, rho = 5.0 }\n";
   const fs::path file = write("big.toml", big);
   for (int signal : {SIGTERM, SIGINT}) {
     SCOPED_TRACE(signal);

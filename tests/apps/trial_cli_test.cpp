@@ -342,7 +342,7 @@ TEST(TrialCli, BadArgumentsPrintOneLineNamingThemAndExitTwo) {
       {b + "--trajectory /nonexistent-dir/t.csv", {"--trajectory", "/nonexistent-dir/t.csv"}},
       // Malformed --sea values.
       {b + "--sea wn_hz=35,xi=0.65,ks=100", {"--sea", "rho", "missing"}},
-      {b + "--sea ''", {"--sea", "wn_hz", "missing"}},
+      {b + "--sea ''", {"--sea", "an empty value is not allowed"}},
       {b + "--sea wn_hz=35,xi=0.65,ks,rho=5", {"--sea"}},
       {b + "--sea wn_hz=35,xi=0.65,ks=,rho=5", {"--sea", "ks"}},
       {b + "--sea wn_hz=fast,xi=0.65,ks=100,rho=5", {"--sea", "wn_hz", "fast"}},

@@ -11,7 +11,10 @@ import seareq
 
 def without_comments(toml_text):
     """The TOML's lines that are not comments (`seareq config` may annotate its output with comments)."""
-    return [line for line in toml_text.splitlines() if not line.lstrip().startswith("#")]
+    lines = [line for line in toml_text.splitlines() if not line.lstrip().startswith("#")]
+    while lines and not lines[-1].strip():  # the blank line before the annotation
+        lines.pop()
+    return lines
 
 
 def cli_lines(stderr):
@@ -44,7 +47,7 @@ def test_to_toml_round_trips():
 
 def test_a_bad_file_raises_the_command_lines_messages(cli, tmp_path):
     path = tmp_path / "bad.toml"
-    path.write_text('[sampling]\nn = 0\nmethod = "sobol"\n\n[robot]\nmass = 3\n')
+    path.write_text('[sampling]\nn = 0\nmethod = "halton"\n\n[robot]\nmass = 3\n')
     out = cli("config", path)
     assert out.returncode == 2
     with pytest.raises(seareq.InputError) as error:

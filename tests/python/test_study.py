@@ -71,7 +71,7 @@ def test_without_pandas_tables_are_dicts_of_numpy_arrays(small, monkeypatch):
     frame = study.samples
     assert list(samples) == list(frame.columns)
     assert samples["id"].dtype == np.int64 and np.array_equal(samples["id"], frame["id"].to_numpy())
-    assert np.array_equal(samples["k_opt"], frame["k_opt"].to_numpy(), equal_nan=True)
+    assert np.array_equal(samples["k_opt_n_per_m"], frame["k_opt_n_per_m"].to_numpy(), equal_nan=True)
     assert list(samples["slip_status"]) == list(frame["slip_status"])
     grid = _tables.table(study._result.round_csv("I"))
     assert np.array_equal(grid["rmse_m"], study.rounds["I"]["rmse_m"].to_numpy())

@@ -252,7 +252,7 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   EXPECT_NE(dom.find("3 kg; g = 9.81 m/s²"), std::string::npos);
   EXPECT_NE(dom.find("10°: reachable leg length 0.2575 m"), std::string::npos);
   EXPECT_NE(dom.find("ihs, N = 20, seed 1, duplication D = 5, cell centres"), std::string::npos);
-  EXPECT_EQ(count(dom, "data-key=\"rounds\""), 3u);  // one row per round with its criterion
+  EXPECT_EQ(count(dom, "data-key=\"rounds\""), 4u);  // one row per round with its criterion
 
   // Layout as rendered: every legend entry inside its figure, clear of every plot frame (so of every curve, which
   // stay inside their frames) and of every other entry.

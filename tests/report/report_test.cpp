@@ -8,6 +8,8 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "support/files.hpp"
 
 #include "seareq/core/error.hpp"
@@ -122,8 +124,8 @@ TEST(Report, StudiedTableShowsTheRunsConfig) {
   EXPECT_NE(html.find("ihs, N = 300, seed 1, duplication D = 5, cell centres"), std::string::npos);
   EXPECT_NE(html.find("criterion: pooled RMSE ≤ (1 − 0.939) × the RMSE at the least demanding corner of round I"),
             std::string::npos);
-  EXPECT_NE(html.find("criterion: pooled RMSE ≤ the pooled RMSE at round II&#39;s chosen corner"), std::string::npos);
-  EXPECT_EQ(count(html, "<tr class=\"studied\" data-group=\"criteria\" data-key=\"rounds\""), 3u);
+  EXPECT_NE(html.find("criterion: pooled RMSE ≤ the threshold round II held its requirement to"), std::string::npos);
+  EXPECT_EQ(count(html, "<tr class=\"studied\" data-group=\"criteria\" data-key=\"rounds\""), 4u);  // rounds I–IV
 }
 
 TEST(Report, MalformedConfigIsOneInputErrorNamingIt) {
@@ -167,7 +169,17 @@ TEST(Report, MissingFileIsOneInputErrorLine) {
 
 TEST(Report, MalformedFilesNameFileAndLine) {
   const fs::path dir = synthetic_dir("malformed");
-  write(dir / "round-I.csv", "omega_n_hz,xi,ks,rho,rmse_m\n10,0.3,100,5,abc\n");
+  // The complete grid with one bad number, so that the number check, not the grid-size check, speaks.
+  std::string grid = seareq::test::read_file(dir / "round-I.csv");
+  const std::size_t header_end = grid.find('\n'), row_end = grid.find('\n', header_end + 1);
+  const std::string header = grid.substr(0, header_end);
+  std::string row = grid.substr(header_end + 1, row_end - header_end - 1);
+  std::size_t column = 0;
+  for (std::size_t p = 0; p < header.find("rmse_m"); ++p) column += header[p] == ',';
+  std::size_t start = 0;
+  for (std::size_t k = 0; k < column; ++k) start = row.find(',', start) + 1;
+  row.replace(start, row.find(',', start) == std::string::npos ? std::string::npos : row.find(',', start) - start, "abc");
+  write(dir / "round-I.csv", header + "\n" + row + grid.substr(row_end));
   std::string e = error_of(dir);
   EXPECT_NE(e.find("round-I.csv: line 2, column 'rmse_m': 'abc' is not a finite number"), std::string::npos) << e;
   write(dir / "round-I.csv", "omega_n_hz,xi,ks,rho,rmse_m\n10,0.3,100\n");
@@ -230,8 +242,9 @@ TEST(Report, UserStringsAreEscaped) {
   const fs::path dir = synthetic_dir("escape");
   std::string text = seareq::test::read_file(dir / "requirements.json");
   const std::string evil = R"(<img src=x onerror=alert(1)>"&')";
+  // Inserted as a JSON string (escaped for JSON), so only the HTML escaping stands between it and the page.
   for (std::size_t p = text.find("\"name\": \"I\""); p != std::string::npos; p = std::string::npos)
-    text.replace(p, 11, "\"name\": \"" + evil + "\"");
+    text.replace(p, 11, "\"name\": " + nlohmann::json(evil).dump());
   text.replace(text.find("\"statement\": \""), 14, "\"statement\": \"<b>bold</b> ");
   write(dir / "requirements.json", text);
   const std::string html = report_html(read_results_dir(dir));

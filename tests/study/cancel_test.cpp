@@ -31,7 +31,8 @@ TEST(RunCancel, StopRequestedDuringARoundThrows) {
   };
   EXPECT_THROW(run_study(test::small_paper_study(8, 2), options), Cancelled);
   ASSERT_FALSE(stages.empty());
-  EXPECT_EQ(stages.back(), "round I");
+  EXPECT_EQ(stages.back().rfind("round I", 0), 0u) << stages.back();  // round I or its frontier, never II or III
+  for (const std::string& stage : stages) EXPECT_EQ(stage.find("round II"), std::string::npos) << stage;
 }
 
 TEST(RunCancel, AFlagNeverRaisedChangesNothing) {

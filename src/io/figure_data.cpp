@@ -9,6 +9,7 @@
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/io/spectrum.hpp"
 
 namespace seareq::io {
 namespace {
@@ -137,6 +138,9 @@ void write_figure_data(const study::StudyResult& result, const std::filesystem::
   write_file_atomically(dir / "trajectories.csv", trajectories.str());
   write_joints_csv(joints, result);
   write_file_atomically(dir / "joints.csv", joints.str());
+  std::ostringstream spectrum;
+  write_spectrum_csv(spectrum, torque_spectrum(result));
+  write_file_atomically(dir / "spectrum.csv", spectrum.str());
 }
 
 }  // namespace seareq::io

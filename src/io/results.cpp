@@ -176,6 +176,13 @@ std::string requirement_statement(const study::StudyResult& result) {
   return s.empty() ? "no requirement: the study has no rounds" : s;
 }
 
+std::string summary_statement(const study::StudyResult& result) {
+  std::string s = "requirement: " + requirement_statement(result) + "\n";
+  for (const study::RoundResult& r : result.rounds)
+    if (r.spec.lookup) s += "lookup " + lookup_statement(r, result.config.demanding) + "\n";
+  return s;
+}
+
 std::string study_status(const study::StudyResult& result) {
   const auto ok = result.leg_counts.find("ok");
   if (ok == result.leg_counts.end() || ok->second == 0) return "no_feasible_sample";
@@ -252,6 +259,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
   }
   j["requirements"] = params;
   j["statement"] = requirement_statement(result);
+  j["summary_statement"] = summary_statement(result);
   nlohmann::json lookups = nlohmann::json::array();
   for (const study::RoundResult& r : result.rounds) {
     if (!r.spec.lookup || !r.ran) continue;
@@ -458,9 +466,7 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
     if (flagged > 0) out << ", " << flagged << " verdicts decided by failed runs (see round-" << r.spec.name << "-frontier.csv)";
     out << '\n';
   }
-  out << "requirement: " << requirement_statement(result) << '\n';
-  for (const study::RoundResult& r : result.rounds)
-    if (r.spec.lookup) out << "lookup " << lookup_statement(r, result.config.demanding) << '\n';
+  out << summary_statement(result);
   out << "status: " << study_status(result) << '\n';
   if (timings) {
     out << "timings (CPU: all threads together):\n";

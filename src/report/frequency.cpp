@@ -4,7 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <map>
-#include <numbers>
+#include <set>
 
 #include "seareq/report/figures.hpp"
 #include "seareq/report/svg.hpp"
@@ -12,52 +12,13 @@
 namespace seareq::report {
 namespace {
 
-constexpr int kResample = 64;       // uniform instants per stance
-constexpr int kFrequencies = 80;    // log-spaced evaluation frequencies
+constexpr int kFrequencies = 80;    // log-spaced evaluation frequencies of the Bode curve
 constexpr double kF0Hz = 1.0, kF1Hz = 300.0;
 
 // |τs/τd| of Eq. 10 with the load still (θl = 0), at f_hz.
 double torque_gain(double omega_n_hz, double xi, double f_hz) {
   const double x = f_hz / omega_n_hz;
   return std::sqrt((1.0 + 4.0 * xi * xi * x * x) / ((1.0 - x * x) * (1.0 - x * x) + 4.0 * xi * xi * x * x));
-}
-
-// Amplitude spectrum of one stance's torque: resampled uniformly (linear interpolation) on [0, T], mean removed,
-// Hann-windowed, and evaluated at the given frequencies, scaled so that a sinusoid of amplitude a reads a.
-std::vector<double> amplitude_spectrum(const std::vector<double>& t_s, const std::vector<double>& tau_nm,
-                                       const std::vector<double>& f_hz) {
-  const double T = t_s.back();
-  std::vector<double> u(kResample);
-  std::size_t k = 0;
-  for (int n = 0; n < kResample; ++n) {
-    const double t = T * n / (kResample - 1);
-    while (k + 2 < t_s.size() && t_s[k + 1] < t) ++k;
-    const double w = t_s[k + 1] > t_s[k] ? std::clamp((t - t_s[k]) / (t_s[k + 1] - t_s[k]), 0.0, 1.0) : 0.0;
-    u[static_cast<std::size_t>(n)] = tau_nm[k] + w * (tau_nm[k + 1] - tau_nm[k]);
-  }
-  double mean = 0.0;
-  for (double v : u) mean += v / kResample;
-  double window_sum = 0.0;
-  for (int n = 0; n < kResample; ++n) {
-    const double w = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * n / (kResample - 1));
-    u[static_cast<std::size_t>(n)] = (u[static_cast<std::size_t>(n)] - mean) * w;
-    window_sum += w;
-  }
-  std::vector<double> a(f_hz.size());
-  for (std::size_t j = 0; j < f_hz.size(); ++j) {
-    std::complex<double> sum = 0.0;
-    for (int n = 0; n < kResample; ++n)
-      sum += u[static_cast<std::size_t>(n)] * std::polar(1.0, -2.0 * std::numbers::pi * f_hz[j] * T * n / (kResample - 1));
-    a[j] = 2.0 * std::abs(sum) / window_sum;
-  }
-  return a;
-}
-
-// The q-quantile (lower order statistic) of v.
-double quantile(std::vector<double> v, double q) {
-  const std::size_t i = static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
-  return v[i];
 }
 
 std::string polyline(const char* css_class, const Frame& f, const std::vector<double>& x_log, const std::vector<double>& y,
@@ -86,7 +47,11 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
     return out.append("<p class=\"empty\">No frequency figure: no bound on ωn was found, or no sample completed the "
                       "ideal stance.</p></figure>");
   const double omega_n_hz = reqs.at("omega_n_hz").at("min").get<double>();
-  const double xi = reqs.contains("xi") && reqs.at("xi").contains("min") ? reqs.at("xi").at("min").get<double>() : 0.3;
+  // ξ of the requirement point, the one requirements.json's bandwidth was computed with.
+  const nlohmann::json& w = reqs.at("omega_n_hz");
+  const double xi = w.contains("at") && w.at("at").contains("xi") ? w.at("at").at("xi").get<double>()
+                    : reqs.contains("xi") && reqs.at("xi").contains("min") ? reqs.at("xi").at("min").get<double>()
+                                                                           : 0.3;
   const bool has_bandwidth = reqs.at("omega_n_hz").contains("bandwidth_hz_min");
   const double bandwidth_hz = has_bandwidth ? reqs.at("omega_n_hz").at("bandwidth_hz_min").get<double>() : 0.0;
 
@@ -95,52 +60,33 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
     f_log[static_cast<std::size_t>(j)] = std::log10(kF0Hz) + (std::log10(kF1Hz) - std::log10(kF0Hz)) * j / (kFrequencies - 1);
     f_hz[static_cast<std::size_t>(j)] = std::pow(10.0, f_log[static_cast<std::size_t>(j)]);
   }
-  // Per joint, per sample the spectrum; then the median and the 95th percentile over samples at each frequency.
-  const CsvTable& jt = data.joints;
-  const std::size_t c_id = jt.column("sample_id"), c_t = jt.column("t_s");
-  std::map<std::string, std::vector<std::vector<double>>> spectra;  // joint → samples → frequencies
-  std::size_t samples = 0;
-  double nyquist_hz = INFINITY;  // the lowest over samples: joints.csv holds every few output instants only
-  for (std::size_t begin = 0; begin < jt.rows.size();) {
-    std::size_t end = begin;
-    while (end < jt.rows.size() && jt.field(end, c_id) == jt.field(begin, c_id)) ++end;
-    if (end - begin >= 4) {
-      ++samples;
-      const double T = jt.number(end - 1, c_t) - jt.number(begin, c_t);
-      if (T > 0.0) nyquist_hz = std::min(nyquist_hz, static_cast<double>(end - begin - 1) / (2.0 * T));
-      for (const char* joint : {"knee", "ankle"}) {
-        const std::size_t c_tau = jt.column(std::string("torque_").append(joint).append("_nm"));
-        std::vector<double> t, tau;
-        for (std::size_t r = begin; r < end; ++r) {
-          t.push_back(jt.number(r, c_t) - jt.number(begin, c_t));
-          tau.push_back(jt.number(r, c_tau));
-        }
-        spectra[joint].push_back(amplitude_spectrum(t, tau, f_hz));
-      }
-    }
-    begin = end;
-  }
-  // Spectra only below 80 % of the Nyquist frequency of the sparsest sample (beyond it they alias).
-  const double f_spectrum_max_hz = 0.8 * nyquist_hz;
-  std::size_t valid = 0;
-  while (valid < f_hz.size() && f_hz[valid] <= f_spectrum_max_hz) ++valid;
-  const std::vector<double> f_log_valid(f_log.begin(), f_log.begin() + static_cast<std::ptrdiff_t>(valid));
+  // The spectra as the run computed them from the full-rate ideal torques (spectrum.csv, io/spectrum.hpp).
+  std::vector<double> f_log_valid;
   std::map<std::string, std::array<std::vector<double>, 2>> bands;  // joint → {median, p95}
   double a_max = 1e-6;
-  for (const auto& [joint, per_sample] : spectra)
-    for (std::size_t j = 0; j < valid; ++j) {
-      std::vector<double> v;
-      for (const auto& s : per_sample) v.push_back(s[j]);
-      bands[joint][0].push_back(quantile(v, 0.5));
-      bands[joint][1].push_back(quantile(v, 0.95));
-      a_max = std::max(a_max, bands[joint][1].back());
+  if (data.spectrum) {
+    const CsvTable& sp = *data.spectrum;
+    for (std::size_t r = 0; r < sp.rows.size(); ++r) {
+      f_log_valid.push_back(std::log10(sp.number(r, sp.column("frequency_hz"))));
+      for (const char* joint : {"knee", "ankle"})
+        for (int q = 0; q < 2; ++q) {
+          const double a = sp.number(r, sp.column(std::string(joint).append(q ? "_p95_nm" : "_median_nm")));
+          bands[joint][static_cast<std::size_t>(q)].push_back(a);
+          a_max = std::max(a_max, a);
+        }
     }
+  }
+  const double f_spectrum_max_hz = f_log_valid.empty() ? 0.0 : std::pow(10.0, f_log_valid.back());
+  std::set<std::string> ids;
+  for (std::size_t r = 0; r < data.joints.rows.size(); ++r) ids.insert(data.joints.field(r, data.joints.column("sample_id")));
+  const std::size_t samples = ids.size();
 
   const double width = 800, height = 540;
   const std::array<double, 2> x_range{std::log10(kF0Hz), std::log10(kF1Hz)};
-  const Frame top = make_frame(80, 30, 480, 190, x_range, {-24.0, 6.0});
-  const double a_lo_log = std::floor(std::log10(a_max)) - 3.0, a_hi_log = std::ceil(std::log10(a_max));
-  const Frame bottom = make_frame(80, 280, 480, 200, x_range, {a_lo_log, a_hi_log});
+  const Frame top = make_frame(100, 30, 470, 190, x_range, {-24.0, 6.0});
+  // Six decades: the spectra fall by about five from their peak to the SEA's bandwidth and beyond.
+  const double a_hi_log = std::ceil(std::log10(a_max)), a_lo_log = a_hi_log - 6.0;
+  const Frame bottom = make_frame(100, 280, 470, 200, x_range, {a_lo_log, a_hi_log});
   std::vector<double> x_ticks;
   for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0}) x_ticks.push_back(std::log10(f));
   std::string body;
@@ -189,7 +135,7 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
     body.append(m);
   }
   // Legend to the right of the plots.
-  const double lx = 580;
+  const double lx = 590;
   body.append(legend_entry(lx, 40, "bode", "|τs/τd|, Eq. 10, θl = 0"));
   body.append(legend_entry(lx, 60, "minus3db", "−3 dB"));
   std::string bw = "bandwidth ";
@@ -204,12 +150,18 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
   std::string caption = "<figcaption><b>Fig. ";
   caption.append(std::to_string(figure_number)).append(".</b> Why this ωn. Top: the torque path of Eq. 10 at the "
                  "required point (ωn = ").append(label(omega_n_hz, 4)).append(" Hz, ξ = ").append(label(xi, 3));
-  caption.append("), with the load still; the vertical line is its −3 dB bandwidth. Bottom: amplitude spectra of the "
-                 "ideal knee and ankle torques over the stance of the ");
-  caption.append(std::to_string(samples)).append(" samples that completed it (each resampled uniformly on [0, T], "
-                 "mean removed, Hann-windowed), median and 95th percentile over samples at each frequency, up to ");
-  caption.append(label(f_spectrum_max_hz, 3)).append(" Hz (80 % of the Nyquist frequency of joints.csv's instants). Torque "
-                 "content right of the line is what the actuator attenuates.</figcaption>");
+  caption.append("), with the load still; the vertical line is its −3 dB bandwidth as requirements.json gives it. ");
+  if (!data.spectrum) {
+    caption.append("No spectra: this directory has no spectrum.csv (written by runs since the spectrum moved out of "
+                   "joints.csv).</figcaption>");
+    return out.append(caption).append("</figure>");
+  }
+  caption.append("Bottom: amplitude spectra of the ideal knee and ankle torques over the stance of the ");
+  caption.append(std::to_string(samples)).append(" samples that completed it (each at its full-rate output instants, "
+                 "mean removed, Hann-windowed; spectrum.csv), median and 95th percentile over samples at each "
+                 "frequency, up to ");
+  caption.append(label(f_spectrum_max_hz, 3)).append(" Hz (80 % of the lowest Nyquist frequency of the samples' "
+                 "instants). Torque content right of the line is what the actuator attenuates.</figcaption>");
   return out.append(caption).append("</figure>");
 }
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "frontier_marks.hpp"
 #include "seareq/report/figures.hpp"
 #include "seareq/report/svg.hpp"
 
@@ -58,7 +59,7 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
                              info.at("criterion").at("threshold_m").is_number();
   const double threshold_m = has_threshold ? info.at("criterion").at("threshold_m").get<double>() : 0.0;
 
-  const double width = 720, height = 500;
+  const double width = 720, height = 524;
   const Frame f = make_frame(80, 30, 440, 360, {xs.front() - half_step(xs), xs.back() + half_step(xs)},
                              {ys.front() - half_step(ys), ys.back() + half_step(ys)});
   // A diagonal hatch of black lines with a white core, visible on every colour of the map and in greyscale.
@@ -111,6 +112,49 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
     body.append(attr(x)).append("\" data-y=\"").append(attr(y)).append("\"/>");
   }
 
+  // The frontier: one path through every refined crossing, joined cell by cell (frontier_marks.hpp), over a
+  // white halo so that it reads on every colour of the map.
+  const std::vector<FrontierVertex> vertices = frontier_vertices(round);
+  if (!vertices.empty()) {
+    std::string d;
+    for (const std::vector<std::size_t>& chain : frontier_chains(vertices, xs, ys))
+      for (std::size_t k = 0; k < std::max<std::size_t>(chain.size(), 2); ++k) {  // a lone crossing: a dot
+        const FrontierVertex& v = vertices[chain[std::min(k, chain.size() - 1)]];
+        d.append(d.empty() ? "M" : k == 0 ? " M" : " L").append(attr(f.x(v.x))).append(",").append(attr(f.y(v.y)));
+      }
+    body.append("<path class=\"frontier-halo\" d=\"").append(d).append("\"/>");
+    body.append("<path class=\"frontier\" data-round=\"").append(escape(round.name)).append("\" d=\"").append(d).append("\"/>");
+  }
+  // The requirement point, with its crossing's 95 % bootstrap interval along its line (capped ends).
+  // A lookup round maps a trade-off and sets no requirement (docs/method.md §6): no point is drawn on it.
+  RequirementMark mark = requirement_mark(round);
+  if (round.info.value("lookup", false)) mark.present = false;
+  if (mark.present) {
+    if (mark.has_ci95) {
+      const double x0 = mark.along_x ? f.x(mark.ci95_lo) : f.x(mark.x), x1 = mark.along_x ? f.x(mark.ci95_hi) : x0;
+      const double y0 = mark.along_x ? f.y(mark.y) : f.y(mark.ci95_lo), y1 = mark.along_x ? y0 : f.y(mark.ci95_hi);
+      std::string bar = "<g class=\"ci95\" data-round=\"";
+      bar.append(escape(round.name)).append("\" data-lo=\"");
+      bar.append(attr(mark.ci95_lo)).append("\" data-hi=\"").append(attr(mark.ci95_hi)).append("\" data-along=\"");
+      bar.append(mark.along_x ? round.x_key : round.y_key).append("\">");
+      for (const char* cls : {"ci95-halo", "ci95-bar"}) {
+        bar.append(line(cls, x0, y0, x1, y1));
+        // End caps across the line.
+        for (const auto& [cx0, cy0] : {std::pair{x0, y0}, std::pair{x1, y1}})
+          bar.append(mark.along_x ? line(cls, cx0, cy0 - 6, cx0, cy0 + 6) : line(cls, cx0 - 6, cy0, cx0 + 6, cy0));
+      }
+      body.append(bar).append("</g>");
+    }
+    const double px = f.x(mark.x), py = f.y(mark.y);
+    std::string d = "M";
+    d.append(attr(px)).append(",").append(attr(py - 8)).append(" L").append(attr(px + 8)).append(",").append(attr(py));
+    d.append(" L").append(attr(px)).append(",").append(attr(py + 8)).append(" L").append(attr(px - 8)).append(",");
+    d.append(attr(py)).append(" Z");
+    body.append("<path class=\"requirement-point\" data-round=\"").append(escape(round.name)).append("\" data-x=\"").append(attr(mark.x)).append("\" data-y=\"");
+    body.append(attr(mark.y)).append("\" data-refined=\"").append(mark.refined ? "true" : "false").append("\" d=\"");
+    body.append(d).append("\"/>");
+  }
+
   // Colour bar in mm.
   const double bx = 560, bw = 18;
   const int steps = 64;
@@ -145,7 +189,7 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
 
   // Legend of the marks, under the plot (outside the frame), in two rows; the second entry of a row starts clear of
   // the first's text (12 px text is at most ~7.5 px per character).
-  const double ly = height - 42, ly2 = height - 20;
+  const double ly = height - 66, ly2 = height - 44, ly3 = height - 22;
   body.append("<g class=\"legend-item\"><rect class=\"chosen legend-mark\" x=\"80\" y=\"").append(attr(ly - 10));
   body.append("\" width=\"16\" height=\"14\"/>");
   body.append(text(102, ly + 2, "chosen corner (least demanding admissible)", "start", "legend")).append("</g>");
@@ -157,6 +201,18 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
     std::string lbl = "hatched: meets the criterion, pooled RMSE ≤ ε = ";
     lbl.append(label(threshold_m * 1e3, 4)).append(" mm");
     body.append(text(102, ly2 + 2, lbl, "start", "legend")).append("</g>");
+  }
+  if (!vertices.empty()) {
+    body.append("<g class=\"legend-item\">").append(line("frontier-halo legend-mark", 80, ly3 - 3, 96, ly3 - 3));
+    body.append(line("frontier legend-mark", 80, ly3 - 3, 96, ly3 - 3));
+    body.append(text(102, ly3 + 2, "frontier (refined crossings)", "start", "legend")).append("</g>");
+  }
+  if (mark.present) {
+    body.append("<g class=\"legend-item\"><path class=\"requirement-point legend-mark\" d=\"M338,").append(attr(ly3 - 10));
+    body.append(" L345,").append(attr(ly3 - 3)).append(" L338,").append(attr(ly3 + 4)).append(" L331,").append(attr(ly3 - 3));
+    body.append(" Z\"/>");
+    body.append(text(352, ly3 + 2, mark.has_ci95 ? "requirement point, 95 % interval" : "requirement point", "start", "legend"));
+    body.append("</g>");
   }
 
   std::string aria = "Pooled RMSE of round ";
@@ -178,7 +234,17 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
   }
   if (round.info.contains("criterion") && round.info.at("criterion").contains("threshold_m"))
     caption.append("; threshold ").append(label(round.info.at("criterion").at("threshold_m").get<double>() * 1e3, 4)).append(" mm");
-  caption.append(". Cell values in mm; hatched cells meet the round's criterion.</figcaption>");
+  caption.append(". Cell values in mm; hatched cells meet the round's criterion.");
+  if (!vertices.empty())
+    caption.append(" The line joins the frontier's crossings, each refined between two grid points on new SEA runs.");
+  if (round.info.value("lookup", false)) caption.append(" A lookup round: it maps a trade-off (the lookup figure) and sets no requirement");
+  if (mark.present) caption.append(" The diamond is the requirement point, the least demanding point of the frontier");
+  if (mark.present && mark.has_ci95)
+    caption.append(", with the 95 % bootstrap interval of its crossing (").append(label(mark.ci95_lo, 4)).append(" to ");
+  if (mark.present && mark.has_ci95)
+    caption.append(label(mark.ci95_hi, 4)).append(" ").append(escape(unit_text(mark.along_x ? round.x_key : round.y_key))).append(")");
+  if (mark.present && !mark.refined) caption.append(", here at the grid's least demanding edge: no bound within the range");
+  caption.append(".</figcaption>");
   (void)data;
   return out.append(caption).append("</figure>");
 }

@@ -14,7 +14,7 @@ body { font-family: "DejaVu Sans", "Liberation Sans", Arial, Helvetica, sans-ser
        max-width: 1160px; margin: 24px auto; padding: 0 20px; line-height: 1.45; font-size: 15px; }
 h1 { font-size: 24px; margin-bottom: 4px; } h2 { font-size: 19px; border-bottom: 1px solid #bbb; padding-bottom: 3px;
      margin-top: 34px; }
-p.meta { color: #555; margin-top: 0; } p.statement { font-size: 16px; background: #f3f6fa; border-left: 4px solid #0072b2;
+p.meta { color: #555; margin-top: 0; } pre.statement { font-family: inherit; white-space: pre-wrap; font-size: 15px; background: #f3f6fa; border-left: 4px solid #0072b2;
      padding: 8px 12px; }
 table.data { border-collapse: collapse; margin: 14px 0 22px; font-size: 14px; }
 table.data caption { caption-side: top; text-align: left; font-weight: bold; padding-bottom: 6px; }
@@ -33,6 +33,12 @@ svg .cell-label.dark { fill: #111; stroke: #fff; }
 svg .meets { stroke: none; } svg .threshold { stroke: #000; stroke-width: 2.5; }
 svg .threshold-label { font-size: 12px; fill: #111; font-weight: bold; }
 svg .chosen { fill: none; stroke: #e4002b; stroke-width: 3; } svg .pareto { fill: #fff; stroke: #111; stroke-width: 1.5; }
+svg .frontier { fill: none; stroke: #e4002b; stroke-width: 2.5; stroke-linejoin: round; stroke-linecap: round; }
+svg .frontier-halo { fill: none; stroke: #fff; stroke-width: 6; stroke-linejoin: round; stroke-linecap: round; }
+svg .ci95-bar { stroke: #000; stroke-width: 2; } svg .ci95-halo { stroke: #fff; stroke-width: 5; }
+svg .requirement-point { fill: #fff; stroke: #000; stroke-width: 2; }
+svg .lookup { fill: none; stroke: #0072b2; stroke-width: 2.2; } svg .lookup-band { fill: #0072b2; fill-opacity: 0.22; stroke: none; }
+svg .lookup-point { fill: #0072b2; } svg .lookup-edge { fill: #fff; stroke: #555; stroke-width: 1.5; }
 svg .trajectory { fill: none; stroke-width: 1.6; } svg .trajectory.ideal { stroke: #000; stroke-width: 2.2;
      stroke-dasharray: 6 4; }
 svg .error { fill: none; stroke-width: 1.6; } svg .zero { stroke: #888; stroke-width: 1; }
@@ -61,14 +67,16 @@ std::string report_html(const ResultsData& data) {
   html.append("<section id=\"rounds\"><h2>3 Pooled RMSE per round (paper Figs. 5, 7, 8)</h2>");
   if (data.rounds.empty()) html.append("<p class=\"empty\">No round ran.</p>");
   for (const RoundTable& r : data.rounds) html.append(heatmap_figure(data, r, figure++));
-  html.append("</section><section id=\"frequency-section\"><h2>4 Why this ωn: bandwidth against the task's torques</h2>");
+  html.append("</section><section id=\"lookup-section\"><h2>4 Lookup: one bound as a function of another parameter</h2>");
+  html.append(lookup_figure(data, figure++));
+  html.append("</section><section id=\"frequency-section\"><h2>5 Why this ωn: bandwidth against the task's torques</h2>");
   html.append(frequency_figure(data, figure++));
-  html.append("</section><section id=\"trajectory-section\"><h2>5 Ideal versus SEA trajectories (paper Fig. 6)</h2>");
+  html.append("</section><section id=\"trajectory-section\"><h2>6 Ideal versus SEA trajectories (paper Fig. 6)</h2>");
   html.append(trajectory_figure(data, figure++));
   html.append(tracking_error_figure(data, figure++));
-  html.append("</section><section id=\"coverage-section\"><h2>6 Sampling coverage of the SLIP box</h2>");
+  html.append("</section><section id=\"coverage-section\"><h2>7 Sampling coverage of the SLIP box</h2>");
   html.append(coverage_figure(data, figure++));
-  html.append("</section><section id=\"torque-speed-section\"><h2>7 Joint torque–speed envelopes</h2>");
+  html.append("</section><section id=\"torque-speed-section\"><h2>8 Joint torque–speed envelopes</h2>");
   html.append(torque_speed_figure(data, figure++));
   html.append("</section></body></html>\n");
   return html;

@@ -163,6 +163,28 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
     }
     for (std::size_t row = 0; row < round.grid.rows.size(); ++row)
       for (const std::string& c : grid_columns) round.grid.number(row, round.grid.column(c));
+    if (r.contains("frontier_file")) {
+      const std::string frontier = r.at("frontier_file").get<std::string>();
+      if (!confined_name(frontier)) {
+        std::string what = "a round's 'frontier_file' is '";
+        what.append(frontier).append("'; expected the name of a CSV file in the directory (no path)");
+        throw InputError(message(req_file, what));
+      }
+      round.frontier = csv(frontier, {"fixed_param", "fixed_value", "param", "crossing", "ci95_lo", "ci95_hi", "status"});
+      for (std::size_t row = 0; row < round.frontier->rows.size(); ++row) {
+        const std::string& param = round.frontier->field(row, round.frontier->column("param"));
+        const std::string& fixed = round.frontier->field(row, round.frontier->column("fixed_param"));
+        if (!((param == round.x_key && fixed == round.y_key) || (param == round.y_key && fixed == round.x_key))) {
+          std::string what = "line ";
+          what.append(std::to_string(row + 2)).append(": a line along '").append(param).append("' at '").append(fixed);
+          what.append("'; expected the round's swept pair ").append(round.x_key).append(", ").append(round.y_key);
+          throw InputError(message(round.frontier->file, what));
+        }
+        round.frontier->number(row, round.frontier->column("fixed_value"));
+        for (const char* c : {"crossing", "ci95_lo", "ci95_hi"})
+          if (!round.frontier->field(row, round.frontier->column(c)).empty()) round.frontier->number(row, round.frontier->column(c));
+      }
+    }
     data.rounds.push_back(std::move(round));
   }
   data.trajectories = csv("trajectories.csv", {"sample_id", "role", "omega_n_hz", "xi", "t_s", "y_ideal_m", "y_sea_m"});
@@ -172,6 +194,11 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
     joint_columns.push_back(std::string("torque_").append(j).append("_nm"));
   }
   data.joints = csv("joints.csv", joint_columns);
+  if (std::filesystem::exists(dir / "spectrum.csv")) {
+    data.spectrum = csv("spectrum.csv", {"frequency_hz", "knee_median_nm", "knee_p95_nm", "ankle_median_nm", "ankle_p95_nm"});
+    for (std::size_t row = 0; row < data.spectrum->rows.size(); ++row)
+      for (std::size_t c = 0; c < data.spectrum->header.size(); ++c) data.spectrum->number(row, c);
+  }
   return data;
 }
 

@@ -6,13 +6,6 @@
 namespace seareq::report {
 namespace {
 
-std::string unit_of(const std::string& key) {
-  if (key == "omega_n_hz") return "Hz";
-  if (key == "ks") return "N·m/rad";
-  if (key == "rho") return "1/s";
-  return "";
-}
-
 std::string cell(const std::string& content, const char* tag = "td") {
   std::string s = "<";
   s.append(tag).append(">").append(content).append("</").append(tag).append(">");
@@ -25,6 +18,13 @@ std::string number_or_dash(const nlohmann::json& j, const char* key, int digits 
 
 }  // namespace
 
+std::string unit_text(const std::string& key) {
+  if (key == "omega_n_hz") return "Hz";
+  if (key == "ks") return "N·m/rad";
+  if (key == "rho") return "1/s";
+  return "";
+}
+
 std::string symbol(const std::string& key) {
   if (key == "omega_n_hz") return "ωn";
   if (key == "xi") return "ξ";
@@ -34,7 +34,7 @@ std::string symbol(const std::string& key) {
 }
 
 std::string axis_title(const std::string& key) {
-  const std::string u = unit_of(key);
+  const std::string u = unit_text(key);
   std::string s = symbol(key);
   return s.append(" [").append(u.empty() ? "–" : u).append("]");
 }
@@ -42,7 +42,12 @@ std::string axis_title(const std::string& key) {
 std::string requirement_tables(const ResultsData& data) {
   const nlohmann::json& j = data.requirements;
   std::string s = "<section id=\"requirements\"><h2>1 Requirements</h2>";
-  if (j.contains("statement")) s.append("<p class=\"statement\">").append(escape(j.at("statement").get<std::string>())).append("</p>");
+  // The terminal's text as written by the run (io::summary_statement), never re-formatted here; a directory
+  // written before it was kept has only the one-line statement.
+  std::string statement = j.contains("summary_statement") ? j.at("summary_statement").get<std::string>()
+                          : j.contains("statement")       ? "requirement: " + j.at("statement").get<std::string>() + "\n"
+                                                          : std::string();
+  if (!statement.empty()) s.append("<pre class=\"statement\">").append(escape(statement)).append("</pre>");
 
   s.append("<table id=\"requirement-table\" class=\"data\"><caption>Table 1. Requirements on the series elastic "
            "actuators (knee and ankle), from the chosen corner of the last round sweeping each parameter.</caption>"
@@ -53,7 +58,7 @@ std::string requirement_tables(const ResultsData& data) {
     std::string row = "<tr class=\"requirement\" data-param=\"";
     row.append(key).append("\">").append(cell(symbol(key)));
     if (!reqs.contains(key)) {
-      row.append(cell("not determined")).append(cell(escape(unit_of(key)))).append(cell("–")).append(cell("–"));
+      row.append(cell("not determined")).append(cell(escape(unit_text(key)))).append(cell("–")).append(cell("–"));
       row.append(cell("–")).append("</tr>");
       s.append(row);
       continue;
@@ -63,7 +68,7 @@ std::string requirement_tables(const ResultsData& data) {
     std::string bound = is_min ? "≥ " : "≤ ";
     bound.append(label(r.at(is_min ? "min" : "max").get<double>(), 5));
     const std::string dir = r.value("direction", "");
-    row.append(cell(bound)).append(cell(escape(unit_of(key))));
+    row.append(cell(bound)).append(cell(escape(unit_text(key))));
     row.append(cell(dir == "higher_is_harder" ? "higher" : dir == "lower_is_harder" ? "lower" : "–"));
     row.append(cell(escape(r.value("round", "–"))));
     std::string bw = "–";

@@ -160,7 +160,7 @@ TEST_F(ConfigCli, EveryResultFileIsByteIdenticalForAnyThreadCount) {
     }
     ++compared;
   }
-  EXPECT_EQ(compared, 12);  // samples, two rounds and their frontiers, requirements, config, manifest, two figure data, report, marker
+  EXPECT_EQ(compared, 13);  // samples, two rounds and their frontiers, requirements, config, manifest, three figure data, report, marker
   const auto counts = nlohmann::json::parse(read(runs[0] / "manifest.json")).at("counts");
   EXPECT_GE(counts.at("leg").value("ok", 0), 3) << counts;
 }

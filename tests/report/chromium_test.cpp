@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -37,14 +39,71 @@ std::size_t count(const std::string& s, const std::string& what) {
 std::size_t data_rows(const fs::path& csv) { return count(test::read_file(csv), "\n") - 1; }
 
 // The paper's study made tiny: N = 20 samples, 3 × 3 grids, with the resolved config as `seareq run` writes it.
-fs::path tiny_results(const fs::path& dir) {
+// `terminal` receives what `seareq run` prints at the end (io::print_summary).
+fs::path tiny_results(const fs::path& dir, std::string& terminal) {
   const study::StudyConfig config = test::small_paper_study(20);
   const study::StudyResult result = study::run_study(config);
   io::write_results(result, dir);
   io::write_figure_data(result, dir);
   io::write_file_atomically(dir / "config.toml", io::to_toml(config));
   write_report(dir);
+  std::ostringstream out;
+  io::print_summary(out, result, 0.0);
+  terminal = out.str();
   return dir;
+}
+
+// Every start tag of the DOM that contains `marker`.
+std::vector<std::string> tags(const std::string& dom, const std::string& marker) {
+  std::vector<std::string> out;
+  for (std::size_t p = dom.find(marker); p != std::string::npos; p = dom.find(marker, p + 1)) {
+    const std::size_t open = dom.rfind('<', p);
+    out.push_back(dom.substr(open, dom.find('>', p) - open));
+  }
+  return out;
+}
+// The value of attribute `name` in a start tag ("" when absent).
+std::string attribute(const std::string& tag, const std::string& name) {
+  const std::size_t a = tag.find(" " + name + "=\"");
+  if (a == std::string::npos) return "";
+  const std::size_t v = a + name.size() + 3;
+  return tag.substr(v, tag.find('"', v) - v);
+}
+double number_attribute(const std::string& tag, const std::string& name) { return std::stod(attribute(tag, name)); }
+
+// Text as the DOM serialises it, back to characters.
+std::string unescape(std::string s) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""},
+                                 {"&#39;", "'"}, {"&nbsp;", "\u00a0"}, {"&amp;", "&"}})
+    for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  return s;
+}
+
+// The vertices "x,y" of an SVG path's d attribute made of M and L commands.
+std::vector<std::array<double, 2>> path_vertices(std::string d) {
+  for (char& c : d)
+    if (c == 'M' || c == 'L' || c == ',') c = ' ';
+  std::istringstream in(d);
+  std::vector<std::array<double, 2>> out;
+  double x = 0, y = 0;
+  while (in >> x >> y) out.push_back({x, y});
+  return out;
+}
+
+// The data → pixel map of one axis of a heatmap, from its cells: pixel centre = a·value + b.
+struct AxisMap {
+  double a = 0, b = 0;
+  double value(double px) const { return (px - b) / a; }
+};
+AxisMap cell_axis(const std::vector<std::string>& cells, const char* pos, const char* size, const char* data) {
+  std::vector<std::array<double, 2>> pairs;  // (value, pixel centre)
+  for (const std::string& c : cells)
+    pairs.push_back({number_attribute(c, data), number_attribute(c, pos) + number_attribute(c, size) / 2});
+  const auto [lo, hi] = std::minmax_element(pairs.begin(), pairs.end(), [](const auto& p, const auto& q) { return p[0] < q[0]; });
+  AxisMap m;
+  m.a = ((*hi)[1] - (*lo)[1]) / ((*hi)[0] - (*lo)[0]);
+  m.b = (*lo)[1] - m.a * (*lo)[0];
+  return m;
 }
 
 // Measures, in the rendered page, the box of every figure, plot frame, legend entry and curve, and appends them
@@ -130,7 +189,8 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   // Per process: other checkouts on the same machine run this test at the same time.
   const fs::path work = fs::temp_directory_path() / ("seareq_chromium_test_" + std::to_string(::getpid()));
   fs::remove_all(work);
-  const fs::path dir = tiny_results(work / "results");
+  std::string terminal;
+  const fs::path dir = tiny_results(work / "results", terminal);
   const std::string url = "file://" + fs::absolute(dir / "report.html").string();
 
   ASSERT_EQ(chromium(work / "profile-dom", "--dump-dom " + url, work / "dom.html"), 0);
@@ -166,6 +226,116 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
     EXPECT_DOUBLE_EQ(std::stod(thresholds[static_cast<std::size_t>(rounds_ran - 1)]), threshold_m) << name;
   }
   EXPECT_GE(rounds_ran, 1);
+
+  // The statement at the top is the terminal's: every line from "requirement:" up to "status:".
+  {
+    const std::size_t from = terminal.find("requirement: "), to = terminal.find("status: ");
+    ASSERT_NE(from, std::string::npos) << terminal;
+    ASSERT_NE(to, std::string::npos) << terminal;
+    const std::string printed = terminal.substr(from, to - from);
+    const std::size_t begin = dom.find("<pre class=\"statement\">");
+    ASSERT_NE(begin, std::string::npos);
+    const std::size_t text_begin = dom.find('>', begin) + 1;
+    EXPECT_EQ(unescape(dom.substr(text_begin, dom.find("</pre>", begin) - text_begin)), printed);
+    EXPECT_NE(printed.find(" — at "), std::string::npos) << "the statement names the conditions: " << printed;
+    EXPECT_NE(printed.find("lookup round IV"), std::string::npos) << printed;
+  }
+
+  // Frontiers: one path per heatmap whose vertices, mapped back through the cells' positions, are exactly the
+  // refined crossings of round-<name>-frontier.csv; the requirement point and its ci95 as requirements.json and
+  // the frontier file give them.
+  int frontiers = 0;
+  for (const nlohmann::json& r : req.at("rounds")) {
+    if (!r.at("ran").get<bool>()) continue;
+    const std::string name = r.at("name").get<std::string>();
+    const std::string x_key = r.at("swept")[0].get<std::string>(), y_key = r.at("swept")[1].get<std::string>();
+    const CsvTable f = parse_csv(test::read_file(dir / r.at("frontier_file").get<std::string>()), name,
+                                 {"param", "fixed_value", "crossing", "ci95_lo", "ci95_hi", "status"});
+    std::vector<std::array<double, 2>> crossings;  // (x, y)
+    for (std::size_t row = 0; row < f.rows.size(); ++row) {
+      const std::string status = f.field(row, f.column("status"));
+      if (status != "crossed" && status != "crossed_more_than_once") continue;
+      const double c = f.number(row, f.column("crossing")), v = f.number(row, f.column("fixed_value"));
+      crossings.push_back(f.field(row, f.column("param")) == x_key ? std::array{c, v} : std::array{v, c});
+    }
+    const std::vector<std::string> paths = tags(dom, "<path class=\"frontier\" data-round=\"" + name + "\"");
+    ASSERT_EQ(paths.size(), crossings.empty() ? 0u : 1u) << "round " << name;
+    if (crossings.empty()) continue;
+    ++frontiers;
+    std::vector<std::string> cells;
+    for (const std::string& c : tags(dom, "<rect class=\"cell\""))
+      if (attribute(c, "data-round") == name) cells.push_back(c);
+    const AxisMap mx = cell_axis(cells, "x", "width", "data-x"), my = cell_axis(cells, "y", "height", "data-y");
+    const std::vector<std::array<double, 2>> vertices = path_vertices(attribute(paths[0], "d"));
+    const double sx = std::fabs(1.0 / mx.a), sy = std::fabs(1.0 / my.a);  // one pixel in data units
+    const auto near = [&](const std::array<double, 2>& data, const std::array<double, 2>& px) {
+      return std::fabs(mx.value(px[0]) - data[0]) < 0.01 * sx && std::fabs(my.value(px[1]) - data[1]) < 0.01 * sy;
+    };
+    for (const auto& v : vertices)
+      EXPECT_TRUE(std::any_of(crossings.begin(), crossings.end(), [&](const auto& c) { return near(c, v); }))
+          << "round " << name << ": vertex (" << mx.value(v[0]) << ", " << my.value(v[1]) << ") is no crossing";
+    for (const auto& c : crossings)
+      EXPECT_TRUE(std::any_of(vertices.begin(), vertices.end(), [&](const auto& v) { return near(c, v); }))
+          << "round " << name << ": crossing (" << c[0] << ", " << c[1] << ") not on the path";
+
+    const std::vector<std::string> points = tags(dom, "<path class=\"requirement-point\" data-round=\"" + name + "\"");
+    if (r.at("lookup").get<bool>() || r.at("requirement_point").is_null()) {
+      EXPECT_EQ(points.size(), 0u) << "round " << name;
+      continue;
+    }
+    ASSERT_EQ(points.size(), 1u) << "round " << name;
+    const nlohmann::json& rp = r.at("requirement_point");
+    EXPECT_DOUBLE_EQ(number_attribute(points[0], "data-x"), rp.at("values").at(x_key).get<double>()) << name;
+    EXPECT_DOUBLE_EQ(number_attribute(points[0], "data-y"), rp.at("values").at(y_key).get<double>()) << name;
+    const std::vector<std::string> ci = tags(dom, "<g class=\"ci95\" data-round=\"" + name + "\"");
+    for (std::size_t row = 0; row < f.rows.size(); ++row)
+      if (f.field(row, f.column("param")) == rp.at("line").at("param").get<std::string>() &&
+          f.number(row, f.column("fixed_value")) == rp.at("line").at("fixed_value").get<double>() &&
+          !f.field(row, f.column("ci95_lo")).empty()) {
+        ASSERT_EQ(ci.size(), 1u) << "round " << name;
+        EXPECT_DOUBLE_EQ(number_attribute(ci[0], "data-lo"), f.number(row, f.column("ci95_lo"))) << name;
+        EXPECT_DOUBLE_EQ(number_attribute(ci[0], "data-hi"), f.number(row, f.column("ci95_hi"))) << name;
+      }
+  }
+  EXPECT_GE(frontiers, 2);
+
+  // The lookup figure: per lookup round and per refined requirement, one point per refined crossing of the
+  // frontier file's lines along that parameter, with its ci95.
+  {
+    ASSERT_NE(dom.find("id=\"lookup\""), std::string::npos);
+    std::vector<std::pair<std::string, std::string>> panels;  // (round, param)
+    for (const nlohmann::json& r : req.at("rounds"))
+      if (r.at("ran").get<bool>() && r.at("lookup").get<bool>()) panels.push_back({r.at("name"), r.at("swept")[0]});
+    for (const auto& [key, q] : req.at("requirements").items())
+      if (q.at("refined").get<bool>()) panels.push_back({q.at("round"), key});
+    ASSERT_GE(panels.size(), 2u);
+    EXPECT_EQ(tags(dom, "<g class=\"panel\" data-round=").size(), panels.size() + 0u);
+    for (const auto& [round, param] : panels) {
+      const CsvTable f = parse_csv(test::read_file(dir / ("round-" + round + "-frontier.csv")), round,
+                                   {"param", "fixed_value", "crossing", "ci95_lo", "ci95_hi", "status"});
+      std::vector<std::string> circles;
+      for (const std::string& c : tags(dom, "<circle class=\"lookup-point\" data-round=\"" + round + "\""))
+        if (attribute(c, "data-param") == param) circles.push_back(c);
+      std::size_t refined = 0;
+      for (std::size_t row = 0; row < f.rows.size(); ++row) {
+        const std::string status = f.field(row, f.column("status"));
+        if (f.field(row, f.column("param")) != param || (status != "crossed" && status != "crossed_more_than_once")) continue;
+        ++refined;
+        const auto it = std::find_if(circles.begin(), circles.end(), [&](const std::string& c) {
+          return number_attribute(c, "data-at") == f.number(row, f.column("fixed_value"));
+        });
+        ASSERT_NE(it, circles.end()) << round << " " << param << " at " << f.field(row, f.column("fixed_value"));
+        EXPECT_DOUBLE_EQ(number_attribute(*it, "data-bound"), f.number(row, f.column("crossing")));
+        if (!f.field(row, f.column("ci95_lo")).empty()) {
+          EXPECT_DOUBLE_EQ(number_attribute(*it, "data-lo"), f.number(row, f.column("ci95_lo")));
+          EXPECT_DOUBLE_EQ(number_attribute(*it, "data-hi"), f.number(row, f.column("ci95_hi")));
+        }
+      }
+      EXPECT_EQ(circles.size(), refined) << round << " " << param;
+      EXPECT_GE(refined, 1u) << round << " " << param;
+    }
+  }
+
   std::size_t chosen = 0, pareto = 0;
   for (const nlohmann::json& r : req.at("rounds")) {
     if (!r.at("ran").get<bool>()) continue;
@@ -231,6 +401,24 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
     const std::vector<std::string> wn = attribute_values(dom, "<polyline class=\"bode\"", "data-omega-n-hz");
     ASSERT_EQ(wn.size(), 1u);
     EXPECT_DOUBLE_EQ(std::stod(wn[0]), w.at("min").get<double>());
+    // Drawn where the Bode curve crosses the −3 dB line (both in pixels), and inside the spectra's band: they
+    // come from the full-rate torques (spectrum.csv) and reach past the bandwidth.
+    const std::string marker = tags(dom, "<line class=\"bandwidth\"").at(0), db3 = tags(dom, "<line class=\"minus3db\"").at(0);
+    const double x_bw = number_attribute(marker, "x1"), y_3db = number_attribute(db3, "y1");
+    std::string bode_points = attribute(tags(dom, "<polyline class=\"bode\"").at(0), "points");
+    const std::vector<std::array<double, 2>> bode = path_vertices(bode_points);
+    const auto at = std::adjacent_find(bode.begin(), bode.end(), [&](const auto& p, const auto& q) { return p[0] <= x_bw && x_bw <= q[0]; });
+    ASSERT_NE(at, bode.end());
+    const double t = (x_bw - (*at)[0]) / ((*(at + 1))[0] - (*at)[0]);
+    EXPECT_NEAR((*at)[1] + t * ((*(at + 1))[1] - (*at)[1]), y_3db, 1.5) << "the marker is not where |τs/τd| = −3 dB";
+    const CsvTable sp = parse_csv(test::read_file(dir / "spectrum.csv"), "spectrum.csv", {"frequency_hz"});
+    ASSERT_GE(sp.rows.size(), 2u);
+    EXPECT_GT(sp.number(sp.rows.size() - 1, 0), 2.0 * w.at("bandwidth_hz_min").get<double>());
+    for (const std::string& line : tags(dom, "<polyline class=\"spectrum ")) {
+      const std::vector<std::array<double, 2>> pts = path_vertices(attribute(line, "points"));
+      ASSERT_EQ(pts.size(), sp.rows.size());
+      EXPECT_GT(pts.back()[0], x_bw) << "the spectrum stops short of the bandwidth";
+    }
   }
 
   // Torque–speed: per joint one point per row of joints.csv, and the envelope.

@@ -108,6 +108,42 @@ TEST(Report, DrawsEveryDataElementOfTheFiles) {
   EXPECT_EQ(html.find("@import"), std::string::npos);
 }
 
+// The frontier is drawn through the frontier file's refined crossings only, joined when they lie on one grid
+// cell: on the 3 × 2 grid, the crossings along ωn at ξ = 0.3 and ξ = 1 share the cell [10, 35] × [0.3, 1] and form
+// one segment; the crossing along ξ at 60 Hz lies on another cell alone (a dot); edges and lines without a bound
+// add nothing. Without spectrum.csv the frequency figure says so instead of drawing spectra.
+TEST(Report, FrontierJoinsTheCrossingsCellByCell) {
+  const fs::path dir = synthetic_dir("frontier");
+  std::string text = seareq::test::read_file(dir / "requirements.json");
+  text.replace(text.find("\"file\": \"round-I.csv\","), 22, "\"file\": \"round-I.csv\", \"frontier_file\": \"round-I-frontier.csv\",");
+  write(dir / "requirements.json", text);
+  write(dir / "round-I-frontier.csv",
+        "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status\n"
+        "xi,0.3,omega_n_hz,30,28,32,crossed\n"
+        "xi,1,omega_n_hz,20,,,crossed_more_than_once\n"
+        "omega_n_hz,10,xi,,,,holds_nowhere\n"
+        "omega_n_hz,35,xi,0.3,,,holds_everywhere\n"
+        "omega_n_hz,60,xi,0.5,0.4,0.6,crossed\n");
+  const std::string html = report_html(read_results_dir(dir));
+  const std::size_t p = html.find("<path class=\"frontier\" data-round=\"I\" d=\"");
+  ASSERT_NE(p, std::string::npos);
+  const std::string d = html.substr(p, html.find("\"/>", p) - p);
+  EXPECT_EQ(count(d, "M"), 2u) << d;  // two chains
+  EXPECT_EQ(count(d, "L"), 2u) << d;  // a segment, and the lone crossing as a dot
+  EXPECT_EQ(count(html, "<path class=\"frontier\" "), 1u);
+  // The lookup figure plots ωn_min against ξ from the frontier file? Only for a refined requirement: here none is.
+  EXPECT_NE(html.find("No lookup figure"), std::string::npos);
+  EXPECT_NE(html.find("has no spectrum.csv"), std::string::npos);
+  // A frontier line along a parameter the round did not sweep is a malformed file.
+  write(dir / "round-I-frontier.csv", "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status\nks,1,rho,2,,,crossed\n");
+  try {
+    read_results_dir(dir);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("round-I-frontier.csv: line 2: a line along 'rho' at 'ks'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Report, StudiedTableShowsTheRunsConfig) {
   const fs::path dir = synthetic_dir("studied");
   write(dir / "config.toml", io::to_toml(study::paper_study()));

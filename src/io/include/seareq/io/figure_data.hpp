@@ -39,7 +39,7 @@ TrajectoryPlan plan_trajectories(const study::StudyResult& result);
 void write_trajectories_csv(std::ostream& out, const study::StudyResult& result, const TrajectoryPlan& plan);
 void write_joints_csv(std::ostream& out, const study::StudyResult& result, int stride = 4);
 
-// Writes trajectories.csv and joints.csv into dir (atomically, like write_results).
+// Writes trajectories.csv, joints.csv and spectrum.csv (io/spectrum.hpp) into dir (atomically, like write_results).
 void write_figure_data(const study::StudyResult& result, const std::filesystem::path& dir);
 
 }  // namespace seareq::io

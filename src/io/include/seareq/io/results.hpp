@@ -47,6 +47,11 @@ std::string study_status(const study::StudyResult& result);
 // Per lookup round: "round IV: ωn ≥ 15.2 Hz [..] at Ks = 10 N·m/rad, ... (ξ = 0.3, ρ = 10 1/s)".
 std::string lookup_statement(const study::RoundResult& round, const std::array<study::Demanding, 4>& demanding);
 
+// What the run found, exactly as `seareq run` prints it: "requirement: " + requirement_statement, then one
+// "lookup " + lookup_statement per lookup round, each line ending in '\n'. requirements.json keeps it as
+// "summary_statement" so that the report shows the terminal's text without formatting it a second time.
+std::string summary_statement(const study::StudyResult& result);
+
 nlohmann::json requirements_json(const study::StudyResult& result);
 void write_samples_csv(std::ostream& out, const study::StudyResult& result);
 void write_round_csv(std::ostream& out, const study::RoundResult& round);

@@ -8,6 +8,14 @@
 //                        at the chosen corner; <circle class="pareto"> per Pareto corner; a hatched <rect
 //                        class="meets" data-round data-x data-y> over each grid point whose pooled RMSE meets the
 //                        round's threshold, and <line class="threshold" data-threshold-m> on the colour bar.
+//                        The frontier: one <path class="frontier" data-round d="M x,y L x,y …"> through every refined
+//                        crossing of round-<name>-frontier.csv; the requirement point <path class="requirement-point"
+//                        data-x data-y data-refined> (non-lookup rounds) and <g class="ci95" data-lo data-hi data-along>,
+//                        the 95 % bootstrap interval of its crossing.
+//   lookup_figure        <svg id="lookup">: one <g class="panel" data-round data-param data-as-function-of> per lookup
+//                        round and per refined requirement, with one <circle class="lookup-point" data-at data-bound
+//                        data-lo data-hi> per refined crossing of the frontier file's lines along data-param, <circle
+//                        class="lookup-edge"> per edge, <polygon class="lookup-band"> (ci95) and <polyline class="lookup">.
 //   trajectory_figure    <svg id="trajectories">: per shown sample one panel <g class="panel" data-role
 //                        data-t-end-ms> with <polyline class="trajectory ideal"> and <polyline class="trajectory
 //                        sea" data-omega-n-hz data-xi> per ωn; its time axis ends at the sample's stance time.
@@ -16,7 +24,8 @@
 //   frequency_figure     <svg id="frequency">: <polyline class="bode" data-omega-n-hz data-xi>, |τs/τd| of Eq. 10 at
 //                        the required ωn and ξ of requirements.json; <line class="bandwidth" data-bandwidth-hz> at
 //                        its bandwidth_hz_min; four <polyline class="spectrum …" data-joint data-statistic>, the
-//                        median and 95th percentile over ok samples of the knee and ankle torques' amplitude spectra.
+//                        median and 95th percentile over ok samples of the knee and ankle torques' amplitude spectra
+//                        (spectrum.csv, io/spectrum.hpp).
 //   coverage_figure      <svg id="coverage">: 6 panels <g class="panel" data-x data-y>, each one <circle
 //                        class="sample" data-id data-status> per row of samples.csv.
 //   torque_speed_figure  <svg id="torque-speed">: per joint a panel <g class="panel" data-joint> with one
@@ -41,6 +50,7 @@ namespace seareq::report {
 std::string requirement_tables(const ResultsData& data);
 std::string studied_table(const ResultsData& data);  // a note instead when data.config is empty
 std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int figure_number);
+std::string lookup_figure(const ResultsData& data, int figure_number);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);
 std::string frequency_figure(const ResultsData& data, int figure_number);
@@ -52,6 +62,8 @@ std::optional<study::StudyConfig> load_studied_config(const std::filesystem::pat
 
 // Display name of a config key with its unit: "ωn [Hz]", "ξ [–]", "Ks [N·m/rad]", "ρ [1/s]".
 std::string axis_title(const std::string& key);
+// The unit alone: "Hz", "N·m/rad", "1/s", "" for ξ.
+std::string unit_text(const std::string& key);
 // The bare symbol: "ωn", "ξ", "Ks", "ρ" (the key itself when unknown).
 std::string symbol(const std::string& key);
 

@@ -38,6 +38,9 @@ struct RoundTable {
   std::string x_key, y_key;   // the swept pair (config keys: omega_n_hz, xi, ks, rho)
   nlohmann::json info;        // the round's entry of requirements.json
   CsvTable grid;              // round-<name>.csv
+  // round-<name>-frontier.csv (io/results.hpp: one row per grid line, with the refined crossing and its ci95);
+  // absent when requirements.json names no "frontier_file" (results written before frontiers were refined).
+  std::optional<CsvTable> frontier;
 };
 
 struct ResultsData {
@@ -47,6 +50,7 @@ struct ResultsData {
   std::vector<RoundTable> rounds;     // the rounds that ran, in study order
   CsvTable trajectories;              // trajectories.csv
   CsvTable joints;                    // joints.csv
+  std::optional<CsvTable> spectrum;   // spectrum.csv (io/spectrum.hpp) when present
   std::optional<study::StudyConfig> config;  // config.toml when present (filled by write_report, figures.hpp)
 };
 

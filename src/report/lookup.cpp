@@ -1,0 +1,158 @@
+// The lookup figure: a bound as a function of the other swept parameter, read off a round's frontier file (the
+// refined crossing of every grid line along the bound's parameter) with its 95 % bootstrap band. One panel per
+// lookup round (e.g. ωn_min against Ks, round IV) and per refined requirement (e.g. Ks_max against ρ, round III).
+#include <algorithm>
+#include <cmath>
+
+#include "seareq/report/figures.hpp"
+#include "seareq/report/svg.hpp"
+
+namespace seareq::report {
+namespace {
+
+struct LookupPoint {
+  double at = 0.0;                 // the other parameter's grid value
+  std::string status;              // the line's status (frontier file)
+  double bound = NAN, lo = NAN, hi = NAN;  // refined crossing and ci95 (NaN when absent)
+};
+
+struct LookupPanel {
+  const RoundTable* round = nullptr;
+  std::string param, other;        // the bound's key, the key it is a function of
+  bool lookup = false;             // a lookup round (else the round that set the requirement)
+  std::vector<LookupPoint> points; // ascending `at`
+};
+
+double optional_number(const CsvTable& t, std::size_t row, const char* column) {
+  return t.field(row, t.column(column)).empty() ? NAN : t.number(row, t.column(column));
+}
+
+std::optional<LookupPanel> panel_of(const ResultsData& data, const std::string& round_name, const std::string& param,
+                                    bool lookup) {
+  for (const RoundTable& r : data.rounds) {
+    if (r.name != round_name || !r.frontier || (param != r.x_key && param != r.y_key)) continue;
+    LookupPanel p{&r, param, param == r.x_key ? r.y_key : r.x_key, lookup, {}};
+    const CsvTable& f = *r.frontier;
+    for (std::size_t row = 0; row < f.rows.size(); ++row) {
+      if (f.field(row, f.column("param")) != param) continue;
+      const std::string status = f.field(row, f.column("status"));
+      const bool refined = status == "crossed" || status == "crossed_more_than_once";
+      p.points.push_back({f.number(row, f.column("fixed_value")), status,
+                          refined ? optional_number(f, row, "crossing") : NAN, optional_number(f, row, "ci95_lo"),
+                          optional_number(f, row, "ci95_hi")});
+      if (status == "holds_everywhere") p.points.back().bound = optional_number(f, row, "crossing");  // the edge
+    }
+    std::sort(p.points.begin(), p.points.end(), [](const LookupPoint& a, const LookupPoint& b) { return a.at < b.at; });
+    return p;
+  }
+  return std::nullopt;
+}
+
+// Lookup rounds first, then each refined requirement's round (once per round and parameter).
+std::vector<LookupPanel> panels(const ResultsData& data) {
+  std::vector<LookupPanel> out;
+  for (const RoundTable& r : data.rounds)
+    if (r.info.value("lookup", false))
+      if (auto p = panel_of(data, r.name, r.x_key, true)) out.push_back(std::move(*p));
+  for (const auto& [key, req] : data.requirements.at("requirements").items())
+    if (req.value("refined", false) && req.contains("round"))
+      if (auto p = panel_of(data, req.at("round").get<std::string>(), key, false)) out.push_back(std::move(*p));
+  return out;
+}
+
+std::string legend_line(double x, double y, const std::string& mark, const std::string& content) {
+  std::string s = "<g class=\"legend-item\">";
+  return s.append(mark).append(text(x + 24, y + 4, content, "start", "legend")).append("</g>");
+}
+
+}  // namespace
+
+std::string lookup_figure(const ResultsData& data, int figure_number) {
+  std::string out = "<figure class=\"figure\" id=\"fig-lookup\">";
+  const std::vector<LookupPanel> ps = panels(data);
+  if (ps.empty())
+    return out.append("<p class=\"empty\">No lookup figure: no round has a frontier file with a lookup or a refined "
+                      "requirement.</p></figure>");
+  const double panel_w = 330, frame_w = 240, frame_h = 220, top = 40;
+  const double width = std::max(620.0, panel_w * static_cast<double>(ps.size()) + 20), height = top + frame_h + 130;
+  std::string body;
+  std::string caption = "<figcaption><b>Fig. ";
+  caption.append(std::to_string(figure_number)).append(".</b> Lookup: ");
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    const LookupPanel& p = ps[k];
+    const std::string bound_word = symbol(p.param) + (data.requirements.at("requirements").contains(p.param) &&
+                                                              data.requirements.at("requirements").at(p.param).contains("max")
+                                                          ? "_max"
+                                                          : "_min");
+    double lo = INFINITY, hi = -INFINITY;
+    for (const LookupPoint& q : p.points)
+      for (double v : {q.bound, q.lo, q.hi})
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
+    if (hi - lo < 1e-9 * std::max(1.0, std::fabs(hi))) lo -= 0.5, hi += 0.5;
+    const std::array<double, 2> y_range = nice_range(lo, hi, 5);
+    const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
+    const Frame f = make_frame(80 + panel_w * static_cast<double>(k), top, frame_w, frame_h,
+                               {x_lo, x_hi > x_lo ? x_hi : x_lo + 1.0}, y_range);
+    std::vector<double> x_ticks;
+    for (const LookupPoint& q : p.points) x_ticks.push_back(q.at);
+    std::string g = "<g class=\"panel\" data-round=\"";
+    g.append(escape(p.round->name)).append("\" data-param=\"").append(escape(p.param)).append("\" data-as-function-of=\"");
+    g.append(escape(p.other)).append("\">");
+    g.append(axes(f, x_ticks, nice_ticks(y_range[0], y_range[1], 5), axis_title(p.other), bound_word + " [" +
+                  (unit_text(p.param).empty() ? std::string("–") : unit_text(p.param)) + "]"));
+    std::string title = "round ";
+    title.append(p.round->name).append(p.lookup ? " (lookup)" : " (requirement)");
+    g.append(text(f.left + f.width / 2, f.top - 12, title, "middle", "panel-title"));
+    // The band and the line over each run of consecutive refined crossings.
+    for (std::size_t a = 0; a < p.points.size();) {
+      const auto refined = [&](std::size_t i) { return p.points[i].status == "crossed" || p.points[i].status == "crossed_more_than_once"; };
+      if (!refined(a)) { ++a; continue; }
+      std::size_t b = a;
+      while (b < p.points.size() && refined(b)) ++b;
+      std::string band, line_pts;
+      bool has_band = true;
+      for (std::size_t i = a; i < b; ++i) has_band = has_band && std::isfinite(p.points[i].lo);
+      for (std::size_t i = a; i < b; ++i) {
+        band.append(band.empty() ? "" : " ").append(attr(f.x(p.points[i].at))).append(",").append(attr(f.y(has_band ? p.points[i].lo : 0)));
+        line_pts.append(line_pts.empty() ? "" : " ").append(attr(f.x(p.points[i].at))).append(",").append(attr(f.y(p.points[i].bound)));
+      }
+      for (std::size_t i = b; i-- > a;) band.append(" ").append(attr(f.x(p.points[i].at))).append(",").append(attr(f.y(has_band ? p.points[i].hi : 0)));
+      if (has_band) g.append("<polygon class=\"lookup-band\" points=\"").append(band).append("\"/>");
+      if (b - a >= 2) g.append("<polyline class=\"lookup\" points=\"").append(line_pts).append("\"/>");
+      a = b;
+    }
+    for (const LookupPoint& q : p.points) {
+      if (!std::isfinite(q.bound)) continue;
+      const bool edge = q.status == "holds_everywhere";
+      std::string c = "<circle class=\"";
+      c.append(edge ? "lookup-edge" : "lookup-point").append("\" data-round=\"").append(escape(p.round->name));
+      c.append("\" data-param=\"").append(escape(p.param)).append("\" cx=\"").append(attr(f.x(q.at))).append("\" cy=\"");
+      c.append(attr(f.y(q.bound))).append("\" r=\"4\" data-at=\"").append(attr(q.at)).append("\" data-bound=\"").append(attr(q.bound));
+      if (std::isfinite(q.lo)) c.append("\" data-lo=\"").append(attr(q.lo)).append("\" data-hi=\"").append(attr(q.hi));
+      g.append(c).append("\"/>");
+    }
+    body.append(g).append("</g>");
+    if (k) caption.append("; ");
+    caption.append(escape(bound_word)).append(" against ").append(escape(symbol(p.other))).append(" (round ");
+    caption.append(escape(p.round->name)).append(p.lookup ? ", a lookup" : "").append(")");
+    int nowhere = 0;
+    for (const LookupPoint& q : p.points) nowhere += q.status == "holds_nowhere";
+    if (nowhere > 0) caption.append(", no ").append(escape(symbol(p.param))).append(" in range suffices at ").append(std::to_string(nowhere)).append(" of its grid values");
+  }
+  // Legend under the panels.
+  const double ly = top + frame_h + 78;
+  body.append(legend_line(80, ly, "<line class=\"lookup\" x1=\"80\" y1=\"" + attr(ly) + "\" x2=\"98\" y2=\"" + attr(ly) +
+                                      "\"/><circle class=\"lookup-point\" cx=\"89\" cy=\"" + attr(ly) + "\" r=\"4\"/>",
+                          "refined crossing of a grid line"));
+  body.append(legend_line(330, ly, "<rect class=\"lookup-band\" x=\"330\" y=\"" + attr(ly - 7) + "\" width=\"18\" height=\"14\"/>",
+                          "95 % bootstrap interval"));
+  body.append(legend_line(80, ly + 24, "<circle class=\"lookup-edge\" cx=\"89\" cy=\"" + attr(ly + 24) + "\" r=\"4\"/>",
+                          "edge of the grid: no bound within the range"));
+  caption.append(". Each point is the refined crossing of one grid line of the round's frontier file, with its 95 % "
+                 "percentile-bootstrap interval as the band; the other two parameters are the round's fixed values.</figcaption>");
+  out.append(svg_element("lookup", "plot", width, height, body, "Bounds as functions of the other swept parameter"));
+  return out.append(caption).append("</figure>");
+}
+
+}  // namespace seareq::report

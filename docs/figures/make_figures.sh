@@ -8,7 +8,7 @@ seareq=${1:-build/release/seareq}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 "$seareq" run -o "$out/paper" --quiet > /dev/null
-python3 - "$out/paper/report.html" "$here" heatmap-I trajectories tracking-error <<'PY'
+python3 - "$out/paper/report.html" "$here" heatmap-I lookup frequency trajectories tracking-error <<'PY'
 import re, sys
 html = open(sys.argv[1], encoding="utf-8").read()
 css = re.search(r"<style>(.*?)</style>", html, re.S).group(1)

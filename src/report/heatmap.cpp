@@ -125,11 +125,20 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
     body.append("<path class=\"frontier-halo\" d=\"").append(d).append("\"/>");
     body.append("<path class=\"frontier\" data-round=\"").append(escape(round.name)).append("\" d=\"").append(d).append("\"/>");
   }
-  // The requirement point, with its crossing's 95 % bootstrap interval along its line (capped ends).
+  // The requirement point, then its crossing's 95 % bootstrap interval along its line (capped ends) over it, so
+  // that an interval narrower than the mark stays visible.
   // A lookup round maps a trade-off and sets no requirement (docs/method.md §6): no point is drawn on it.
   RequirementMark mark = requirement_mark(round);
   if (round.info.value("lookup", false)) mark.present = false;
   if (mark.present) {
+    const double px = f.x(mark.x), py = f.y(mark.y);
+    std::string d = "M";
+    d.append(attr(px)).append(",").append(attr(py - 6)).append(" L").append(attr(px + 6)).append(",").append(attr(py));
+    d.append(" L").append(attr(px)).append(",").append(attr(py + 6)).append(" L").append(attr(px - 6)).append(",");
+    d.append(attr(py)).append(" Z");
+    body.append("<path class=\"requirement-point\" data-round=\"").append(escape(round.name)).append("\" data-x=\"").append(attr(mark.x)).append("\" data-y=\"");
+    body.append(attr(mark.y)).append("\" data-refined=\"").append(mark.refined ? "true" : "false").append("\" d=\"");
+    body.append(d).append("\"/>");
     if (mark.has_ci95) {
       const double x0 = mark.along_x ? f.x(mark.ci95_lo) : f.x(mark.x), x1 = mark.along_x ? f.x(mark.ci95_hi) : x0;
       const double y0 = mark.along_x ? f.y(mark.y) : f.y(mark.ci95_lo), y1 = mark.along_x ? y0 : f.y(mark.ci95_hi);
@@ -141,18 +150,10 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
         bar.append(line(cls, x0, y0, x1, y1));
         // End caps across the line.
         for (const auto& [cx0, cy0] : {std::pair{x0, y0}, std::pair{x1, y1}})
-          bar.append(mark.along_x ? line(cls, cx0, cy0 - 6, cx0, cy0 + 6) : line(cls, cx0 - 6, cy0, cx0 + 6, cy0));
+          bar.append(mark.along_x ? line(cls, cx0, cy0 - 9, cx0, cy0 + 9) : line(cls, cx0 - 9, cy0, cx0 + 9, cy0));
       }
       body.append(bar).append("</g>");
     }
-    const double px = f.x(mark.x), py = f.y(mark.y);
-    std::string d = "M";
-    d.append(attr(px)).append(",").append(attr(py - 8)).append(" L").append(attr(px + 8)).append(",").append(attr(py));
-    d.append(" L").append(attr(px)).append(",").append(attr(py + 8)).append(" L").append(attr(px - 8)).append(",");
-    d.append(attr(py)).append(" Z");
-    body.append("<path class=\"requirement-point\" data-round=\"").append(escape(round.name)).append("\" data-x=\"").append(attr(mark.x)).append("\" data-y=\"");
-    body.append(attr(mark.y)).append("\" data-refined=\"").append(mark.refined ? "true" : "false").append("\" d=\"");
-    body.append(d).append("\"/>");
   }
 
   // Colour bar in mm.

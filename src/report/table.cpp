@@ -50,7 +50,8 @@ std::string requirement_tables(const ResultsData& data) {
   if (!statement.empty()) s.append("<pre class=\"statement\">").append(escape(statement)).append("</pre>");
 
   s.append("<table id=\"requirement-table\" class=\"data\"><caption>Table 1. Requirements on the series elastic "
-           "actuators (knee and ankle), from the chosen corner of the last round sweeping each parameter.</caption>"
+           "actuators (knee and ankle), from the requirement point of the last round sweeping each parameter, with the "
+           "95 % bootstrap interval of a refined bound; a bound at the grid's least demanding end is none.</caption>"
            "<thead><tr><th>Parameter</th><th>Bound</th><th>Unit</th><th>Harder when</th><th>Round</th>"
            "<th>Torque bandwidth</th></tr></thead><tbody>");
   for (const char* key : {"omega_n_hz", "xi", "ks", "rho"}) {
@@ -67,6 +68,17 @@ std::string requirement_tables(const ResultsData& data) {
     const bool is_min = r.contains("min");
     std::string bound = is_min ? "≥ " : "≤ ";
     bound.append(label(r.at(is_min ? "min" : "max").get<double>(), 5));
+    if (r.contains("ci95") && r.at("ci95").is_array())
+      bound.append(" [").append(label(r.at("ci95")[0].get<double>(), 4)).append(", ").append(label(r.at("ci95")[1].get<double>(), 4)).append("]");
+    // An edge of the grid is no requirement: say so with the range, as the statement does.
+    if (r.value("edge", false)) {
+      bound = "no bound within the range";
+      for (const nlohmann::json& round : j.at("rounds"))
+        if (round.value("name", "") == r.value("round", "") && round.contains("ranges") && round.at("ranges").contains(key)) {
+          const nlohmann::json& range = round.at("ranges").at(key);
+          bound = "no bound within [" + label(range[0].get<double>()) + ", " + label(range[1].get<double>()) + "]";
+        }
+    }
     const std::string dir = r.value("direction", "");
     row.append(cell(bound)).append(cell(escape(unit_text(key))));
     row.append(cell(dir == "higher_is_harder" ? "higher" : dir == "lower_is_harder" ? "lower" : "–"));

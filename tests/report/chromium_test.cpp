@@ -241,6 +241,14 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
     EXPECT_NE(printed.find("lookup round IV"), std::string::npos) << printed;
   }
 
+  // Table 1: a bound at the grid's edge is never printed as a bound.
+  for (const auto& [key, q] : req.at("requirements").items()) {
+    const std::size_t row = dom.find("<tr class=\"requirement\" data-param=\"" + key + "\"");
+    ASSERT_NE(row, std::string::npos) << key;
+    const std::string tr = dom.substr(row, dom.find("</tr>", row) - row);
+    EXPECT_EQ(tr.find("no bound within [") != std::string::npos, q.at("edge").get<bool>()) << tr;
+  }
+
   // Frontiers: one path per heatmap whose vertices, mapped back through the cells' positions, are exactly the
   // refined crossings of round-<name>-frontier.csv; the requirement point and its ci95 as requirements.json and
   // the frontier file give them.

@@ -28,7 +28,8 @@ SamplingMethod parse_sampling_method(std::string_view text) {
   throw InputError("method", std::string(text), "ihs, lhs, random or sobol");
 }
 
-SampleSet draw_samples(const SamplingSpec& spec, const ParameterBox& box, bool with_metrics) {
+SampleSet draw_samples(const SamplingSpec& spec, const ParameterBox& box, bool with_metrics,
+                       const std::atomic<bool>* stop) {
   // Validate everything before the first draw, so a bad spec never yields a partial result.
   validate_box(box);
   detail::require_at_least_one("n", spec.n);
@@ -47,8 +48,9 @@ SampleSet draw_samples(const SamplingSpec& spec, const ParameterBox& box, bool w
       set.metrics = spacing_metrics(std::span<const double>(unit), set.dims);
     }
   } else {
-    set.levels = spec.method == SamplingMethod::ihs ? ihs_levels(set.dims, set.n, spec.duplication, rng)
+    set.levels = spec.method == SamplingMethod::ihs ? ihs_levels(set.dims, set.n, spec.duplication, rng, stop)
                                                     : lhs_levels(set.dims, set.n, rng);
+    if (set.levels.empty()) return SampleSet{};  // stopped: no design
     set.values = spec.jitter ? map_levels_jittered(set.levels, set.n, box, rng)
                              : map_levels_to_centres(set.levels, set.n, box);
     if (with_metrics) set.metrics = spacing_metrics(std::span<const int>(set.levels), set.dims);

@@ -104,7 +104,8 @@ int ihs_max_duplication(int dims, int n) {
   return static_cast<int>(kIhsMaxCandidateCoordinates / (static_cast<std::int64_t>(std::max(dims, 1)) * std::max(n, 1)));
 }
 
-std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng) {
+std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng,
+                            const std::atomic<bool>* stop) {
   detail::require_at_least_one("dims", dims);
   detail::require_at_least_one("n", n);
   detail::require_at_least_one("duplication", duplication);
@@ -146,6 +147,7 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
   chosen.insert(&x[cell(n, 0)]);
 
   for (int count = n - 1; count >= 2; --count) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) return {};
     const int n_candidates = duplication * count;
     // Dimension by dimension, a draw without replacement from the end of the pool (the reference's order).
     for (int d = 0; d < dims; ++d) {

@@ -360,7 +360,8 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
 
   // Stage 1: the sampling design.
   StageClock sample_clock("sample");
-  result.samples = sampling::draw_samples(config.sampling, config.box);
+  result.samples = sampling::draw_samples(config.sampling, config.box, false, options.cancel);
+  if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
   result.timings.push_back(sample_clock.stop(result.samples.n));
 
   // Stages 2 and 3: Shooting K and the ideal leg, once per sample.

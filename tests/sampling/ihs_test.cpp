@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <vector>
 
 #include "seareq/core/error.hpp"
@@ -25,6 +26,20 @@ TEST(IhsLevels, ReproducesPublishedTwoDimensionalDesign) {
   const SpacingMetrics metrics = spacing_metrics(std::span<const int>(levels), 2);
   EXPECT_NEAR(metrics.mean_min_dist, 2.612355, 1e-6);
   EXPECT_NEAR(metrics.std_min_dist, 0.646017, 1e-6);
+}
+
+// A stop flag that stays false changes nothing; one already set ends the draw with no design (what a signal
+// handler relies on to stop a long draw).
+TEST(IhsLevels, StopFlagEndsTheDrawAndAnUnsetFlagChangesNothing) {
+  MinimalStandardRng plain_rng(kReferenceSeed);
+  const std::vector<int> plain = ihs_levels(4, 300, kReferenceDuplication, plain_rng);
+  std::atomic<bool> stop{false};
+  MinimalStandardRng watched_rng(kReferenceSeed);
+  EXPECT_EQ(ihs_levels(4, 300, kReferenceDuplication, watched_rng, &stop), plain);
+  EXPECT_EQ(watched_rng.seed(), plain_rng.seed());
+  stop = true;
+  MinimalStandardRng stopped_rng(kReferenceSeed);
+  EXPECT_TRUE(ihs_levels(4, 300, kReferenceDuplication, stopped_rng, &stop).empty());
 }
 
 struct PublishedSpacing {

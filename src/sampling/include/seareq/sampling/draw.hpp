@@ -2,6 +2,7 @@
 // The sampling stage's entry point (docs/method.md §2, pipeline stage 1): one call from a spec and a box to the
 // sample values, their levels, the generator's final seed and the design's quality metrics.
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -56,6 +57,8 @@ struct SampleSet {
 // Memory: O(n · dims) for the set; ihs also needs O(duplication · n · dims) scratch while drawing.
 // Throws seareq::InputError naming the key: "n" (< 1, or above ihs_max_n for ihs), "duplication" (< 1, or
 // duplication · n overflows an int), "seed" (outside [1, 2³¹ − 2]), "dims" or "box.<name>" (see validate_box).
-SampleSet draw_samples(const SamplingSpec& spec, const ParameterBox& box, bool with_metrics = false);
+// `stop` (may be null) ends an IHS draw early (see ihs_levels); the set returned then is empty (n = 0).
+SampleSet draw_samples(const SamplingSpec& spec, const ParameterBox& box, bool with_metrics = false,
+                       const std::atomic<bool>* stop = nullptr);
 
 }  // namespace seareq::sampling

@@ -2,6 +2,7 @@
 // Improved Distributed Hypercube Sampling (Beachkofski & Grandhi, AIAA 2002-1274) with the conventions of
 // John Burkardt's reference implementation (docs/method.md §2), so that its published outputs are exact tests.
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -37,7 +38,11 @@ namespace seareq::sampling {
 //
 // Throws seareq::InputError naming the key ("dims", "n", "duplication") unless dims ≥ 1, 1 ≤ n ≤ ihs_max_n(dims)
 // and 1 ≤ duplication ≤ ihs_max_duplication(dims, n), before any draw.
-std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng);
+//
+// `stop` (may be null) is polled once per chosen point, so that a signal handler can end a long draw (n = 10 000
+// takes seconds) promptly: once it reads true the function returns an empty vector, which is no design.
+std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng,
+                            const std::atomic<bool>* stop = nullptr);
 
 // The largest n whose squared level distances dims·(n−1)² fit the 32 bits IHS sums them in (23 171 for 4
 // dimensions).

@@ -1,4 +1,5 @@
-// The default study (`seareq run` without a config, issue 7 target: < 1 s wall on this 2-core machine) and
+// The default study (`seareq run` without a config: grids, frontier refinement, round IV and the bootstrap;
+// issue 11 target: < 1 s wall on this 2-core machine) and
 // its fine-round-I variant (examples/fine-round-I.toml: round I on 21 × 15 points, target < 5 s), run in
 // process without writing files. The argument is the thread count (0: oneTBB's default, all cores); the time
 // to read is the wall time (real time), since the study runs on several threads. Counters: SEA trials per
@@ -25,15 +26,16 @@ void run(benchmark::State& state, const study::StudyConfig& config) {
     result = study::run_study(config, {static_cast<int>(state.range(0)), {}});
     benchmark::DoNotOptimize(result);
   }
-  const auto& first = result.rounds.front().requirement.chosen;
-  if (!first) state.SkipWithError("round I chose no corner");
-  else state.counters["omega_n_hz"] = first->x;
+  const study::RoundResult* omega = study::requirement_round(result, study::SeaParam::omega_n);
+  if (omega == nullptr) state.SkipWithError("no round set a requirement on omega_n");
+  else state.counters["omega_n_hz"] = omega->point.values[0];  // the refined bound
   state.counters["sea_trials_per_s"] =
       benchmark::Counter(static_cast<double>(sea_trials(result) * state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_DefaultStudy(benchmark::State& state) { run(state, study::paper_study()); }
-BENCHMARK(BM_DefaultStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+// MeasureProcessCPUTime: the CPU column is every thread's (on a shared machine the figure to compare).
+BENCHMARK(BM_DefaultStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(5);
 
 void BM_FineRoundIStudy(benchmark::State& state) {
   study::StudyConfig config = study::paper_study();
@@ -41,6 +43,6 @@ void BM_FineRoundIStudy(benchmark::State& state) {
   config.rounds.front().y.points = 15;  // ξ 0.3…1.0 in steps of 0.05
   run(state, config);
 }
-BENCHMARK(BM_FineRoundIStudy)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_FineRoundIStudy)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(3);
 
 }  // namespace

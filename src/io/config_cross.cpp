@@ -116,14 +116,25 @@ void check_round(const study::RoundSpec& round, const std::string& p, const Roun
   if (!r.given(cp) || !r.given(cp + ".kind") || !usable(r, cp + ".kind")) return;
   using Kind = study::Criterion::Kind;
   const study::Criterion& cr = round.criterion;
-  if (cr.kind == Kind::rmse_max && !r.given(cp + ".value"))
+  if (cr.kind == Kind::rmse && !r.given(cp + ".value"))
     r.error(cp + ".value", "missing", "the largest RMSE allowed, m > 0");
   if (cr.kind == Kind::rmse_of_round && r.given(cp + ".value"))
     r.error(cp + ".value", "not used by rmse_of_round", "no value (the round's RMSE is the bound)");
+  for (study::SeaParam param : study::kSeaParams) {
+    const std::string rp = cp + ".reference." + std::string(round_axis(param).key);
+    if (!r.given(rp) || !usable(r, rp)) continue;
+    if (cr.kind != Kind::reduction_min)
+      r.error(rp, "a reference with kind = \"" + std::string(study::to_string(cr.kind)) + "\"",
+              "a reference only with kind = \"reduction_min\"");
+    else if (x_ok && y_ok && param != round.x.param && param != round.y.param)
+      r.error(rp, "the parameter is not swept by this round",
+              "a swept parameter (" + std::string(round_axis(round.x.param).key) + " or " +
+                  std::string(round_axis(round.y.param).key) + ")");
+  }
   if (r.given(cp + ".round")) {
     if (!usable(r, cp + ".round")) return;
-    if (cr.kind == Kind::rmse_max) {
-      r.error(cp + ".round", "not used by rmse_max_m", "no round");
+    if (cr.kind == Kind::rmse) {
+      r.error(cp + ".round", "not used by rmse_m", "no round");
     } else if (!names.earlier.contains(cr.round)) {
       r.error(cp + ".round",
               names.all.contains(cr.round) ? "round " + in_quotes(cr.round) + " comes later"

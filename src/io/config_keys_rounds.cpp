@@ -93,7 +93,7 @@ KeyAccess fixed_access() {
 std::optional<Bounds> criterion_value_bounds(const StudyConfig& c, int k) {
   switch (c.rounds[k].criterion.kind) {
     case study::Criterion::Kind::reduction_min: return in_open(0.0, 1.0);
-    case study::Criterion::Kind::rmse_max: return in_open_closed(0.0, 1.0);
+    case study::Criterion::Kind::rmse: return in_open_closed(0.0, 1.0);
     case study::Criterion::Kind::rmse_of_round: return std::nullopt;
   }
   return std::nullopt;
@@ -122,6 +122,65 @@ void add_axis(std::vector<ConfigKey>& keys, const std::string& name) {
   keys.push_back({.path = p + ".points", .type = KeyType::integer, .unit = "", .bounds = in_closed(2.0, 1000.0),
                   .doc = "grid points, uniformly spaced, both ends included; each point is one SEA trial per sample",
                   .access = ref([](StudyConfig& c, int k) -> auto& { return (c.rounds[k].*A).points; })});
+}
+
+// ---- Issue 11: the criterion's statistic and reference, the lookup flag, and [frontier]. ----
+
+template <SeaParam P>
+KeyAccess reference_access() {
+  return {[](const StudyConfig& c, int k) -> ConfigValue {
+            const auto& v = c.rounds[k].criterion.reference[static_cast<int>(P)];
+            return v ? ConfigValue{*v} : ConfigValue{};
+          },
+          [](StudyConfig& c, int k, const ConfigValue& v) {
+            c.rounds[k].criterion.reference[static_cast<int>(P)] = std::get<double>(v);
+          }};
+}
+
+void add_criterion_statistic_keys(std::vector<ConfigKey>& keys) {
+  keys.push_back({.path = "rounds[].criterion.statistic", .type = KeyType::choice, .unit = "",
+                  .choices = {"pooled", "p95", "max"},
+                  .doc = "what is bounded at a point: pooled, Eq. 11 over every sample; p95, the 95th percentile of "
+                         "the per-sample RMSEs; max, the worst sample (every gait tracked)",
+                  .access = ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].criterion.statistic; })});
+  keys.push_back({.path = "rounds[].criterion.reference", .type = KeyType::table, .unit = "",
+                  .doc = "reduction_min only: { <swept parameter> = value, … }, the point the reduction is measured "
+                         "against; an entry not given takes the round's least demanding end; run on its own when "
+                         "it is not a grid point",
+                  .expected = "a table of swept parameters and values",
+                  .default_doc = "the least demanding corner (of round `round` when given)"});
+  const auto reference = [&](SeaParam p, KeyAccess access) {
+    keys.push_back({.path = "rounds[].criterion.reference." + std::string(round_axis(p).key),
+                    .type = KeyType::number, .unit = round_axis(p).unit, .bounds = round_axis(p).bounds,
+                    .doc = "the reference's value of this parameter (one the round sweeps)", .access = access});
+  };
+  reference(SeaParam::omega_n, reference_access<SeaParam::omega_n>());
+  reference(SeaParam::xi, reference_access<SeaParam::xi>());
+  reference(SeaParam::ks, reference_access<SeaParam::ks>());
+  reference(SeaParam::rho, reference_access<SeaParam::rho>());
+  keys.push_back({.path = "rounds[].lookup", .type = KeyType::boolean, .unit = "",
+                  .doc = "true: the round maps a trade-off (its frontier, e.g. ωn_min against Ks) and sets no final "
+                         "requirement; the paper study's round IV is one",
+                  .access = ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].lookup; })});
+}
+
+void add_frontier_keys(std::vector<ConfigKey>& keys) {
+  keys.insert(keys.end(), {
+    {.path = "frontier.rel_tol", .type = KeyType::number, .unit = "", .bounds = {1e-12, 0.1, false, true},
+     .doc = "TOMS 748 stops when a crossing's bracket is this narrow relative to it; each tenfold tightening "
+            "costs about one more SEA point (every ok sample) per crossing line",
+     .access = ref([](StudyConfig& c, int) -> auto& { return c.frontier.rel_tol; })},
+    {.path = "frontier.max_evaluations", .type = KeyType::integer, .unit = "points", .bounds = in_closed(1.0, 200.0),
+     .doc = "SEA points per crossing at most; a bracket not narrowed by then is reported as it stands",
+     .access = ref([](StudyConfig& c, int) -> auto& { return c.frontier.max_evaluations; })},
+    {.path = "frontier.bootstrap_resamples", .type = KeyType::integer, .unit = "resamples",
+     .bounds = in_closed(0.0, 100000.0),
+     .doc = "B of the percentile bootstrap of every crossing (0: none, no ci95); memory and time grow as B × n",
+     .access = ref([](StudyConfig& c, int) -> auto& { return c.frontier.bootstrap_resamples; })},
+    {.path = "frontier.bootstrap_seed", .type = KeyType::integer, .unit = "", .bounds = in_closed(0.0, 2147483646.0),
+     .doc = "the resampling seed; 0: derived from sampling.seed (the intervals never depend on the thread count)",
+     .access = ref([](StudyConfig& c, int) -> auto& { return c.frontier.bootstrap_seed; })},
+  });
 }
 
 }  // namespace
@@ -159,16 +218,16 @@ void add_round_keys(std::vector<ConfigKey>& keys) {
   keys.push_back({.path = "rounds[].criterion", .type = KeyType::table, .unit = "",
                   .doc = "how a grid point passes (below)", .default_doc = "{ kind = \"reduction_min\", value = 0.939 }"});
   keys.push_back({.path = "rounds[].criterion.kind", .type = KeyType::choice, .unit = "",
-                  .choices = {"rmse_max_m", "reduction_min", "rmse_of_round"}, .doc = "the kind of bound (below)",
+                  .choices = {"rmse_m", "reduction_min", "rmse_of_round"}, .doc = "the kind of bound (below)",
                   .access = {ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].criterion.kind; }).get,
                              [](StudyConfig& c, int k, const ConfigValue& v) {
                                from_value(v, c.rounds[k].criterion.kind);
                                if (c.rounds[k].criterion.kind == study::Criterion::Kind::rmse_of_round)
                                  c.rounds[k].criterion.value = 0.0;
                              }},
-                  .required = true});
+                  .required = true, .choice_aliases = {{"rmse_max_m", "rmse_m"}}});
   keys.push_back({.path = "rounds[].criterion.value", .type = KeyType::number, .unit = "– or m",
-                  .doc = "reduction_min: the fraction in (0, 1); rmse_max_m: the RMSE in m, up to 1 m (a leg length)",
+                  .doc = "reduction_min: the fraction in (0, 1); rmse_m: the RMSE in m, up to 1 m (a leg length)",
                   .access = {[](const StudyConfig& c, int k) -> ConfigValue {
                                const auto& cr = c.rounds[k].criterion;
                                if (cr.kind == study::Criterion::Kind::rmse_of_round) return std::monostate{};
@@ -184,6 +243,7 @@ void add_round_keys(std::vector<ConfigKey>& keys) {
                              },
                              ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].criterion.round; }).set},
                   .expected = "the name of an earlier round"});
+  add_criterion_statistic_keys(keys);
   const auto requirement = [&](SeaParam p, KeyAccess access) {
     keys.push_back({.path = "requirements." + std::string(round_axis(p).key), .type = KeyType::choice, .unit = "",
                     .choices = {"higher", "lower"}, .doc = "which way " + std::string(round_axis(p).key) +
@@ -193,6 +253,7 @@ void add_round_keys(std::vector<ConfigKey>& keys) {
   requirement(SeaParam::xi, ref([](StudyConfig& c, int) -> auto& { return c.demanding[1]; }));
   requirement(SeaParam::ks, ref([](StudyConfig& c, int) -> auto& { return c.demanding[2]; }));
   requirement(SeaParam::rho, ref([](StudyConfig& c, int) -> auto& { return c.demanding[3]; }));
+  add_frontier_keys(keys);
   keys.push_back({.path = "output.dir", .type = KeyType::string, .unit = "",
                   .doc = "where `seareq run` writes; `seareq run -o DIR` overrides it",
                   .access = ref([](StudyConfig& c, int) -> auto& { return c.output_dir; }),

@@ -27,6 +27,8 @@ std::string allowed(const ConfigKey& key) {
     case KeyType::choice: {
       std::string s;
       for (std::string_view c : key.choices) s.append(s.empty() ? "" : ", ").append("`\"").append(c).append("\"`");
+      for (const auto& [alias, current] : key.choice_aliases)
+        s.append(" (`\"").append(alias).append("\"`, the old name of `\"").append(current).append("\"`, is still read)");
       return s;
     }
     case KeyType::range: return "`[min, max]`, min < max, each in " + interval(key.bounds);

@@ -181,8 +181,11 @@ std::optional<Problem> accept(const ConfigKey& key, const std::optional<Bounds>&
     case KeyType::choice: {
       const auto* s = std::get_if<std::string>(&given);
       if (s == nullptr) return wrong_type("a string");
+      std::string_view name = *s;
+      for (const auto& [alias, current] : key.choice_aliases)
+        if (name == alias) name = current;
       for (std::size_t k = 0; k < key.choices.size(); ++k) {
-        if (*s == key.choices[k]) {
+        if (name == key.choices[k]) {
           out = static_cast<std::int64_t>(k);
           return std::nullopt;
         }

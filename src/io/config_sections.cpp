@@ -4,7 +4,7 @@
 namespace seareq::io {
 
 std::span<const ConfigSection> config_sections() {
-  static const std::array<ConfigSection, 14> sections{{
+  static const std::array<ConfigSection, 15> sections{{
       {"", "The study config",
        R"(`seareq run CONFIG` reads a TOML file; `seareq run` alone runs the paper study, which is also what
 `seareq config --defaults` prints and what `examples/paper.toml` spells out with a source for every value.
@@ -49,15 +49,22 @@ requirement on the same parameter (e.g. round II's `min = "I"` starts at round I
 
 @AXES@
 
-Criterion kinds (docs/method.md §6):
-- `reduction_min`: `value` in (0, 1) (default 0.939), RMSE ≤ (1 − value)·RMSE at the least demanding corner of
-  this round's grid, or of round `round`'s grid when `round` names an earlier round.
-- `rmse_max_m`: `value` in (0, 1] metres (required), RMSE ≤ value; takes no `round`.
+Criterion kinds (docs/method.md §6); "RMSE" is the criterion's `statistic` (default `"pooled"`, Eq. 11):
+- `reduction_min`: `value` in (0, 1) (default 0.939), RMSE ≤ (1 − value)·RMSE at the reference: `reference`
+  when given (e.g. `reference = { omega_n_hz = 10, xi = 0.3 }`), else the least demanding corner of this
+  round's grid, or round `round`'s reference when `round` names an earlier round.
+- `rmse_m`: `value` in (0, 1] metres (required), RMSE ≤ value; takes no `round`. `rmse_max_m`, its old name,
+  is still read.
 - `rmse_of_round`: `round` (required, an earlier round): RMSE ≤ the threshold that round held its requirement to;
   takes no `value`.
 
-Default: the paper's rounds I (Table 3), II (Table 4) and III (Table 5); see `examples/paper.toml`.)"},
+Default: the paper's rounds I (Table 3), II (Table 4) and III (Table 5), and the lookup round IV (ωn × Ks at
+the required ξ and ρ); see `examples/paper.toml`.)"},
       {"requirements", "[requirements] — which way each parameter is harder to build (docs/method.md §6)", "", ""},
+      {"frontier", "[frontier] — refining the bounds and their uncertainty (docs/method.md §6)",
+       R"(Every bound is the crossing of the criterion's threshold along a grid line, refined between its two grid
+points by TOMS 748 on new SEA runs; its 95 % interval is a percentile bootstrap over the ok samples.)",
+       ""},
       {"output", "[output]", "",
        R"(## What a run writes besides the results
 

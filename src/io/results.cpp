@@ -449,13 +449,22 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
     out << "round " << r.spec.name << ": " << r.x_values.size() << " x " << r.y_values.size() << " points, threshold "
         << fixed_precision(r.requirement.threshold_m * 1e3, 4) << " mm, " << failed << " failed SEA runs";
     int crossed = 0, evaluations = 0, flagged = 0;
+    std::string first_flagged;  // the first such point and whose runs decided it
     for (const auto& l : r.frontier) {
       crossed += l.refined();
       evaluations += l.refine_evaluations;
-      for (const auto& e : l.points) flagged += e.decided_by_failed;
+      for (const auto& e : l.points) {
+        if (!e.decided_by_failed) continue;
+        if (flagged++ > 0) continue;
+        first_flagged.append(symbol(l.fixed_param)).append(" = ").append(num(l.fixed_value)).append(", ");
+        first_flagged.append(symbol(l.param)).append(" = ").append(num(e.value)).append(": samples");
+        for (int id : e.failed_ids) first_flagged.append(" ").append(std::to_string(id));
+      }
     }
     out << ", " << crossed << " of " << r.frontier.size() << " lines crossed (" << evaluations << " SEA points refined)";
-    if (flagged > 0) out << ", " << flagged << " verdicts decided by failed runs (see round-" << r.spec.name << "-frontier.csv)";
+    if (flagged > 0)
+      out << ", " << flagged << " verdicts decided by failed runs (" << first_flagged << (flagged > 1 ? "; …" : "")
+          << "; see round-" << r.spec.name << "-frontier.csv)";
     out << '\n';
   }
   out << "requirement: " << requirement_statement(result) << '\n';

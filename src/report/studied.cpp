@@ -31,7 +31,7 @@ std::string value_of(const study::ValueSource& v) {
 
 std::string criterion_text(const study::Criterion& c) {
   switch (c.kind) {
-    case study::Criterion::Kind::rmse_max:
+    case study::Criterion::Kind::rmse:
       return std::string("pooled RMSE ≤ ").append(label(c.value * 1e3)).append(" mm");
     case study::Criterion::Kind::reduction_min: {
       std::string s = "pooled RMSE ≤ (1 − ";

@@ -27,8 +27,8 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
   }
   const RoundSpec& round = config.rounds.front();
   const Criterion& criterion = round.criterion;
-  if (criterion.kind == Criterion::Kind::rmse_max) {
-    source = "round " + round.name + ": rmse_max_m " + format_number(criterion.value);
+  if (criterion.kind == Criterion::Kind::rmse) {
+    source = "round " + round.name + ": rmse_m " + format_number(criterion.value);
     return criterion.value;
   }
   // reduction_min (the first round cannot refer to an earlier one): the reference at the least demanding corner.

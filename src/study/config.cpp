@@ -25,7 +25,7 @@ std::optional<SeaParam> parse_sea_param(std::string_view key) {
 
 std::string_view to_string(Criterion::Kind kind) {
   switch (kind) {
-    case Criterion::Kind::rmse_max: return "rmse_max_m";
+    case Criterion::Kind::rmse: return "rmse_m";
     case Criterion::Kind::reduction_min: return "reduction_min";
     case Criterion::Kind::rmse_of_round: return "rmse_of_round";
   }
@@ -83,31 +83,21 @@ StudyConfig paper_study() {
                       {SeaParam::ks, literal(10.0), literal(500.0), 5},
                       {FixedValue{SeaParam::rho, from("III")}, FixedValue{SeaParam::xi, from("II")}},
                       criterion(Criterion::Kind::rmse_of_round, 0.0, "II"),
-                      /*lookup=*/false});  // a lookup by is_lookup's rule
+                      /*lookup=*/true});
   return c;
-}
-
-bool is_lookup(const std::vector<RoundSpec>& rounds, std::size_t index) {
-  const RoundSpec& r = rounds[index];
-  if (r.lookup) return true;
-  const auto swept_before = [&](SeaParam p) {
-    for (std::size_t k = 0; k < index; ++k)
-      if (rounds[k].x.param == p || rounds[k].y.param == p) return true;
-    return false;
-  };
-  return swept_before(r.x.param) && swept_before(r.y.param) && !r.fixed[0].value.from_round.empty() &&
-         !r.fixed[1].value.from_round.empty();
 }
 
 void validate_rounds(const StudyConfig& config) {
   const FrontierOptions& options = config.frontier;
-  if (!(options.rel_tol > 0.0 && options.rel_tol < 0.1))
-    throw InputError("frontier.rel_tol", format_number(options.rel_tol), "a relative tolerance in (0, 0.1)");
+  if (!(options.rel_tol >= 1e-12 && options.rel_tol < 0.1))
+    throw InputError("frontier.rel_tol", format_number(options.rel_tol), "a relative tolerance in [1e-12, 0.1)");
   if (options.max_evaluations < 1)
     throw InputError("frontier.max_evaluations", std::to_string(options.max_evaluations), "an integer >= 1");
-  if (options.bootstrap_resamples < 0 || options.bootstrap_resamples > 1000000)
+  if (options.bootstrap_resamples < 0 || options.bootstrap_resamples > 100000)
     throw InputError("frontier.bootstrap_resamples", std::to_string(options.bootstrap_resamples),
-                     "an integer in [0, 1000000] (0: no bootstrap)");
+                     "an integer in [0, 100000] (0: no bootstrap)");
+  if (options.bootstrap_seed < 0)
+    throw InputError("frontier.bootstrap_seed", std::to_string(options.bootstrap_seed), "an integer >= 0 (0: derived)");
   std::set<std::string> earlier;
   for (std::size_t r = 0; r < config.rounds.size(); ++r) {
     const RoundSpec& round = config.rounds[r];
@@ -126,7 +116,7 @@ void validate_rounds(const StudyConfig& config) {
       check_source(axis->max, std::string(name) + ".max");
     }
     for (const FixedValue& f : round.fixed) check_source(f.value, "fixed." + std::string(key_of(f.param)));
-    if (round.criterion.kind != Criterion::Kind::rmse_max && !round.criterion.round.empty()) {
+    if (round.criterion.kind != Criterion::Kind::rmse && !round.criterion.round.empty()) {
       if (!earlier.contains(round.criterion.round))
         throw InputError(key + ".criterion.round", round.criterion.round, "the name of an earlier round");
     }

@@ -90,6 +90,13 @@ Crossing refine_crossing(const std::function<double(double)>& statistic_at, doub
   const auto tolerance = [rel](double lo, double hi) {
     return std::fabs(hi - lo) <= rel * std::max(std::fabs(lo), std::fabs(hi));
   };
+  if (tolerance(a, b)) {  // a bracket narrowed by earlier runs already: nothing to run
+    c.lo = a;
+    c.hi = b;
+    c.value = 0.5 * (a + b);
+    c.converged = true;
+    return c;
+  }
   const auto f = [&](double v) {
     ++c.evaluations;
     const double s = statistic_at(v);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <map>
 #include <numeric>
 
 #include <atomic>
@@ -25,6 +26,7 @@ template <class Body>
 void parallel_indexed(const std::string& stage, long n, const RunOptions& options, Body&& body) {
   const long chunk = std::max<long>(1, std::min<long>(n, 2048));
   auto cancelled = [&options] { return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed); };
+  if (cancelled()) throw Cancelled();  // also a stage with nothing to run (every point already run) stops here
   for (long start = 0; start < n; start += chunk) {
     const long end = std::min(n, start + chunk);
     tbb::parallel_for(start, end, [&](long k) {
@@ -90,15 +92,32 @@ std::string resolve(RoundSpec& spec, const std::vector<RoundResult>& done, const
   return missing;
 }
 
-// Runs every stage-3 ok sample's SEA trial at one point (in parallel, written by index).
+// The SEA runs the study has made, by point (ωn [Hz], ξ, Ks, ρ), so that no point is run twice: round II's
+// grid shares three of its five ωn columns with round I's, and a refining round's lines pass through the
+// earlier round's refinement runs. Written only between parallel stages, so what a stage finds in it never
+// depends on the schedule (and the runs are deterministic, so a stored point equals a new run bit for bit).
+struct EvaluatedPoint {
+  std::vector<double> per_sample_rmse_m;
+  std::vector<int> failed_ids;
+};
+using EvaluationCache = std::map<std::array<double, 4>, EvaluatedPoint>;
+
+// Runs every stage-3 ok sample's SEA trial at one point (in parallel, written by index), or takes the point
+// from the cache.
 class PointEvaluator {
  public:
-  PointEvaluator(const StudyConfig& config, const std::vector<SampleOutcome>& outcomes, const std::vector<int>& ok)
-      : config_(config), outcomes_(outcomes), ok_(ok) {}
+  PointEvaluator(const StudyConfig& config, const std::vector<SampleOutcome>& outcomes, const std::vector<int>& ok,
+                 const EvaluationCache& cache)
+      : config_(config), outcomes_(outcomes), ok_(ok), cache_(cache) {}
 
   LineEvaluation operator()(const std::array<double, 4>& values) const {
     const std::size_t m = ok_.size();
     LineEvaluation e;
+    if (const auto known = cache_.find(values); known != cache_.end()) {
+      e.per_sample_rmse_m = known->second.per_sample_rmse_m;
+      e.failed_ids = known->second.failed_ids;
+      return e;
+    }
     e.per_sample_rmse_m.assign(m, 0.0);
     std::vector<char> failed(m, 0);
     const actuator::SeaParams sea = sea_params(values);
@@ -120,8 +139,10 @@ class PointEvaluator {
   const StudyConfig& config_;
   const std::vector<SampleOutcome>& outcomes_;
   const std::vector<int>& ok_;
+  const EvaluationCache& cache_;
   mutable std::atomic<long> trials_{0};
 };
+
 
 // The statistic without the failed runs decides otherwise than with them (docs/method.md §5 scores a failed
 // run holding its last position; the flag says whose runs decided the verdict).
@@ -187,9 +208,40 @@ void sort_points(FrontierLine& line) {
                    [](const LineEvaluation& a, const LineEvaluation& b) { return a.value < b.value; });
 }
 
+// Stores a round's new runs (its grid is stored as it is run).
+void remember(EvaluationCache& cache, const RoundResult& round) {
+  for (const FrontierLine& line : round.frontier) {
+    for (const LineEvaluation& e : line.points) {
+      if (e.on_grid) continue;
+      cache.try_emplace(values_on(round, line, e.value), EvaluatedPoint{e.per_sample_rmse_m, e.failed_ids});
+    }
+  }
+}
+
+// The points already run on a line strictly between two of its values, with this round's statistic.
+std::vector<LineEvaluation> known_on(const EvaluationCache& cache, const RoundResult& round, const FrontierLine& line,
+                                     double lo, double hi, Statistic statistic) {
+  std::vector<LineEvaluation> out;
+  const std::array<double, 4> on = values_on(round, line, 0.0);
+  const int p = static_cast<int>(line.param);
+  for (const auto& [values, point] : cache) {
+    bool same_line = true;
+    for (int k = 0; k < 4; ++k) same_line = same_line && (k == p || values[k] == on[k]);
+    if (!same_line || !(values[p] > std::min(lo, hi) && values[p] < std::max(lo, hi))) continue;
+    LineEvaluation e;
+    e.value = values[p];
+    e.per_sample_rmse_m = point.per_sample_rmse_m;
+    e.failed_ids = point.failed_ids;
+    e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 // Brackets every line on its grid points and refines its crossing by new SEA runs (lines in parallel; each
 // line's runs are sequential, so the result does not depend on the schedule).
-void find_frontier(RoundResult& round, const StudyConfig& config, const PointEvaluator& evaluate) {
+void find_frontier(RoundResult& round, const StudyConfig& config, const PointEvaluator& evaluate,
+                   const EvaluationCache& cache) {
   const Statistic statistic = round.spec.criterion.statistic;
   const double threshold = round.requirement.threshold_m;
   round.frontier = grid_lines(round);
@@ -206,6 +258,23 @@ void find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
     } else if (line.refined()) {
       line.grid_holding = line.points[b.holding].value;
       line.grid_failing = line.points[b.failing].value;
+      // Earlier rounds' runs inside the bracket narrow it: the transition nearest the demanding end among them.
+      std::vector<LineEvaluation> inside =
+          known_on(cache, round, line, line.grid_holding, line.grid_failing, statistic);
+      std::vector<double> values{line.grid_holding, line.grid_failing}, stat_in{stat[b.holding], stat[b.failing]};
+      for (const LineEvaluation& e : inside) {
+        values.push_back(e.value);
+        stat_in.push_back(e.statistic_m);
+      }
+      std::vector<std::size_t> order(values.size());
+      std::iota(order.begin(), order.end(), std::size_t{0});
+      std::sort(order.begin(), order.end(), [&](auto i, auto j) { return values[i] < values[j]; });
+      std::vector<double> sorted_stat;
+      for (std::size_t k : order) sorted_stat.push_back(stat_in[k]);
+      const Bracket narrow = find_bracket(sorted_stat, threshold, d);
+      const std::size_t h = order[static_cast<std::size_t>(narrow.holding)];
+      const std::size_t f = order[static_cast<std::size_t>(narrow.failing)];
+      for (LineEvaluation& e : inside) line.points.push_back(std::move(e));
       std::vector<LineEvaluation> runs;
       const auto statistic_at = [&](double v) {
         LineEvaluation e = evaluate(values_on(round, line, v));
@@ -214,38 +283,14 @@ void find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
         runs.push_back(std::move(e));
         return runs.back().statistic_m;
       };
-      const Crossing c = refine_crossing(statistic_at, line.grid_holding, stat[b.holding], line.grid_failing,
-                                         stat[b.failing], threshold, config.frontier);
+      const Crossing c =
+          refine_crossing(statistic_at, values[h], stat_in[h], values[f], stat_in[f], threshold, config.frontier);
       line.crossing = c.value;
       line.converged = c.converged;
       line.refine_evaluations = c.evaluations;
       for (LineEvaluation& e : runs) line.points.push_back(std::move(e));
       sort_points(line);
     }
-  });
-}
-
-// Adds SEA runs at each refined line's first-pass interval ends where no evaluated point is near, so that the
-// interpolation the bootstrap uses is anchored where its percentiles fall.
-void support_interval_ends(RoundResult& round, const PointEvaluator& evaluate) {
-  const Statistic statistic = round.spec.criterion.statistic;
-  tbb::parallel_for(std::size_t{0}, round.frontier.size(), [&](std::size_t l) {
-    FrontierLine& line = round.frontier[l];
-    if (!line.refined() || std::isnan(line.ci95_lo)) return;
-    const double width = line.ci95_hi - line.ci95_lo;
-    const double lo = line.points.front().value, hi = line.points.back().value;
-    for (double v : {line.ci95_lo, line.ci95_hi}) {
-      if (!(v > lo && v < hi)) continue;
-      bool near = false;
-      for (const LineEvaluation& p : line.points) near = near || std::fabs(p.value - v) <= 0.1 * width;
-      if (near) continue;
-      LineEvaluation e = evaluate(values_on(round, line, v));
-      e.value = v;
-      e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
-      line.points.push_back(std::move(e));
-      ++line.refine_evaluations;
-    }
-    sort_points(line);
   });
 }
 
@@ -400,7 +445,8 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
   std::vector<int>& ok_ids = result.ok_ids;
   for (int k : ok) ok_ids.push_back(result.outcomes[k].id);
   const std::size_t m = ok.size();
-  const PointEvaluator evaluate(config, result.outcomes, ok);
+  EvaluationCache cache;
+  const PointEvaluator evaluate(config, result.outcomes, ok, cache);
   const int resample_count = m > 0 ? config.frontier.bootstrap_resamples : 0;
   const Resamples resamples =
       draw_resamples(resample_count, static_cast<int>(m), bootstrap_seed(config));
@@ -410,7 +456,6 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     const RoundSpec& spec = config.rounds[index];
     RoundResult round;
     round.spec = spec;
-    round.spec.lookup = is_lookup(config.rounds, index);
     round.skipped_because =
         ok.empty() ? "no sample is ok at the ideal-leg stage" : resolve(round.spec, result.rounds, config.demanding);
     if (!round.skipped_because.empty()) {
@@ -432,14 +477,25 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     }
     std::vector<double> rmse(points * m, 0.0);
     std::vector<char> failed(points * m, 0);
-    parallel_indexed("round " + spec.name, static_cast<long>(points * m), options, [&](long t) {
-      const std::size_t p = static_cast<std::size_t>(t) / m, s = static_cast<std::size_t>(t) % m;
+    std::vector<std::size_t> to_run;  // the grid points no earlier round ran
+    for (std::size_t p = 0; p < points; ++p) {
+      const auto known = cache.find(round.grid[p].values);
+      if (known == cache.end()) {
+        to_run.push_back(p);
+        continue;
+      }
+      std::copy(known->second.per_sample_rmse_m.begin(), known->second.per_sample_rmse_m.end(), rmse.begin() + p * m);
+      for (std::size_t s = 0, f = 0; s < m && f < known->second.failed_ids.size(); ++s)
+        if (ok_ids[s] == known->second.failed_ids[f]) failed[p * m + s] = 1, ++f;
+    }
+    parallel_indexed("round " + spec.name, static_cast<long>(to_run.size() * m), options, [&](long t) {
+      const std::size_t p = to_run[static_cast<std::size_t>(t) / m], s = static_cast<std::size_t>(t) % m;
       const SampleOutcome& o = result.outcomes[ok[s]];
       const actuator::SeaParams sea = sea_params(round.grid[p].values);
       const sim::SeaLegTrial trial =
           sim::run_sea_leg(config.leg, {sea, sea, config.sea_initial, config.ideal_actuators_in_rounds}, o.params, o.slip, o.leg);
-      rmse[t] = trial.rmse_m;
-      failed[t] = trial.status != sim::SeaStatus::ok;
+      rmse[p * m + s] = trial.rmse_m;
+      failed[p * m + s] = trial.status != sim::SeaStatus::ok;
     });
     const Criterion& criterion = round.spec.criterion;
     std::vector<double> statistic(points);
@@ -456,8 +512,9 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
                       : criterion.statistic == Statistic::p95  ? g.rmse_p95_m
                                                                : g.rmse_max_m;
       statistic[p] = m == 0 ? NAN : g.statistic_m;
+      cache.try_emplace(g.values, EvaluatedPoint{g.per_sample_rmse_m, g.failed_ids});
     }
-    result.timings.push_back(round_clock.stop(static_cast<long>(points * m)));
+    result.timings.push_back(round_clock.stop(static_cast<long>(to_run.size() * m)));
 
     // Stage 5: the threshold, the grid corners, the frontier, its requirement point and its uncertainty.
     StageClock frontier_clock("round " + spec.name + " frontier");
@@ -474,12 +531,11 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     round.requirement = find_requirement(round.x_values, round.y_values, statistic, dx, dy, threshold);
     round.requirement.reference_rmse_m = reference;
     if (m > 0) {
-      find_frontier(round, config, evaluate);
-      if (resamples.b > 0) {
-        bootstrap_round(round, config, resamples);
-        support_interval_ends(round, evaluate);
-        bootstrap_round(round, config, resamples);
-      }
+      find_frontier(round, config, evaluate, cache);
+      // The interpolation between the evaluated points alone (no SEA runs at the interval ends): it agrees with
+      // re-simulating every resample's crossing to well within 1 % of the bound (tests/study/bootstrap_test.cpp).
+      if (resamples.b > 0) bootstrap_round(round, config, resamples);
+      remember(cache, round);
       for (FrontierLine& line : round.frontier)
         for (LineEvaluation& e : line.points) flag_failed(e, criterion.statistic, threshold, ok_ids);
       std::array<double, 4> fixed{};

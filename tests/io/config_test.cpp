@@ -142,7 +142,7 @@ dir = "out/x \"y\""
   EXPECT_EQ(c.leg.sea_tolerances.max_step_s, 0.002);
   EXPECT_EQ(c.leg.sea_tolerances.abs, sim::LegSetup{}.sea_tolerances.abs);  // absent: the SEA stage's default
   ASSERT_EQ(c.rounds.size(), 2u);
-  EXPECT_EQ(c.rounds[0].criterion.kind, study::Criterion::Kind::rmse_max);
+  EXPECT_EQ(c.rounds[0].criterion.kind, study::Criterion::Kind::rmse);
   EXPECT_EQ(c.rounds[0].x.points, 3);
   EXPECT_EQ(c.rounds[1].x.points, 5);
   EXPECT_EQ(c.rounds[1].fixed[0].param, SeaParam::ks);
@@ -337,6 +337,90 @@ TEST(ConfigErrors, BoundedWork) {
 TEST(ConfigHash, Fnv1a64KnownValues) {
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");
   EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");
+}
+
+}  // namespace
+}  // namespace seareq::io
+
+namespace seareq::io {
+namespace {
+
+// Issue 11's keys: the criterion's statistic and reference, the lookup flag, [frontier]; rmse_max_m is read as
+// rmse_m and written back under its new name.
+TEST(Config, CriterionStatisticReferenceLookupAndFrontierKeys) {
+  const std::string text = R"([[rounds]]
+name = "A"
+x = { param = "omega_n_hz", min = 20, max = 50, points = 3 }
+y = { param = "xi", min = 0.4, max = 1, points = 3 }
+fixed = { ks = 100, rho = 5 }
+criterion = { kind = "reduction_min", value = 0.9, statistic = "p95", reference = { omega_n_hz = 10, xi = 0.3 } }
+[[rounds]]
+name = "B"
+x = { param = "ks", min = 10, max = 400 }
+y = { param = "rho", min = 1, max = 9 }
+fixed = { omega_n_hz = "A", xi = "A" }
+criterion = { kind = "rmse_max_m", value = 0.002, statistic = "max" }
+lookup = true
+[frontier]
+rel_tol = 1e-6
+max_evaluations = 12
+bootstrap_resamples = 0
+bootstrap_seed = 99
+)";
+  const study::StudyConfig c = load_config_text(text, "issue11.toml");
+  ASSERT_EQ(c.rounds.size(), 2u);
+  EXPECT_EQ(c.rounds[0].criterion.statistic, study::Statistic::p95);
+  EXPECT_EQ(c.rounds[0].criterion.reference[0], 10.0);
+  EXPECT_EQ(c.rounds[0].criterion.reference[1], 0.3);
+  EXPECT_FALSE(c.rounds[0].criterion.reference[2].has_value());
+  EXPECT_FALSE(c.rounds[0].lookup);
+  EXPECT_EQ(c.rounds[1].criterion.kind, study::Criterion::Kind::rmse);
+  EXPECT_EQ(c.rounds[1].criterion.statistic, study::Statistic::max);
+  EXPECT_TRUE(c.rounds[1].lookup);
+  EXPECT_EQ(c.frontier.rel_tol, 1e-6);
+  EXPECT_EQ(c.frontier.max_evaluations, 12);
+  EXPECT_EQ(c.frontier.bootstrap_resamples, 0);
+  EXPECT_EQ(c.frontier.bootstrap_seed, 99);
+  const std::string written = to_toml(c);
+  EXPECT_NE(written.find("kind = \"rmse_m\""), std::string::npos) << written;
+  EXPECT_EQ(written.find("rmse_max_m"), std::string::npos) << written;
+  const study::StudyConfig back = load_config_text(written, "written.toml");
+  EXPECT_EQ(to_toml(back), written);
+  EXPECT_EQ(back.rounds[0].criterion.reference, c.rounds[0].criterion.reference);
+  // The defaults: the paper study's round IV is a lookup, the others are not; B = 1000, seed derived.
+  const study::StudyConfig paper = load_config_text("", "empty.toml");
+  ASSERT_EQ(paper.rounds.size(), 4u);
+  EXPECT_FALSE(paper.rounds[2].lookup);
+  EXPECT_TRUE(paper.rounds[3].lookup);
+  EXPECT_EQ(paper.frontier.bootstrap_resamples, 1000);
+  EXPECT_EQ(paper.frontier.bootstrap_seed, 0);
+  EXPECT_EQ(paper.frontier.rel_tol, 1e-4);
+}
+
+TEST(ConfigErrors, CriterionReferenceAndFrontierKeys) {
+  const std::string head = "[[rounds]]\nname = \"A\"\nx = { param = \"omega_n_hz\", min = 20, max = 50 }\n"
+                           "y = { param = \"xi\", min = 0.4, max = 1 }\nfixed = { ks = 100, rho = 5 }\n";
+  EXPECT_NE(error_of(head + "criterion = { kind = \"reduction_min\", reference = { ks = 50 } }\n")
+                .find("key 'rounds[0].criterion.reference.ks': the parameter is not swept by this round; expected a "
+                      "swept parameter (omega_n_hz or xi)"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "criterion = { kind = \"rmse_m\", value = 0.001, reference = { xi = 0.5 } }\n")
+                .find("key 'rounds[0].criterion.reference.xi': a reference with kind = \"rmse_m\""),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "criterion = { kind = \"reduction_min\", statistic = \"mean\" }\n")
+                .find("key 'rounds[0].criterion.statistic': unknown value \"mean\"; expected \"pooled\", \"p95\" or "
+                      "\"max\""),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "criterion = { kind = \"reduction_min\", reference = { omega_n_hz = 0 } }\n")
+                .find("key 'rounds[0].criterion.reference.omega_n_hz': 0 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "lookup = 1\n").find("key 'rounds[0].lookup': an integer is not a boolean"),
+            std::string::npos);
+  EXPECT_NE(error_of("[frontier]\nrel_tol = 0.5\n").find("key 'frontier.rel_tol': 0.5 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of("[frontier]\nbootstrap_resamples = -1\n").find("key 'frontier.bootstrap_resamples': -1 is out"),
+            std::string::npos);
+  EXPECT_NE(error_of("[frontier]\nreltol = 1e-3\n").find("key 'frontier.reltol': unknown key"), std::string::npos);
 }
 
 }  // namespace

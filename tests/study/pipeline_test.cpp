@@ -129,7 +129,7 @@ TEST(Pipeline, TheIdealActuatorThroughTheSweepGivesZeroError) {
   c.leg.tolerances = ode::Tolerances{};
   c.ideal_actuators_in_rounds = true;
   c.rounds.resize(1);
-  c.rounds[0].criterion.kind = Criterion::Kind::rmse_max;
+  c.rounds[0].criterion.kind = Criterion::Kind::rmse;
   c.rounds[0].criterion.value = 1e-12;
   const StudyResult r = run_study(c);
   for (const GridPoint& g : r.rounds[0].grid) {
@@ -144,6 +144,7 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
   const StudyResult one = run_study(c, {1, {}});
   const StudyResult two = run_study(c, {2, {}});
   const StudyResult many = run_study(c, {7, {}});
+  int intervals = 0;  // the intervals compared are real ones, not NaN == NaN
   for (const StudyResult* other : {&two, &many}) {
     ASSERT_EQ(one.rounds.size(), other->rounds.size());
     for (std::size_t k = 0; k < one.outcomes.size(); ++k) {
@@ -165,14 +166,16 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
         EXPECT_TRUE(a.ci95_lo == b.ci95_lo || (std::isnan(a.ci95_lo) && std::isnan(b.ci95_lo)));
         EXPECT_TRUE(a.ci95_hi == b.ci95_hi || (std::isnan(a.ci95_hi) && std::isnan(b.ci95_hi)));
         EXPECT_EQ(a.points.size(), b.points.size());
+        intervals += !std::isnan(a.ci95_lo);
       }
     }
   }
+  EXPECT_GT(intervals, 0);
 }
 
 TEST(Pipeline, ARoundAfterOneWithoutARequirementIsSkippedWithAReason) {
   StudyConfig c = small_study();
-  c.rounds[0].criterion.kind = Criterion::Kind::rmse_max;
+  c.rounds[0].criterion.kind = Criterion::Kind::rmse;
   c.rounds[0].criterion.value = 1e-9;  // unreachable: nothing admissible
   const StudyResult r = run_study(c);
   EXPECT_FALSE(r.rounds[0].requirement.chosen);

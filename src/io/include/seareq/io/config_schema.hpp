@@ -75,6 +75,8 @@ struct ConfigKey {
   std::string_view default_doc = "";      // docs' default when it is not one value (e.g. "from mass_model")
   std::optional<study::Demanding> demanding{};  // sweepable keys: which way is harder to build
   std::string_view choice_noun = "value";  // a choice's message: "unknown value \"x\"" (or "parameter")
+  // A choice's older names, still read: {old, current}; the writer always writes the current name.
+  std::vector<std::pair<std::string_view, std::string_view>> choice_aliases{};
 };
 
 // Every key, in file order (the order the loader applies them and the writer writes them).

@@ -52,7 +52,7 @@ struct FixedValue {
 enum class Statistic { pooled, p95, max };
 std::string_view to_string(Statistic s);
 
-// docs/method.md §6. rmse_max ("rmse_m"; "rmse_max_m" is the old name): statistic ≤ value (m).
+// docs/method.md §6. rmse ("rmse_m"; "rmse_max_m" is its old name, still read): statistic ≤ value (m).
 // reduction_min: statistic ≤ (1 − value)·statistic at the reference point: `reference` when any of its entries
 // is set (unset swept entries take the round's least demanding end, unset fixed ones the round's fixed value;
 // evaluated by its own SEA runs when not on the grid), else the least demanding corner of this round's grid,
@@ -61,7 +61,7 @@ std::string_view to_string(Statistic s);
 // rmse_of_round: statistic ≤ the threshold round `round` held its requirement to ("no worse than before": its
 // requirement point sits on its frontier, where the statistic equals that threshold).
 struct Criterion {
-  enum class Kind { rmse_max, reduction_min, rmse_of_round };
+  enum class Kind { rmse, reduction_min, rmse_of_round };
   Kind kind = Kind::reduction_min;
   double value = 0.939;
   std::string round;
@@ -75,27 +75,22 @@ struct RoundSpec {
   Axis x, y;                       // the swept pair
   std::array<FixedValue, 2> fixed; // the other two
   Criterion criterion;
-  // A lookup round maps a trade-off (its frontier, e.g. ωn_min as a function of Ks) and sets no final
-  // requirement: the study's requirement on a parameter comes from the latest non-lookup round sweeping it.
-  // Besides this flag, a round is a lookup when both its swept parameters were swept by earlier rounds and
-  // both its fixed values are taken from earlier rounds (it only re-maps requirements already set; see
-  // is_lookup), as the paper study's round IV.
+  // A lookup round (config key rounds[].lookup) maps a trade-off (its frontier, e.g. ωn_min as a function of
+  // Ks) and sets no final requirement: the study's requirement on a parameter comes from the latest non-lookup
+  // round sweeping it. The paper study's round IV is one.
   bool lookup = false;
 };
-
-// The flag, or the structural rule above, for round `index` of `rounds`.
-bool is_lookup(const std::vector<RoundSpec>& rounds, std::size_t index);
 
 // Which way each parameter is harder to build (docs/method.md §6): ωn, ξ higher; Ks, ρ lower.
 enum class Demanding { higher, lower };
 std::string_view to_string(Demanding d);
 
-// How frontiers are refined and their uncertainty estimated (docs/method.md §6).
+// How frontiers are refined and their uncertainty estimated (docs/method.md §6); the [frontier] config keys.
 struct FrontierOptions {
   double rel_tol = 1e-4;         // TOMS 748 stops when the bracket is this narrow relative to the crossing
   int max_evaluations = 40;      // per crossing; a bracket not narrowed by then is reported as it stands
   int bootstrap_resamples = 1000;  // B of the percentile bootstrap; 0 turns it off (ci95 then absent)
-  long long bootstrap_seed = 0;  // 0: derived from sampling.seed
+  int bootstrap_seed = 0;        // 0: derived from sampling.seed
 };
 
 struct StudyConfig {

@@ -53,7 +53,8 @@ struct Crossing {
   bool converged = false;  // the bracket met rel_tol within max_evaluations
 };
 // statistic_at(v) gives the statistic at parameter value v (SEA runs); (v_hold, s_hold) holds and (v_fail,
-// s_fail) fails. Exact zeros of statistic − threshold end the search at once.
+// s_fail) fails. Exact zeros of statistic − threshold, and a bracket already within rel_tol, end the search
+// at once (no evaluation).
 Crossing refine_crossing(const std::function<double(double)>& statistic_at, double v_hold, double s_hold,
                          double v_fail, double s_fail, double threshold_m, const FrontierOptions& options);
 

@@ -294,9 +294,18 @@ void find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
   });
 }
 
-void bootstrap_round(RoundResult& round, const StudyConfig& config, const Resamples& resamples) {
+// Resample b's threshold: a relative criterion's recomputed at the reference; rmse_of_round's is the earlier
+// round's threshold under the same resample (the resamples are shared by every round, so it is a function of
+// the same drawn samples); an absolute one's is fixed.
+void bootstrap_round(RoundResult& round, const std::vector<RoundResult>& done, const StudyConfig& config,
+                     const Resamples& resamples) {
   const Criterion& c = round.spec.criterion;
   round.bootstrap_thresholds_m.assign(static_cast<std::size_t>(resamples.b), round.requirement.threshold_m);
+  if (c.kind == Criterion::Kind::rmse_of_round) {
+    const RoundResult* base = find_round(done, c.round);
+    if (base != nullptr && base->bootstrap_thresholds_m.size() == round.bootstrap_thresholds_m.size())
+      round.bootstrap_thresholds_m = base->bootstrap_thresholds_m;
+  }
   if (c.kind == Criterion::Kind::reduction_min) {
     for (int b = 0; b < resamples.b; ++b)
       round.bootstrap_thresholds_m[b] =
@@ -534,7 +543,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       find_frontier(round, config, evaluate, cache);
       // The interpolation between the evaluated points alone (no SEA runs at the interval ends): it agrees with
       // re-simulating every resample's crossing to well within 1 % of the bound (tests/study/bootstrap_test.cpp).
-      if (resamples.b > 0) bootstrap_round(round, config, resamples);
+      if (resamples.b > 0) bootstrap_round(round, result.rounds, config, resamples);
       remember(cache, round);
       for (FrontierLine& line : round.frontier)
         for (LineEvaluation& e : line.points) flag_failed(e, criterion.statistic, threshold, ok_ids);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace seareq::study {
@@ -171,6 +172,20 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
     }
   }
   EXPECT_GT(intervals, 0);
+}
+
+// "No worse than round II" is a threshold computed from the samples too: under each resample round III takes
+// round II's resampled threshold (which is relative, so it varies), not the one of the full sample.
+TEST(Pipeline, RmseOfRoundThresholdsFollowTheEarlierRoundUnderEachResample) {
+  const StudyResult r = run_study(small_study());
+  ASSERT_GE(r.rounds.size(), 3u);
+  const RoundResult &two = r.rounds[1], &three = r.rounds[2];
+  ASSERT_EQ(three.spec.criterion.kind, Criterion::Kind::rmse_of_round);
+  ASSERT_EQ(two.bootstrap_thresholds_m.size(), 1000u);
+  EXPECT_EQ(three.bootstrap_thresholds_m, two.bootstrap_thresholds_m);
+  const auto [lo, hi] = std::minmax_element(two.bootstrap_thresholds_m.begin(), two.bootstrap_thresholds_m.end());
+  EXPECT_LT(*lo, two.requirement.threshold_m);
+  EXPECT_GT(*hi, two.requirement.threshold_m);
 }
 
 TEST(Pipeline, ARoundAfterOneWithoutARequirementIsSkippedWithAReason) {

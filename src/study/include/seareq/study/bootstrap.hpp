@@ -1,9 +1,9 @@
 #pragma once
 // The percentile bootstrap of the frontier's crossings (docs/method.md §6): B resamples of the stage-3 ok
 // samples (with replacement, as many as there are), each drawn by a counter-based generator from (seed,
-// resample index), so they never depend on the thread count or the order of work. Each resample recomputes
-// the statistic at every evaluated point of a line, the relative threshold at the reference point and the
-// crossing, interpolating the statistic linearly between evaluated points (interpolated_crossing).
+// resample index), so they never depend on the thread count or the order of work; every round uses the same
+// resamples. Each resample recomputes the statistic at every evaluated point of a line, the relative threshold
+// at the reference point (rmse_of_round: the earlier round's threshold under that resample) and the crossing, interpolating the statistic linearly between evaluated points (interpolated_crossing).
 
 #include <cstdint>
 #include <vector>

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace seareq::study {
@@ -129,7 +130,7 @@ TEST(Pipeline, TheIdealActuatorThroughTheSweepGivesZeroError) {
   c.leg.tolerances = ode::Tolerances{};
   c.ideal_actuators_in_rounds = true;
   c.rounds.resize(1);
-  c.rounds[0].criterion.kind = Criterion::Kind::rmse_max;
+  c.rounds[0].criterion.kind = Criterion::Kind::rmse;
   c.rounds[0].criterion.value = 1e-12;
   const StudyResult r = run_study(c);
   for (const GridPoint& g : r.rounds[0].grid) {
@@ -144,6 +145,7 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
   const StudyResult one = run_study(c, {1, {}});
   const StudyResult two = run_study(c, {2, {}});
   const StudyResult many = run_study(c, {7, {}});
+  int intervals = 0;  // the intervals compared are real ones, not NaN == NaN
   for (const StudyResult* other : {&two, &many}) {
     ASSERT_EQ(one.rounds.size(), other->rounds.size());
     for (std::size_t k = 0; k < one.outcomes.size(); ++k) {
@@ -165,14 +167,30 @@ TEST(Pipeline, ResultsDoNotDependOnTheThreadCount) {
         EXPECT_TRUE(a.ci95_lo == b.ci95_lo || (std::isnan(a.ci95_lo) && std::isnan(b.ci95_lo)));
         EXPECT_TRUE(a.ci95_hi == b.ci95_hi || (std::isnan(a.ci95_hi) && std::isnan(b.ci95_hi)));
         EXPECT_EQ(a.points.size(), b.points.size());
+        intervals += !std::isnan(a.ci95_lo);
       }
     }
   }
+  EXPECT_GT(intervals, 0);
+}
+
+// "No worse than round II" is a threshold computed from the samples too: under each resample round III takes
+// round II's resampled threshold (which is relative, so it varies), not the one of the full sample.
+TEST(Pipeline, RmseOfRoundThresholdsFollowTheEarlierRoundUnderEachResample) {
+  const StudyResult r = run_study(small_study());
+  ASSERT_GE(r.rounds.size(), 3u);
+  const RoundResult &two = r.rounds[1], &three = r.rounds[2];
+  ASSERT_EQ(three.spec.criterion.kind, Criterion::Kind::rmse_of_round);
+  ASSERT_EQ(two.bootstrap_thresholds_m.size(), 1000u);
+  EXPECT_EQ(three.bootstrap_thresholds_m, two.bootstrap_thresholds_m);
+  const auto [lo, hi] = std::minmax_element(two.bootstrap_thresholds_m.begin(), two.bootstrap_thresholds_m.end());
+  EXPECT_LT(*lo, two.requirement.threshold_m);
+  EXPECT_GT(*hi, two.requirement.threshold_m);
 }
 
 TEST(Pipeline, ARoundAfterOneWithoutARequirementIsSkippedWithAReason) {
   StudyConfig c = small_study();
-  c.rounds[0].criterion.kind = Criterion::Kind::rmse_max;
+  c.rounds[0].criterion.kind = Criterion::Kind::rmse;
   c.rounds[0].criterion.value = 1e-9;  // unreachable: nothing admissible
   const StudyResult r = run_study(c);
   EXPECT_FALSE(r.rounds[0].requirement.chosen);

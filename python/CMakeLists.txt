@@ -3,7 +3,8 @@
 #   PYTHONPATH=build/release/python /usr/bin/python3 -c "import seareq"
 set(package_dir "${CMAKE_CURRENT_BINARY_DIR}/seareq")
 
-pybind11_add_module(_seareq MODULE src/module.cpp src/config.cpp src/trial.cpp src/study.cpp)
+pybind11_add_module(_seareq MODULE src/module.cpp src/config.cpp src/trial.cpp src/study.cpp
+                                  src/check.cpp)
 target_link_libraries(_seareq PRIVATE seareq::report)
 target_compile_definitions(_seareq PRIVATE SEAREQ_VERSION="${PROJECT_VERSION}"
                                            SEAREQ_GIT_REVISION="${seareq_git_revision}")

@@ -10,5 +10,6 @@ void bind_errors(pybind11::module_& m);  // seareq::InputError → seareq.InputE
 void bind_config(pybind11::module_& m);  // study::StudyConfig → seareq.Config
 void bind_trial(pybind11::module_& m);   // io::run_trial → seareq.trial, seareq.Trial
 void bind_study(pybind11::module_& m);   // study::run_study → seareq._seareq.run, StudyResult
+void bind_check(pybind11::module_& m);   // study::run_check → seareq._seareq.check, CheckResult
 
 }  // namespace seareq::python

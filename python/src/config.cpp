@@ -1,9 +1,8 @@
-// seareq.Config: the study's configuration (study::StudyConfig), read and written through the io layer's TOML
-// loader and writer, so that every value a Python user sets passes the checks and messages of the command line.
-#include <sstream>
-
-#define TOML_EXCEPTIONS 1
-#include <toml++/toml.h>
+// seareq.Config: the study's configuration (study::StudyConfig). Item access goes through the config schema's
+// key-path functions (io::path_kind, io::get, io::set), so every value a Python user sets passes the checks of
+// the command line's loader and fails with its messages. The Python side (python/seareq/_config.py) adds the
+// views of tables and table arrays on top of the primitives bound here.
+#include <algorithm>
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -11,6 +10,7 @@
 #include "bindings.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/io/config.hpp"
+#include "seareq/io/config_schema.hpp"
 #include "seareq/study/config.hpp"
 
 namespace py = pybind11;
@@ -20,133 +20,136 @@ namespace {
 
 using study::StudyConfig;
 
-// Key-path access ("sampling.n", "robot.links[0].mass_kg") over the TOML tree that io::to_toml writes: a value
-// is read from that tree and a new value is set in it and the whole tree loaded again, so that the loader's
-// checks apply. (When the config schema offers key-path access, these go.)
-struct PathStep {
-  std::string key;
-  std::optional<std::size_t> index;  // "links[0]"
+// A key path that names nothing: seareq.ConfigKeyError, an InputError that is also a KeyError.
+struct KeyPathError : InputError {
+  using InputError::InputError;
 };
 
-std::vector<PathStep> parse_path(const std::string& path) {
-  std::vector<PathStep> steps;
-  std::stringstream parts(path);
-  for (std::string part; std::getline(parts, part, '.');) {
-    PathStep step;
-    const auto bracket = part.find('[');
-    step.key = part.substr(0, bracket);
-    if (bracket != std::string::npos) {
-      const auto close = part.find(']', bracket);
-      if (close != part.size() - 1 || close == bracket + 1)
-        throw py::key_error("config key '" + path + "': expected KEY or KEY[INDEX] between the dots");
-      step.index = std::stoul(part.substr(bracket + 1, close - bracket - 1));
-    }
-    if (step.key.empty()) throw py::key_error("config key '" + path + "': an empty key between the dots");
-    steps.push_back(step);
-  }
-  if (steps.empty()) throw py::key_error("config key '': expected a key path such as 'sampling.n'");
-  return steps;
-}
-
-py::object to_python(const toml::node& node) {
-  if (const auto* t = node.as_table()) {
-    py::dict d;
-    for (auto&& [key, value] : *t) d[py::str(std::string(key.str()))] = to_python(value);
-    return d;
-  }
-  if (const auto* a = node.as_array()) {
-    py::list l;
-    for (const toml::node& value : *a) l.append(to_python(value));
-    return l;
-  }
-  if (const auto* v = node.as_boolean()) return py::bool_(v->get());
-  if (const auto* v = node.as_integer()) return py::int_(v->get());
-  if (const auto* v = node.as_floating_point()) return py::float_(v->get());
-  if (const auto* v = node.as_string()) return py::str(v->get());
-  throw py::type_error("config value of a type seareq does not use");
-}
-
-// A Python value as a TOML node: bool, int, float, str, and lists and dicts of them.
-std::unique_ptr<toml::node> to_toml_node(const py::handle& value, const std::string& path) {
-  if (py::isinstance<py::bool_>(value)) return std::make_unique<toml::value<bool>>(value.cast<bool>());
-  if (py::isinstance<py::int_>(value)) return std::make_unique<toml::value<int64_t>>(value.cast<int64_t>());
-  if (py::isinstance<py::float_>(value)) return std::make_unique<toml::value<double>>(value.cast<double>());
-  if (py::isinstance<py::str>(value)) return std::make_unique<toml::value<std::string>>(value.cast<std::string>());
-  if (py::isinstance<py::dict>(value)) {
-    auto table = std::make_unique<toml::table>();
-    for (auto [k, v] : value.cast<py::dict>()) table->insert_or_assign(k.cast<std::string>(), std::move(*to_toml_node(v, path)));
-    return table;
-  }
-  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-    auto array = std::make_unique<toml::array>();
-    for (py::handle v : value) array->push_back(std::move(*to_toml_node(v, path)));
-    return array;
-  }
-  // Other numbers (numpy's integer and float scalars).
-  if (py::hasattr(value, "__index__")) return std::make_unique<toml::value<int64_t>>(value.cast<int64_t>());
-  if (py::hasattr(value, "__float__")) return std::make_unique<toml::value<double>>(value.cast<double>());
-  throw py::type_error("config key '" + path + "': a " + std::string(py::str(value.get_type().attr("__name__"))) +
-                       " is not a config value; expected a bool, int, float, str, or a list or dict of them");
-}
-
-toml::table config_tree(const StudyConfig& config) { return toml::parse(io::to_toml(config)); }
-
-// The node at `steps` in `root`; nullptr when absent.
-toml::node* find(toml::table& root, const std::vector<PathStep>& steps, std::size_t count) {
-  toml::node* node = &root;
-  for (std::size_t k = 0; k < count && node != nullptr; ++k) {
-    toml::table* table = node->as_table();
-    node = table ? table->get(steps[k].key) : nullptr;
-    if (node != nullptr && steps[k].index) {
-      toml::array* array = node->as_array();
-      node = array && *steps[k].index < array->size() ? array->get(*steps[k].index) : nullptr;
-    }
-  }
-  return node;
-}
-
-py::object get_item(const StudyConfig& config, const std::string& path) {
-  const auto steps = parse_path(path);
-  toml::table root = config_tree(config);
-  const toml::node* node = find(root, steps, steps.size());
-  if (node == nullptr) throw py::key_error("config key '" + path + "' is not in the config (see docs/config.md)");
-  return to_python(*node);
-}
-
-// Loading the edited tree reports positions in a text the user never saw: each message keeps "key '…': …".
-std::string without_positions(const std::string& message) {
-  std::istringstream lines(message);
-  std::string out;
-  for (std::string line; std::getline(lines, line);) {
-    const auto key = line.find("key '");
-    out += (out.empty() ? "" : "\n") + (key == std::string::npos ? line : line.substr(key));
-  }
-  return out;
-}
-
-void set_item(StudyConfig& config, const std::string& path, const py::object& value) {
-  const auto steps = parse_path(path);
-  toml::table root = config_tree(config);
-  toml::node* parent = find(root, steps, steps.size() - 1);
-  const PathStep& last = steps.back();
-  toml::table* table = parent ? parent->as_table() : nullptr;
-  if (table == nullptr) throw py::key_error("config key '" + path + "': its parent is not a table of the config");
-  std::unique_ptr<toml::node> node = to_toml_node(value, path);
-  if (last.index) {
-    toml::array* array = table->get(last.key) ? table->get(last.key)->as_array() : nullptr;
-    if (array == nullptr || *last.index >= array->size())
-      throw py::key_error("config key '" + path + "': no such element");
-    array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(*last.index), std::move(*node));
-  } else {
-    table->insert_or_assign(last.key, std::move(*node));
-  }
-  std::ostringstream text;
-  text << root;
+io::PathKind kind_of(const StudyConfig& config, const std::string& path) {
   try {
-    config = io::load_config_text(text.str(), "config");
+    return io::path_kind(config, path);
   } catch (const InputError& e) {
-    throw InputError(without_positions(e.what()));
+    throw KeyPathError(e.what());
   }
+}
+
+std::string key_error(const std::string& path, const std::string& what, const std::string& expected) {
+  return "key '" + path + "': " + what + "; expected " + expected;
+}
+
+// How the messages name a Python value's kind (the loader's names for the TOML kinds).
+std::string kind_name(py::handle v) {
+  if (py::isinstance<py::bool_>(v)) return "a boolean";
+  if (py::isinstance<py::int_>(v)) return "an integer";
+  if (py::isinstance<py::float_>(v)) return "a float";
+  if (py::isinstance<py::str>(v)) return "a string";
+  if (py::isinstance<py::dict>(v)) return "a table";
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) return "an array";
+  return "a " + py::str(v.get_type().attr("__name__")).cast<std::string>();
+}
+
+py::object python_value(const io::ConfigValue& v) {
+  return std::visit(
+      [](const auto& x) -> py::object {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::monostate>) return py::none();
+        else if constexpr (std::is_same_v<T, std::array<double, 2>>) return py::cast(std::vector<double>{x[0], x[1]});
+        else return py::cast(x);
+      },
+      v);
+}
+
+// A Python value as the value of the key at `path`: bool, int, float, str (numpy scalars as their Python
+// value), and [min, max] for a range. A value of the wrong kind is passed on as a value of a kind the key's own
+// check refuses with the loader's message ("a float is not an integer"); what ConfigValue cannot carry (an
+// array of three, a table) is refused here in the same form.
+io::ConfigValue config_value(const StudyConfig& config, const std::string& path, py::handle given) {
+  static const py::object numpy_generic = py::module_::import("numpy").attr("generic");
+  py::object v = py::reinterpret_borrow<py::object>(given);
+  if (py::isinstance(v, numpy_generic)) v = v.attr("item")();
+  if (v.is_none()) return std::monostate{};
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
+  if (py::isinstance<py::int_>(v)) {
+    try {
+      return v.cast<std::int64_t>();
+    } catch (const py::cast_error&) {
+      throw InputError(key_error(path, py::str(v).cast<std::string>() + " is out of range", io::expected_at(config, path)));
+    }
+  }
+  if (py::isinstance<py::float_>(v)) return v.cast<double>();
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  const bool sequence = py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v);
+  if (!sequence && !py::isinstance<py::dict>(v))
+    throw py::type_error("config key '" + path + "': " + kind_name(v) +
+                         " is not a config value; expected a bool, int, float, str, or a list or dict of them");
+  const io::ConfigKey* key = io::find_key(io::table_path_of(path));
+  if (key == nullptr || key->type != io::KeyType::range) {
+    if (sequence) return std::array<double, 2>{0.0, 0.0};  // "an array is not …"
+    throw InputError(key_error(path, "a table is not a value", io::expected_at(config, path)));
+  }
+  const std::string expected = io::expected_at(config, path);
+  if (!sequence) throw InputError(key_error(path, "a table is not an array", expected));
+  const py::sequence ends = v;
+  if (ends.size() != 2)
+    throw InputError(key_error(path, "an array of " + std::to_string(ends.size()) + " values", expected));
+  std::array<double, 2> range{};
+  for (std::size_t e = 0; e < 2; ++e) {
+    py::object end = ends[e];
+    if (py::isinstance(end, numpy_generic)) end = end.attr("item")();
+    if (py::isinstance<py::bool_>(end) || !(py::isinstance<py::int_>(end) || py::isinstance<py::float_>(end))) {
+      // The loader's message for an end of the range: what each end allows.
+      const std::string each = expected.substr(std::min(expected.size(), expected.find("each ") + 5));
+      throw InputError(key_error(path + "[" + std::to_string(e) + "]", kind_name(end) + " is not a number", each));
+    }
+    range[e] = end.cast<double>();
+  }
+  return range;
+}
+
+// The (path, value) pairs that assigning `value` at `path` sets: a value for a key; the keys a dict names for a
+// table; for a table array, its new number of entries and then every key its dicts name. `scratch` is the
+// config as it would be with the new numbers of entries (so that paths into new entries resolve).
+void flatten(StudyConfig& scratch, const std::string& path, py::handle value,
+             std::vector<std::pair<std::string, io::ConfigValue>>& out) {
+  const auto below = [&](const std::string& name) { return path.empty() ? name : path + "." + name; };
+  switch (kind_of(scratch, path)) {
+    case io::PathKind::value:
+      out.emplace_back(path, config_value(scratch, path, value));
+      return;
+    case io::PathKind::table: {
+      if (!py::isinstance<py::dict>(value))
+        throw InputError(key_error(path, kind_name(value) + " is not a table", "a table (a dict of its keys)"));
+      for (auto [name, v] : py::reinterpret_borrow<py::dict>(value)) flatten(scratch, below(py::str(name)), v, out);
+      return;
+    }
+    case io::PathKind::table_array: {
+      const io::ConfigKey& key = *io::find_key(io::table_path_of(path));
+      if (!(py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)))
+        throw InputError(key_error(path, kind_name(value) + " is not an array of tables", std::string(key.expected)));
+      const py::sequence entries = py::reinterpret_borrow<py::sequence>(value);
+      const auto count = static_cast<std::int64_t>(entries.size());
+      if (!key.bounds.contains(static_cast<double>(count)))
+        throw InputError(key_error(path, std::to_string(count) + " entries", std::string(key.expected)));
+      key.access.set(scratch, -1, count);
+      out.emplace_back(path, count);
+      for (std::size_t k = 0; k < entries.size(); ++k)
+        flatten(scratch, path + "[" + std::to_string(k) + "]", entries[k], out);
+      return;
+    }
+  }
+}
+
+// Sets `value` at `path` (a key, a table or a table array), checking the whole config once, as io::set does.
+void assign(StudyConfig& config, const std::string& path, const py::object& value) {
+  StudyConfig scratch = config;
+  std::vector<std::pair<std::string, io::ConfigValue>> values;
+  flatten(scratch, path, value, values);
+  // In the key table's order, as the loader applies a file (a round's x.param before its x.min); the numbers of
+  // entries come before the entries' keys.
+  const auto order = [](const std::string& p) { return io::find_key(io::table_path_of(p)) - io::config_keys().data(); };
+  std::stable_sort(values.begin(), values.end(),
+                   [&](const auto& a, const auto& b) { return order(a.first) < order(b.first); });
+  io::set(config, values);
 }
 
 }  // namespace
@@ -155,13 +158,26 @@ void bind_config(py::module_& m) {
   py::class_<StudyConfig> c(m, "Config", R"(The study's configuration: every parameter of the method, in the units its key names.
 
 Keys and their units, defaults and allowed ranges are those of the TOML config file (docs/config.md), reached by
-key path: config["sampling.n"] = 500, config["robot.links"][0]["mass_kg"], config["robot.links[0].mass_kg"] = 0.2.
-Every assignment is checked as the command line checks a config file; a value that is not allowed raises
-seareq.InputError (a ValueError) with the same message, and leaves the config unchanged.)");
+key path:
+
+    config["sampling.n"] = 500
+    config["robot.links"][0]["mass_kg"] = 2.0        # the same as config["robot.links[0].mass_kg"] = 2.0
+    config["slip.box"]["u_m_s"] = (1.0, 2.0)         # a range: (min, max)
+
+A key gives its value (bool, int, float, str, or a (min, max) tuple for a range; None for an optional key not
+set). A table ("slip.box", "rounds[0]") gives a ConfigTable and a table array ("robot.links", "rounds") a
+ConfigArray: live views, so assigning through them changes this config. Assigning a dict to a table sets the
+keys it names; assigning a list of dicts to a table array sets its number of entries, then the keys each dict
+names (a new [[rounds]] entry starts empty, as in a file).
+
+Every assignment is checked as the command line checks a config file, the whole config at once: a value that
+is not allowed raises seareq.InputError (a ValueError) with the loader's message without the file position
+("key 'sampling.n': 0 is out of range; expected an integer in [1, 100000]"), and leaves the config unchanged;
+a key path that names nothing raises seareq.ConfigKeyError (an InputError and a KeyError).)");
   c.def(py::init([] { return study::paper_study(); }), "The paper's study (the same as Config.default()).");
   c.def_static("default", &study::paper_study,
-               "The paper's study, as `seareq run` runs it without a config file: N = 300 IHS samples of the Table 1 "
-               "box, rounds I-III.");
+               "The paper's study, as `seareq run` runs it without a config file (docs/config.md gives every "
+               "default): N = 300 IHS samples of the Table 1 box, then its rounds.");
   c.def_static("load", [](const std::filesystem::path& path) { return io::load_config_file(path); }, py::arg("path"),
                "Reads a TOML config file (docs/config.md); absent keys take the paper study's values. Raises "
                "seareq.InputError listing every problem, one per line, as `seareq config FILE` prints them.");
@@ -170,19 +186,24 @@ seareq.InputError (a ValueError) with the same message, and leaves the config un
   c.def("to_toml", &io::to_toml,
         "The complete config as TOML, every key spelled out (what `seareq config` prints and a run writes to "
         "config.toml); Config.from_toml(c.to_toml()) == c.");
-  c.def("__getitem__", &get_item, py::arg("key"),
-        "The value at a key path ('sampling.n', 'robot.links', 'rounds[0].x'), as a Python bool, int, float, str, "
-        "list or dict (a copy: assign through the config to change it). KeyError when absent.");
-  c.def("__setitem__", &set_item, py::arg("key"), py::arg("value"),
-        "Sets the value at a key path and checks the whole config as a config file is checked.");
-  c.def("__contains__", [](const StudyConfig& config, const std::string& path) {
-    try {
-      get_item(config, path);
-      return true;
-    } catch (const py::key_error&) {
-      return false;
+  // The primitives of item access (python/seareq/_config.py builds __getitem__, __setitem__ and the views).
+  c.def("_kind", [](const StudyConfig& config, const std::string& path) {
+    switch (kind_of(config, path)) {
+      case io::PathKind::value: return "value";
+      case io::PathKind::table: return "table";
+      case io::PathKind::table_array: return "table_array";
     }
+    return "";
   });
+  c.def("_get", [](const StudyConfig& config, const std::string& path) {
+    kind_of(config, path);  // a path that names nothing: ConfigKeyError
+    return python_value(io::get(config, path));
+  });
+  c.def("_children", [](const StudyConfig& config, const std::string& path) {
+    kind_of(config, path);
+    return io::children_of(io::table_path_of(path));
+  });
+  c.def("_assign", &assign);
   c.def("__eq__", [](const StudyConfig& a, const StudyConfig& b) { return io::to_toml(a) == io::to_toml(b); });
   c.def("copy", [](const StudyConfig& config) { return config; }, "An independent copy.");
   c.def("__copy__", [](const StudyConfig& config) { return config; });
@@ -193,6 +214,26 @@ seareq.InputError (a ValueError) with the same message, and leaves the config un
   });
   c.def(py::pickle([](const StudyConfig& config) { return io::to_toml(config); },
                    [](const std::string& text) { return io::load_config_text(text, "<pickle>"); }));
+
+  // seareq.ConfigKeyError: both an InputError (the loader's message) and a KeyError (what a mapping raises).
+  const py::object builtins = py::module_::import("builtins");
+  const py::object key_error_type = py::reinterpret_steal<py::object>(PyErr_NewExceptionWithDoc(
+      "seareq.ConfigKeyError",
+      "A key path that names no key of the config, or an element that does not exist. str(e) is the loader's "
+      "message: \"key 'sampling.nope': unknown key; expected one of n, seed, method, ...\". Subclass of "
+      "seareq.InputError and KeyError.",
+      py::make_tuple(m.attr("InputError"), builtins.attr("KeyError")).ptr(), nullptr));
+  key_error_type.attr("__str__") = builtins.attr("BaseException").attr("__str__");  // not KeyError's repr
+  key_error_type.attr("__module__") = "seareq";
+  m.attr("ConfigKeyError") = key_error_type;
+  static PyObject* key_error_class = key_error_type.ptr();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const KeyPathError& e) {
+      PyErr_SetString(key_error_class, e.what());
+    }
+  });
 }
 
 }  // namespace seareq::python

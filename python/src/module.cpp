@@ -10,6 +10,7 @@ PYBIND11_MODULE(_seareq, m) {
   seareq::python::bind_config(m);
   seareq::python::bind_trial(m);
   seareq::python::bind_study(m);
+  seareq::python::bind_check(m);
 }
 
 namespace seareq::python {

@@ -112,6 +112,11 @@ void check_across_keys(const study::StudyConfig& config, const KeyReport& report
 // Rebuilds what is derived from the keys (the chain's coefficients) once they are all set.
 void finish(study::StudyConfig& config);
 
+// finish(), then what the layers below check themselves (study::validate_rounds), reported through `error`
+// in the config's message form: nothing should remain after the checks above.
+void finish_and_validate(study::StudyConfig& config, const std::function<void(const std::string& path,
+                         const std::string& what, const std::string& expected)>& error);
+
 // ---- Writing ----
 
 // A value as TOML: numbers in their shortest round-trip form (always with '.' or an exponent), strings quoted

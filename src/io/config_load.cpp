@@ -45,20 +45,6 @@ std::string dotted(std::string_view prefix, std::string_view key) {
   return prefix.empty() ? std::string(key) : std::string(prefix).append(".").append(key);
 }
 
-// The next path segment of each key below `table_path` ("robot" → g_m_s2, …, links), in table order.
-std::vector<std::string> children_of(const std::string& table_path) {
-  std::vector<std::string> out;
-  const std::string prefix = table_path.empty() ? "" : table_path + ".";
-  for (const ConfigKey& key : config_keys()) {
-    if (!key.path.starts_with(prefix)) continue;
-    std::string next = key.path.substr(prefix.size());
-    next = next.substr(0, next.find('.'));
-    if (next.ends_with("[]")) next.resize(next.size() - 2);
-    if (std::find(out.begin(), out.end(), next) == out.end()) out.push_back(next);
-  }
-  return out;
-}
-
 bool has_children(const std::string& table_path) {
   for (const ConfigKey& key : config_keys())
     if (key.path.starts_with(table_path + ".")) return true;
@@ -256,22 +242,7 @@ study::StudyConfig load_config_text(std::string_view text, const std::string& so
   loader.check_unknown(root, "", "");
   loader.apply(c);
   detail::check_across_keys(c, loader.report());  // skips what a key's own check refused
-  if (loader.errors().empty()) {
-    // What the layers below check themselves: nothing should remain after the checks above.
-    try {
-      detail::finish(c);
-      study::validate_rounds(c);
-    } catch (const InputError& e) {
-      // "<key>: <value> is not allowed; expected <allowed>" → this file's message form.
-      std::string what = e.what(), expected = "a config the study accepts";
-      if (what.starts_with(e.key() + ": ")) what.erase(0, e.key().size() + 2);
-      if (const auto at = what.find("; expected "); at != std::string::npos) {
-        expected = what.substr(at + 11);
-        what.resize(at);
-      }
-      loader.error(e.key().empty() ? "rounds" : e.key(), what, expected);
-    }
-  }
+  if (loader.errors().empty()) detail::finish_and_validate(c, loader.report().error);
   if (!loader.errors().empty()) {
     std::string message;
     for (const std::string& line : loader.errors()) message.append(message.empty() ? "" : "\n").append(line);

@@ -1,4 +1,5 @@
 // The generic functions over the key table: paths, checking one value, TOML values, key-path get/set.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -31,6 +32,19 @@ const ConfigKey* find_key(std::string_view table_path) {
   }();
   const auto it = by_path.find(table_path);
   return it == by_path.end() ? nullptr : it->second;
+}
+
+std::vector<std::string> children_of(std::string_view table_path) {
+  std::vector<std::string> out;
+  const std::string prefix = table_path.empty() ? "" : std::string(table_path) + ".";
+  for (const ConfigKey& key : config_keys()) {
+    if (!key.path.starts_with(prefix)) continue;
+    std::string next = key.path.substr(prefix.size());
+    next = next.substr(0, next.find('.'));
+    if (next.ends_with("[]")) next.resize(next.size() - 2);
+    if (std::find(out.begin(), out.end(), next) == out.end()) out.push_back(next);
+  }
+  return out;
 }
 
 namespace {
@@ -236,6 +250,23 @@ void finish(study::StudyConfig& config) {
   chain = leg::make_chain<3>(chain.links, chain.body_mass_kg, chain.gravity_m_s2);
 }
 
+void finish_and_validate(study::StudyConfig& config, const std::function<void(const std::string& path,
+                         const std::string& what, const std::string& expected)>& error) {
+  try {
+    finish(config);
+    study::validate_rounds(config);
+  } catch (const InputError& e) {
+    // "<key>: <value> is not allowed; expected <allowed>" → the config's message form.
+    std::string what = e.what(), expected = "a config the study accepts";
+    if (what.starts_with(e.key() + ": ")) what.erase(0, e.key().size() + 2);
+    if (const auto at = what.find("; expected "); at != std::string::npos) {
+      expected = what.substr(at + 11);
+      what.resize(at);
+    }
+    error(e.key().empty() ? "rounds" : e.key(), what, expected);
+  }
+}
+
 namespace {
 
 // Shortest round-trip form, always with a '.' or exponent so TOML reads it back as a float.
@@ -286,27 +317,111 @@ std::string toml_value(const ConfigKey& key, const ConfigValue& value) {
 
 namespace {
 
+std::string one_of(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list.append(list.empty() ? "" : ", ").append(n);
+  return "one of " + list;
+}
+
+bool is_table_array(const std::string& table_path) {
+  if (const ConfigKey* key = find_key(table_path)) return key->type == KeyType::table_array;
+  return !children_of(table_path + "[]").empty();
+}
+
+std::string key_error(std::string_view path, const std::string& what, const std::string& expected) {
+  return "key '" + std::string(path) + "': " + what + "; expected " + expected;
+}
+
+// What `path` names, walked segment by segment from the top so that the first segment that names nothing is
+// the one reported (as the loader reports the first unknown key of a file); also its table path and index.
+struct Resolved {
+  PathKind kind = PathKind::table;
+  std::string table_path;  // "robot.links[].mass_kg"
+  int index = -1;
+};
+
+Resolved resolve_path(const study::StudyConfig& config, std::string_view path) {
+  Resolved r;
+  std::string concrete;  // the path walked so far, as the user wrote it
+  std::size_t at = 0;
+  while (!path.empty() && at <= path.size()) {
+    const std::size_t dot = std::min(path.find('.', at), path.size());
+    const std::string_view segment = path.substr(at, dot - at);
+    const std::size_t open = segment.find('[');
+    const std::string name(segment.substr(0, open));
+    const std::string parent = r.table_path;
+    concrete += (concrete.empty() ? "" : ".") + name;
+    if (r.kind == PathKind::value)
+      throw InputError(key_error(path, concrete.substr(0, concrete.rfind('.')) + " is a value, not a table",
+                                 "a key path that ends there"));
+    const std::vector<std::string> allowed = children_of(parent);
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+      throw InputError(key_error(concrete, "unknown key", one_of(allowed)));
+    r.table_path += (r.table_path.empty() ? "" : ".") + name;
+    if (is_table_array(r.table_path)) {
+      if (open == std::string_view::npos) {
+        r.kind = PathKind::table_array;
+        if (dot < path.size())
+          throw InputError(key_error(path, concrete + " is a table array", concrete + "[INDEX]." +
+                                     std::string(path.substr(dot + 1)) + ", INDEX from 0"));
+      } else {
+        const std::string_view digits = segment.substr(open + 1, segment.size() - open - 2);
+        int index = 0;
+        bool ok = segment.back() == ']' && !digits.empty() && digits.size() <= 8;
+        for (char ch : digits) {
+          ok = ok && ch >= '0' && ch <= '9';
+          index = ok ? index * 10 + (ch - '0') : 0;
+        }
+        if (!ok) throw InputError(key_error(std::string(concrete).append(segment.substr(open)), "not an index",
+                                            concrete + "[INDEX], INDEX an integer from 0"));
+        const ConfigKey* array = find_key(r.table_path);
+        const auto count = array ? std::get<std::int64_t>(array->access.get(config, -1)) : 0;
+        concrete.append("[").append(std::to_string(index)).append("]");
+        if (index >= count)
+          throw InputError(key_error(concrete, "no such element", "an index below " + std::to_string(count) +
+                                     ", the number of [[" + r.table_path + "]] tables"));
+        r.table_path += "[]";
+        r.index = index;
+        r.kind = PathKind::table;
+      }
+    } else {
+      if (open != std::string_view::npos)
+        throw InputError(key_error(std::string(concrete).append(segment.substr(open)),
+                                   concrete + " is not a table array", concrete + " without an index"));
+      const ConfigKey* key = find_key(r.table_path);
+      r.kind = key != nullptr && key->type != KeyType::table ? PathKind::value : PathKind::table;
+    }
+    at = dot + 1;
+  }
+  return r;
+}
+
 // The key a concrete path names, with its element index; throws for a path that names no key or element.
 std::pair<const ConfigKey*, int> resolve(const study::StudyConfig& config, std::string_view path) {
-  const auto [table_path, index] = detail::normalize(path);
-  const ConfigKey* key = find_key(table_path);
-  if (key == nullptr || (table_path.find("[]") != std::string::npos) != (index >= 0))
-    throw InputError(std::string(path), "(no such key)", "a key path of docs/config.md, e.g. sampling.n");
-  if (index >= 0) {
-    const ConfigKey* array = find_key(detail::array_of(table_path));
-    const auto count = std::get<std::int64_t>(array->access.get(config, -1));
-    if (index >= count)
-      throw InputError(std::string(path), "(no such element)",
-                       "an index below " + std::to_string(count) + ", the number of " + array->path + " entries");
-  }
-  return {key, index};
+  const Resolved r = resolve_path(config, path);
+  const ConfigKey* key = find_key(r.table_path);
+  if (key == nullptr)  // a table the key table does not list on its own ("slip", "rounds[0]")
+    throw InputError(key_error(path, "a table", "a key inside it, " + one_of(children_of(r.table_path))));
+  return {key, r.index};
 }
 
 }  // namespace
 
+std::string table_path_of(std::string_view path) { return detail::normalize(path).first; }
+
+PathKind path_kind(const study::StudyConfig& config, std::string_view path) {
+  return resolve_path(config, path).kind;
+}
+
+std::string expected_at(const study::StudyConfig& config, std::string_view path) {
+  const auto [key, index] = resolve(config, path);
+  return detail::expected_text(*key, detail::bounds_for(*key, config, index));
+}
+
 ConfigValue get(const study::StudyConfig& config, std::string_view path) {
   const auto [key, index] = resolve(config, path);
-  if (key->type == KeyType::table) throw InputError(std::string(path), "(a table)", "a key inside it");
+  if (key->type == KeyType::table)
+    throw InputError(key_error(path, "a table", "a key inside it, " + one_of(children_of(key->path))));
   ConfigValue v = key->access.get(config, index);
   if (key->type == KeyType::choice && std::holds_alternative<std::int64_t>(v))
     return std::string(key->choices[static_cast<std::size_t>(std::get<std::int64_t>(v))]);
@@ -380,12 +495,12 @@ void set(study::StudyConfig& config, std::span<const std::pair<std::string, Conf
     };
     detail::check_across_keys(c, {is_given, [](const std::string&) { return false; }, error});
   }
+  if (lines.empty()) detail::finish_and_validate(c, error);
   if (!lines.empty()) {
     std::string message;
     for (const std::string& line : lines) message.append(message.empty() ? "" : "\n").append(line);
     throw InputError(message);
   }
-  detail::finish(c);
   config = std::move(c);
 }
 

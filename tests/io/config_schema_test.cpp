@@ -143,10 +143,53 @@ TEST(ConfigGetSet, RefusesWithTheLoadersMessages) {
             "key 'rounds[0].x.min': 2000 is out of range; expected a finite number > 0 and <= 1000");
   EXPECT_EQ(set_error(c, "integration.initial_step_s", 0.05),
             "key 'integration.initial_step_s': 0.05 exceeds max_step_s = 0.01; expected initial_step_s <= max_step_s");
-  EXPECT_NE(set_error(c, "sampling.nn", std::int64_t{3}).find("sampling.nn: (no such key)"), std::string::npos);
-  EXPECT_NE(set_error(c, "robot.links[3].mass_kg", 1.0).find("(no such element)"), std::string::npos);
+  // A path that names nothing: the loader's message for a file with that key, without its position.
+  const auto loaded = [](const std::string& text) {
+    try {
+      io::load_config_text(text, "f");
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      return m.substr(m.find("key '"), m.find('\n') - m.find("key '"));  // its first problem
+    }
+    return std::string("(loaded)");
+  };
+  EXPECT_EQ(set_error(c, "sampling.nn", std::int64_t{3}), loaded("[sampling]\nnn = 3\n"));
+  EXPECT_EQ(set_error(c, "sampling2.n", std::int64_t{3}), loaded("[sampling2]\nn = 3\n"));
+  EXPECT_EQ(set_error(c, "rounds[0].x.nope", 1.0), loaded("[[rounds]]\nname = \"A\"\nx = { nope = 1.0 }\n"));
+  EXPECT_EQ(set_error(c, "robot.links[3].mass_kg", 1.0),
+            "key 'robot.links[3]': no such element; expected an index below 3, the number of [[robot.links]] tables");
   EXPECT_NE(set_error(c, "rounds[2].criterion.value", 0.01).find("key 'rounds[2].criterion.value': not used by "
                                                                   "rmse_of_round"), std::string::npos);
+}
+
+TEST(ConfigGetSet, PathKindsAndChildren) {
+  const study::StudyConfig c = study::paper_study();
+  EXPECT_EQ(path_kind(c, "sampling.n"), PathKind::value);
+  EXPECT_EQ(path_kind(c, "slip.box"), PathKind::table);
+  EXPECT_EQ(path_kind(c, ""), PathKind::table);
+  EXPECT_EQ(path_kind(c, "robot.links"), PathKind::table_array);
+  EXPECT_EQ(path_kind(c, "robot.links[2]"), PathKind::table);
+  EXPECT_EQ(path_kind(c, "rounds[0].x"), PathKind::table);
+  EXPECT_EQ(path_kind(c, "rounds[0].x.min"), PathKind::value);
+  EXPECT_EQ(std::get<std::int64_t>(get(c, "rounds")), static_cast<std::int64_t>(c.rounds.size()));
+  const auto message = [&](const char* path) {
+    try {
+      path_kind(c, path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message("robot.links.mass_kg"),
+            "key 'robot.links.mass_kg': robot.links is a table array; expected robot.links[INDEX].mass_kg, INDEX from 0");
+  EXPECT_EQ(message("sampling.n.x"), "key 'sampling.n.x': sampling.n is a value, not a table; expected a key path "
+                                     "that ends there");
+  EXPECT_EQ(message("sampling[0]"), "key 'sampling[0]': sampling is not a table array; expected sampling without an index");
+  EXPECT_EQ(message("rounds[x]"), "key 'rounds[x]': not an index; expected rounds[INDEX], INDEX an integer from 0");
+  EXPECT_EQ(children_of("robot.links[]"),
+            (std::vector<std::string>{"length_m", "mass_kg", "com_offset_m", "inertia_kg_m2"}));
+  EXPECT_EQ(table_path_of("rounds[1].x.min"), "rounds[].x.min");
+  EXPECT_EQ(expected_at(c, "sampling.n"), "an integer in [2, 1000000]");
 }
 
 // ---- The property test: random configs from the table, load → write → load. ----

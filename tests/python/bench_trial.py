@@ -1,14 +1,21 @@
 """The binding's overhead: seareq.trial against the same trial in C++ (BM_Trial_WorkedExampleWithSea of
-bench/trial_bench.cpp: io::run_trial then io::trial_json). Not a test (pytest collects test_*.py only):
+bench/trial_bench.cpp: io::run_trial then io::trial_json, the paper's config, the detailed SEA leg with its
+trajectory, exactly what seareq.trial runs). Not a test (pytest collects test_*.py only).
 
-    build/release/bench/seareq_bench --benchmark_filter=BM_Trial_ --benchmark_repetitions=5
-    PYTHONPATH=build/release/python /usr/bin/python3 tests/python/bench_trial.py
+    PYTHONPATH=build/release/python /usr/bin/python3 tests/python/bench_trial.py \
+        --bench build/release/bench/seareq_bench [--rounds 15]
 
-Prints the median over repetitions of the time per call [µs], for seareq.trial alone and with the report and
-trajectories converted (trial.json, ideal_trajectory, sea_trajectory), and the CPU time per call.
+Alternates the two, round by round (one C++ benchmark run, then 200 Python calls), so that both see the same
+load, and prints per call [µs of CPU time] the minimum and the median over the rounds of each, and their
+ratio: on a shared machine the minimum is the figure least disturbed by other work. Without --bench it times
+Python only. `--calls N --rounds 1` (without --bench) makes N calls and nothing else, for an instruction count
+under valgrind --tool=callgrind (the method of bench/README.md).
 """
 
+import argparse
+import json
 import statistics
+import subprocess
 import time
 
 import seareq
@@ -16,29 +23,58 @@ import seareq
 ARGS = dict(l0_m=0.363, u_m_s=1.95, v_m_s=0.08, theta0_deg=35.9, sea={"wn_hz": 35, "xi": 0.65, "ks": 100, "rho": 5})
 
 
-def per_call_us(work, calls=200, repetitions=7):
-    wall, cpu = [], []
-    for _ in range(repetitions):
-        w0, c0 = time.perf_counter(), time.process_time()
-        for _ in range(calls):
-            work()
-        wall.append((time.perf_counter() - w0) / calls * 1e6)
-        cpu.append((time.process_time() - c0) / calls * 1e6)
-    return statistics.median(wall), statistics.median(cpu)
+def python_us(work, calls):
+    """CPU time per call [µs] of `calls` calls of work()."""
+    c0 = time.process_time()
+    for _ in range(calls):
+        work()
+    return (time.process_time() - c0) / calls * 1e6
+
+
+def cpp_us(bench):
+    """CPU time per iteration [µs] of one run of the C++ benchmark (Google Benchmark's own count, ~0.2 s)."""
+    out = subprocess.run([bench, "--benchmark_filter=^BM_Trial_WorkedExampleWithSea$", "--benchmark_format=json",
+                          "--benchmark_min_time=0.2"], capture_output=True, text=True, check=True)
+    (run,) = json.loads(out.stdout)["benchmarks"]
+    assert run["time_unit"] == "us"
+    return run["cpu_time"]
+
+
+def summary(name, values):
+    return f"{name:34s} min {min(values):8.1f} us   median {statistics.median(values):8.1f} us CPU per call"
 
 
 def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--bench", help="the seareq_bench binary (build/release/bench/seareq_bench)")
+    parser.add_argument("--rounds", type=int, default=15, help="alternations of the two")
+    parser.add_argument("--calls", type=int, default=200, help="Python calls per round")
+    args = parser.parse_args()
+
     config = seareq.Config.default()
-    per_call_us(lambda: seareq.trial(config, **ARGS), calls=20, repetitions=1)  # warm
-    only = per_call_us(lambda: seareq.trial(config, **ARGS))
 
     def converted():
         t = seareq.trial(config, **ARGS)
         return t.json, t.ideal_trajectory, t.sea_trajectory
 
-    full = per_call_us(converted)
-    print(f"seareq.trial                    {only[0]:9.1f} us wall  {only[1]:9.1f} us CPU")
-    print(f"  with .json and trajectories   {full[0]:9.1f} us wall  {full[1]:9.1f} us CPU")
+    if args.rounds > 1:
+        python_us(lambda: seareq.trial(config, **ARGS), 20)  # warm
+    cpp, only, full = [], [], []
+    for _ in range(args.rounds):
+        if args.bench:
+            cpp.append(cpp_us(args.bench))
+        only.append(python_us(lambda: seareq.trial(config, **ARGS), args.calls))
+        if args.rounds > 1:
+            full.append(python_us(converted, args.calls))
+    if args.rounds == 1:
+        return
+    if cpp:
+        print(summary("C++ io::run_trial + trial_json", cpp))
+    print(summary("seareq.trial", only))
+    print(summary("  with .json and trajectories", full))
+    if cpp:
+        print(f"overhead of seareq.trial: {100 * (min(only) / min(cpp) - 1):+.1f} % (minima), "
+              f"{100 * (statistics.median(only) / statistics.median(cpp) - 1):+.1f} % (medians)")
 
 
 if __name__ == "__main__":

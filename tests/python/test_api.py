@@ -8,7 +8,9 @@ import seareq
 
 
 def public_members(cls):
-    return {name for name in vars(cls) if not name.startswith("_")}
+    """The public names a seareq class defines itself or inherits from another seareq class."""
+    return {name for klass in cls.__mro__ if klass.__module__.startswith("seareq") for name in vars(klass)
+            if not name.startswith("_")}
 
 
 def stub():

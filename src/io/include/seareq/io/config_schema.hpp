@@ -109,12 +109,30 @@ std::span<const ConfigSection> config_sections();
 // The "expected …" text of a number with these bounds, as the messages print it ("a finite number > 0").
 std::string expected_number(const Bounds& bounds);
 
+// The keys and tables directly below a table path, in table order ("robot" → g_m_s2, …, links; "rounds[]"
+// → name, x, …; "" → the top-level tables); a table array by its name without "[]".
+std::vector<std::string> children_of(std::string_view table_path);
+
+// The table path of a concrete key path: "rounds[1].x.min" → "rounds[].x.min" (as find_key takes it).
+std::string table_path_of(std::string_view path);
+
+// What a key path names (the Python API's item access): one key's value, a table of keys ("slip.box",
+// "rounds[0]", "" the whole config) or a table array ("robot.links"). Throws InputError with the loader's
+// message for a path that names nothing ("key 'sampling.nope': unknown key; expected one of n, seed, …") or
+// an element that does not exist.
+enum class PathKind { value, table, table_array };
+PathKind path_kind(const study::StudyConfig& config, std::string_view path);
+
+// What set() accepts at the key `path` in `config`, as the messages print it after "expected " (e.g. "an
+// integer in [1, 100000]"). Throws as path_kind does.
+std::string expected_at(const study::StudyConfig& config, std::string_view path);
+
 // Key-path access (the Python API's): the value at `path` ("robot.links[0].mass_kg"). Throws InputError
-// for a path that names no key (or an element that does not exist).
+// for a path that names no key (or an element that does not exist); a table array gives its number of entries.
 ConfigValue get(const study::StudyConfig& config, std::string_view path);
 
-// Sets the value at `path` and checks the whole config as the loader does (type, range, then the checks
-// across keys); on any problem throws InputError with the loader's message ("key 'sampling.n': …; expected …")
+// Sets the value at `path` and checks the whole config as the loader does (type, range, the checks across
+// keys, then the rounds as the study checks them); on any problem throws InputError with the loader's message ("key 'sampling.n': …; expected …")
 // and leaves `config` unchanged. The overload sets several keys at once and checks once (e.g. a round's x.param
 // and fixed values together). A number key accepts an integer value.
 void set(study::StudyConfig& config, std::string_view path, const ConfigValue& value);

@@ -1,0 +1,102 @@
+// seareq.check: does this actuator do the study's task (study::run_check, what `seareq check` runs). A thin
+// layer over the actuator layer's public functions, exactly as apps/cmd_check.cpp calls them; the result
+// files are io::write_check's own bytes (written into a private temporary directory and read back), so what
+// Python holds and writes is what the command line writes, whatever that writer grows to contain.
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "bindings.hpp"
+#include "seareq/core/error.hpp"
+#include "seareq/io/actuator_file.hpp"
+#include "seareq/io/check_results.hpp"
+#include "seareq/study/check.hpp"
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace seareq::python {
+namespace {
+
+struct CheckRun {
+  std::string json_text;  // check.json, byte for byte
+  std::string csv_text;   // check.csv, byte for byte
+};
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw EnvironmentError("cannot read back " + path.string());
+  return text.str();
+}
+
+// A fresh private directory, removed with everything in it when this goes out of scope.
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory() {
+    std::string pattern = (fs::temp_directory_path() / "seareq-check-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw EnvironmentError("cannot create a temporary directory in " +
+                                                                   fs::temp_directory_path().string());
+    path_ = pattern;
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// `actuator`: the actuator file's path, or (from Python's dict form) its TOML text when `is_text`.
+std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const std::optional<study::StudyConfig>& config,
+                              const std::optional<fs::path>& study_dir, std::optional<int> threads) {
+  if (threads && *threads < 1)
+    throw InputError("threads", std::to_string(*threads), "None (all cores) or a number of threads >= 1");
+  // Everything is read and validated before anything runs, as `seareq check` does.
+  const sim::ActuatorSet actuators =
+      is_text ? io::load_actuator_text(actuator, "actuator") : io::load_actuator_file(actuator);
+  actuators.validate();
+  std::optional<io::StudyRequirements> requirements;
+  study::CheckOptions options;
+  options.threads = threads.value_or(0);
+  if (study_dir) {
+    try {
+      requirements = io::read_study_requirements(*study_dir);
+    } catch (const InputError& e) {  // the message names the flag; Python's argument is `study`
+      const std::string what = e.what();
+      throw InputError(what.starts_with("--study") ? what.substr(2) : what);
+    }
+    options.threshold_m = requirements->threshold_m;
+    options.threshold_source = requirements->threshold_source;
+  }
+  auto out = std::make_unique<CheckRun>();
+  {
+    py::gil_scoped_release release;
+    const study::CheckResult result = study::run_check(config ? *config : study::paper_study(), actuators, options);
+    const TemporaryDirectory dir;
+    io::write_check(result, actuators, requirements, dir.path());
+    out->json_text = read_all(dir.path() / "check.json");
+    out->csv_text = read_all(dir.path() / "check.csv");
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_check(py::module_& m) {
+  py::class_<CheckRun> c(m, "CheckResult", "The C++ result of a check; seareq.Check is the interface to use.");
+  c.def_readonly("json_text", &CheckRun::json_text, "check.json as `seareq check` writes it.");
+  c.def_readonly("csv_text", &CheckRun::csv_text, "check.csv as `seareq check` writes it.");
+  m.def("check", &run, py::arg("actuator"), py::arg("is_text"), py::arg("config"), py::arg("study"),
+        py::arg("threads"));
+}
+
+}  // namespace seareq::python

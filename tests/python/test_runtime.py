@@ -1,7 +1,8 @@
-"""How the binding behaves as a Python citizen: the GIL is released while C++ runs, Ctrl-C interrupts a run
+"""How the binding behaves as a Python citizen: the GIL is released while C++ runs (run, trial, check), Ctrl-C interrupts a run
 within a second, and repeated trials do not leak."""
 
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -12,6 +13,7 @@ import time
 import seareq
 from conftest import small_config
 
+PAPER_POINT = pathlib.Path(__file__).resolve().parents[2] / "examples" / "actuators" / "paper-point.toml"
 LEG_OK = dict(l0_m=0.363, u_m_s=1.95, v_m_s=0.08, theta0_deg=35.9)
 
 
@@ -51,6 +53,8 @@ def test_run_and_trial_release_the_gil():
     assert during > 0.2 * rate * elapsed, (during, rate, elapsed)
     config = seareq.Config.default()
     during, elapsed = count_while(lambda: [seareq.trial(config, **LEG_OK) for _ in range(10)])
+    assert during > 0.2 * rate * elapsed, (during, rate, elapsed)
+    during, elapsed = count_while(lambda: seareq.check(PAPER_POINT, config=small_config(n=60)))
     assert during > 0.2 * rate * elapsed, (during, rate, elapsed)
 
 

@@ -1,6 +1,9 @@
 """seareq.run: the files and tables of `seareq run`, bit for bit, for a small study."""
 
 import json
+import os
+import subprocess
+import sys
 import threading
 
 import numpy as np
@@ -101,3 +104,16 @@ def test_threads_are_checked():
         seareq.run(small_config(), threads=0)
     one = seareq.run(small_config(), threads=1)
     assert one.requirements["requirements"]  # the small study sets requirements
+
+
+def test_the_default_study_from_a_fresh_python_is_the_command_lines(cli, tmp_path):
+    # The issue's "done means": import seareq; seareq.run(seareq.Config.default()).requirements in a fresh
+    # interpreter gives what `seareq run` (no config: the paper's study) writes to requirements.json.
+    out = cli("run", "-o", tmp_path / "cli", "--quiet")
+    assert out.returncode == 0, out.stderr
+    script = "import json, seareq; print(json.dumps(seareq.run(seareq.Config.default()).requirements))"
+    fresh = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=os.environ)
+    assert fresh.returncode == 0, fresh.stderr
+    requirements = json.loads(fresh.stdout)
+    assert requirements == json.loads((tmp_path / "cli" / "requirements.json").read_text())
+    assert requirements["requirements"]["omega_n_hz"]["min"] > 0  # the study found its bound

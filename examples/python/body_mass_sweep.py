@@ -1,7 +1,7 @@
 """The ωn bound for several body masses: the paper's study (rounds I-III) run once per mass, the bound on the
 SEA's natural frequency ωn [Hz] (and its −3 dB torque bandwidth [Hz]) read from each study's requirements.
-The bound is a point of the rounds' grids (round II: 5 values of ωn from round I's choice to 60 Hz), so
-masses whose RMSE differ little share a bound: give the rounds more points (config["rounds"]) to resolve them.
+The bound is where the round's frontier crosses its criterion, refined between the grid's points
+(docs/method.md §6), so it moves smoothly with the mass; more samples (--n) make it steadier.
 
     PYTHONPATH=build/release/python /usr/bin/python3 examples/python/body_mass_sweep.py \
         [--masses 2,3,4,5] [--n 300] [-o body_mass_sweep.png]

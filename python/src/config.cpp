@@ -59,6 +59,18 @@ py::object python_value(const io::ConfigValue& v) {
       v);
 }
 
+// What the loader says a key wants when it is given something else ("a table is not an integer").
+std::string wanted(const io::ConfigKey& key) {
+  switch (key.type) {
+    case io::KeyType::number: return "a number";
+    case io::KeyType::integer: return "an integer";
+    case io::KeyType::boolean: return "a boolean";
+    case io::KeyType::number_or_round: return "a number or a round name";
+    case io::KeyType::range: return "an array";
+    default: return "a string";
+  }
+}
+
 // A Python value as the value of the key at `path`: bool, int, float, str (numpy scalars as their Python
 // value), and [min, max] for a range. A value of the wrong kind is passed on as a value of a kind the key's own
 // check refuses with the loader's message ("a float is not an integer"); what ConfigValue cannot carry (an
@@ -85,7 +97,7 @@ io::ConfigValue config_value(const StudyConfig& config, const std::string& path,
   const io::ConfigKey* key = io::find_key(io::table_path_of(path));
   if (key == nullptr || key->type != io::KeyType::range) {
     if (sequence) return std::array<double, 2>{0.0, 0.0};  // "an array is not …"
-    throw InputError(key_error(path, "a table is not a value", io::expected_at(config, path)));
+    throw InputError(key_error(path, "a table is not " + wanted(*key), io::expected_at(config, path)));
   }
   const std::string expected = io::expected_at(config, path);
   if (!sequence) throw InputError(key_error(path, "a table is not an array", expected));
@@ -118,7 +130,7 @@ void flatten(StudyConfig& scratch, const std::string& path, py::handle value,
       return;
     case io::PathKind::table: {
       if (!py::isinstance<py::dict>(value))
-        throw InputError(key_error(path, kind_name(value) + " is not a table", "a table (a dict of its keys)"));
+        throw InputError(key_error(path, kind_name(value) + " is not a table", "a table"));
       for (auto [name, v] : py::reinterpret_borrow<py::dict>(value)) flatten(scratch, below(py::str(name)), v, out);
       return;
     }
@@ -129,7 +141,7 @@ void flatten(StudyConfig& scratch, const std::string& path, py::handle value,
       const py::sequence entries = py::reinterpret_borrow<py::sequence>(value);
       const auto count = static_cast<std::int64_t>(entries.size());
       if (!key.bounds.contains(static_cast<double>(count)))
-        throw InputError(key_error(path, std::to_string(count) + " entries", std::string(key.expected)));
+        throw InputError(key_error(path, std::to_string(count) + " entries (or not all tables)", std::string(key.expected)));
       key.access.set(scratch, -1, count);
       out.emplace_back(path, count);
       for (std::size_t k = 0; k < entries.size(); ++k)

@@ -162,6 +162,12 @@ BAD = [
     ("slip.box.u_m_s", [1.0, 2.0, 3.0], "[slip.box]\nu_m_s = [1.0, 2.0, 3.0]\n"),
     ("slip.box.u_m_s", [1.0, "fast"], '[slip.box]\nu_m_s = [1.0, "fast"]\n'),
     ("slip.box.u_m_s", 1.0, "[slip.box]\nu_m_s = 1.0\n"),
+    ("slip.box.u_m_s", {"min": 1.0}, "[slip.box]\nu_m_s = { min = 1.0 }\n"),
+    ("sampling.n", {"a": 1}, "[sampling]\nn = { a = 1 }\n"),
+    ("sampling.n", [1, 2], "[sampling]\nn = [1, 2]\n"),
+    ("slip.box", 3, "[slip]\nbox = 3\n"),
+    ("robot.links", [{"length_m": 0.1, "mass_kg": 0.5}] * 2,
+     "[[robot.links]]\nlength_m = 0.1\nmass_kg = 0.5\n[[robot.links]]\nlength_m = 0.1\nmass_kg = 0.5\n"),
     ("integration.initial_step_s", 0.05, "[integration]\ninitial_step_s = 0.05\n"),
 ]
 
@@ -185,10 +191,8 @@ def test_values_python_cannot_put_in_a_config():
     config = seareq.Config.default()
     with pytest.raises(TypeError):
         config["sampling.n"] = object()
-    with pytest.raises(seareq.InputError, match=r"^key 'slip.box': an integer is not a table"):
-        config["slip.box"] = 3
-    with pytest.raises(seareq.InputError, match=r"^key 'robot.links': 2 entries; expected exactly 3"):
-        config["robot.links"] = config["robot.links"].to_python()[:2]
+    with pytest.raises(seareq.InputError, match=r"^key 'robot.links\[0\]': an integer is not a table; expected a table"):
+        config["robot.links"] = [1, 2, 3]
     assert config == seareq.Config.default()
 
 

@@ -8,7 +8,7 @@ The same library as the `seareq` command line, with the same numbers:
     config["robot.links"][0]["mass_kg"] = 0.2 # tables and table arrays are live views
     study = seareq.run(config)                # Study: .samples, .rounds["I"], .requirements, .write(dir)
     trial = seareq.trial(config, l0_m=0.363, u_m_s=1.95, v_m_s=0.08, theta0_deg=35.9,
-                         sea={"wn_hz": 35, "xi": 0.65, "ks": 100, "rho": 5})
+                         sea={"omega_n_hz": 35, "xi": 0.65, "ks": 100, "rho": 5})
 
 Units are in the names (l0_m [m], u_m_s [m/s], omega_n_hz [Hz], torque_nm [N·m]); docs/method.md explains the
 method, docs/config.md every config key.

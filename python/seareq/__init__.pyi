@@ -96,7 +96,7 @@ class Trial:
 
 def trial(config: Config, *, l0_m: float, u_m_s: float, v_m_s: float, theta0_deg: float,
           sea: Optional[Mapping[str, float]] = None) -> Trial:
-    """One gait sample: l0_m [m], u_m_s, v_m_s [m/s], theta0_deg [deg]; sea {wn_hz [Hz], xi, ks [N·m/rad], rho [1/s]}."""
+    """One gait sample: l0_m [m], u_m_s, v_m_s [m/s], theta0_deg [deg]; sea {omega_n_hz [Hz] (or wn_hz), xi, ks [N·m/rad], rho [1/s]}."""
 
 class Study:
     """The result of run(): the tables and files of `seareq run`."""

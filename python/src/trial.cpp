@@ -77,7 +77,7 @@ py::dict sea_trajectory(const sim::SeaLegTrial& t, py::handle owner) {
                      owner);
 }
 
-// The SEA as a dict {wn_hz, xi, ks, rho}, checked as `seareq trial --sea` checks its four values.
+// The SEA as a dict {omega_n_hz (or wn_hz), xi, ks, rho}, checked as `seareq trial --sea` checks its four values.
 actuator::SeaParams sea_of(const py::dict& sea) {
   const std::string shown = py::repr(sea);
   std::map<std::string, double> values;
@@ -177,8 +177,8 @@ tolerances of `config`.
 
 l0_m: SLIP rest leg length [m] (> 0); u_m_s, v_m_s: touchdown velocity [m/s] (forward, up positive);
 theta0_deg: leg angle from the vertical at touchdown [deg] (|theta0| < 90); sea: None, or the SEA of knee
-and ankle (Eq. 10) {"wn_hz": [Hz] > 0, "xi": [-] > 0, "ks": [N·m/rad] >= 0, "rho": [1/s] >= 0}, started as
-config["sea.initial"] says. Returns a Trial; raises seareq.InputError for a value that is not allowed.
+and ankle (Eq. 10) {"omega_n_hz": [Hz] > 0 ("wn_hz" is accepted too), "xi": [-] > 0, "ks": [N·m/rad] >= 0,
+"rho": [1/s] >= 0}, started as config["sea.initial"] says. Returns a Trial; raises seareq.InputError for a value that is not allowed.
 Releases the GIL while it runs.)");
 }
 

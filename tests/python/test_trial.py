@@ -60,6 +60,13 @@ def test_report_and_trajectory_are_the_command_lines(cli, tmp_path, name, with_s
         assert sea is None
 
 
+def test_omega_n_hz_is_the_sea_key_and_wn_hz_its_alias(cli):
+    out = cli("trial", *cli_args(CASES["leg_ok"]), "--sea", "omega_n_hz=35,xi=0.65,ks=100,rho=5")
+    spelled = dict(SEA, omega_n_hz=SEA["wn_hz"])
+    del spelled["wn_hz"]
+    assert seareq.trial(seareq.Config.default(), **CASES["leg_ok"], sea=spelled).to_json() + "\n" == out.stdout
+
+
 def test_trajectories_are_read_only_views_that_keep_the_trial_alive():
     trajectory = seareq.trial(seareq.Config.default(), **CASES["leg_ok"], sea=SEA).ideal_trajectory
     gc.collect()  # the Trial has no other reference now: the arrays must keep it alive

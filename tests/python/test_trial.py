@@ -85,6 +85,16 @@ def test_the_config_is_the_robot():
     assert b.slip["k_opt"] == pytest.approx(2 * a.slip["k_opt"], rel=1e-6)  # SLIP: k scales with m at fixed gait
 
 
+def test_a_nested_element_set_through_the_views_is_what_runs():
+    config = seareq.Config.default()
+    before = seareq.trial(config, **CASES["leg_ok"]).leg["peak_torque_nm"]["knee"]
+    config["robot.links"][0]["mass_kg"] = 2.0  # the foot, 0.5 kg in the paper
+    after = seareq.trial(config, **CASES["leg_ok"])
+    assert after.leg["peak_torque_nm"]["knee"] > before  # a heavier foot takes more knee torque
+    # The same as the config a file with that value gives (the command line's path).
+    assert after.json == seareq.trial(seareq.Config.from_toml(config.to_toml()), **CASES["leg_ok"]).json
+
+
 def cli_error(cli, *args):
     out = cli("trial", *args)
     assert out.returncode == 2 and out.stdout == ""

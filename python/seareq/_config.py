@@ -153,7 +153,7 @@ def _to_python(self):
     return ConfigTable(self, "").to_python()
 
 
-_seareq.Config.__getitem__ = _getitem
-_seareq.Config.__setitem__ = _setitem
-_seareq.Config.__contains__ = _contains
-_seareq.Config.to_python = _to_python
+for _name, _function in (("__getitem__", _getitem), ("__setitem__", _setitem), ("__contains__", _contains),
+                         ("to_python", _to_python)):
+    _function.__name__, _function.__qualname__ = _name, f"Config.{_name}"  # as help() names them
+    setattr(_seareq.Config, _name, _function)

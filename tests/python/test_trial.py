@@ -60,6 +60,13 @@ def test_report_and_trajectory_are_the_command_lines(cli, tmp_path, name, with_s
         assert sea is None
 
 
+def test_omega_n_hz_is_the_sea_key_and_wn_hz_its_alias(cli):
+    out = cli("trial", *cli_args(CASES["leg_ok"]), "--sea", "omega_n_hz=35,xi=0.65,ks=100,rho=5")
+    spelled = dict(SEA, omega_n_hz=SEA["wn_hz"])
+    del spelled["wn_hz"]
+    assert seareq.trial(seareq.Config.default(), **CASES["leg_ok"], sea=spelled).to_json() + "\n" == out.stdout
+
+
 def test_trajectories_are_read_only_views_that_keep_the_trial_alive():
     trajectory = seareq.trial(seareq.Config.default(), **CASES["leg_ok"], sea=SEA).ideal_trajectory
     gc.collect()  # the Trial has no other reference now: the arrays must keep it alive
@@ -76,6 +83,16 @@ def test_the_config_is_the_robot():
     a = seareq.trial(light, **CASES["leg_ok"])
     b = seareq.trial(heavy, **CASES["leg_ok"])
     assert b.slip["k_opt"] == pytest.approx(2 * a.slip["k_opt"], rel=1e-6)  # SLIP: k scales with m at fixed gait
+
+
+def test_a_nested_element_set_through_the_views_is_what_runs():
+    config = seareq.Config.default()
+    before = seareq.trial(config, **CASES["leg_ok"]).leg["peak_torque_nm"]["knee"]
+    config["robot.links"][0]["mass_kg"] = 2.0  # the foot, 0.5 kg in the paper
+    after = seareq.trial(config, **CASES["leg_ok"])
+    assert after.leg["peak_torque_nm"]["knee"] > before  # a heavier foot takes more knee torque
+    # The same as the config a file with that value gives (the command line's path).
+    assert after.json == seareq.trial(seareq.Config.from_toml(config.to_toml()), **CASES["leg_ok"]).json
 
 
 def cli_error(cli, *args):

@@ -3,6 +3,7 @@
 // the chain the config builds, as TOML comments (io/chain_text.hpp).
 // seareq config --markdown: docs/config.md, every key with its unit, default, range and description.
 #include <iostream>
+#include <optional>
 
 #include "command.hpp"
 #include "seareq/core/error.hpp"
@@ -34,7 +35,11 @@ void setup_config(CLI::App& root) {
       return;
     }
     const study::StudyConfig config = args->defaults ? study::paper_study() : io::load_config_file(args->file);
-    std::cout << io::to_toml(config) << '\n' << io::describe_chain(config.leg.chain);
+    // A URDF leg: read again for the joints and lumped links each segment came from (the loader has checked it).
+    std::optional<io::UrdfLeg> urdf;
+    if (!config.urdf.path.empty())
+      urdf = io::import_urdf_leg(config.urdf.resolved_path, config.urdf.joints, config.urdf.tip);
+    std::cout << io::to_toml(config) << '\n' << io::describe_chain(config.leg.chain, urdf ? &*urdf : nullptr);
   });
 }
 

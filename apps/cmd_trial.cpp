@@ -63,11 +63,13 @@ sim::LegSetup leg_setup(const TrialArgs& a, const study::StudyConfig& config, co
     const double mass = cmd.count("--mass") > 0 ? a.mass_kg : c.body_mass_kg;
     const double g = cmd.count("--g") > 0 ? a.gravity_m_s2 : c.gravity_m_s2;
     setup.chain = leg::make_chain<3>(c.links, mass, g);
-    auto pantograph = std::get<leg::Pantograph>(config.leg.posture);
-    if (cmd.count("--knee") > 0)
-      pantograph.knee = a.knee == "forward" ? leg::KneeBranch::forward : leg::KneeBranch::backward;
-    if (cmd.count("--min-fold-deg") > 0) pantograph.min_fold_rad = deg_to_rad(a.min_fold_deg);
-    setup.posture = pantograph;
+    std::visit(
+        [&](auto& rule) {  // the config's posture rule, with the flags' knee branch and fold margin
+          if (cmd.count("--knee") > 0)
+            rule.knee = a.knee == "forward" ? leg::KneeBranch::forward : leg::KneeBranch::backward;
+          if (cmd.count("--min-fold-deg") > 0) rule.min_fold_rad = deg_to_rad(a.min_fold_deg);
+        },
+        setup.posture);
     return setup;
   }
   // The paper leg (Table 2) carrying the trial's body mass.

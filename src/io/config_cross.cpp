@@ -1,5 +1,6 @@
 // The checks that involve several keys, run after every key has passed its own (table) check. They see the
 // config and which keys were given, so the loader and key-path set() report the same problems.
+#include <cmath>
 #include <set>
 
 #include "config_detail.hpp"
@@ -18,12 +19,25 @@ void check_chain(const StudyConfig& c, const KeyReport& r) {
   for (std::size_t k = 0; k < c.leg.chain.links.size(); ++k) {
     const std::string p = "robot.links[" + std::to_string(k) + "]";
     const leg::Link& link = c.leg.chain.links[k];
+    // The chain's plausibility box (leg::make_chain): a COM farther than one link length from its segment.
+    const std::string length = format_number(link.length_m);
     if (r.given(p + ".com_offset_m") && usable(r, p + ".com_offset_m") && usable(r, p + ".length_m") &&
-        link.com_offset_m > link.length_m) {
+        !(link.com_offset_m >= -link.length_m && link.com_offset_m <= 2.0 * link.length_m)) {
       r.error(p + ".com_offset_m", format_number(link.com_offset_m) + " is out of range",
-              "a number in [0, length_m = " + format_number(link.length_m) + "]");
+              "a number in [-length_m, 2 length_m] with length_m = " + length);
+    }
+    if (r.given(p + ".com_lateral_m") && usable(r, p + ".com_lateral_m") && usable(r, p + ".length_m") &&
+        !(std::abs(link.com_lateral_m) <= link.length_m)) {
+      r.error(p + ".com_lateral_m", format_number(link.com_lateral_m) + " is out of range",
+              "a number in [-length_m, length_m] with length_m = " + length);
     }
   }
+}
+
+// Second posture rule (issue 14): its ratio means nothing to the pantograph.
+void check_posture(const StudyConfig& c, const KeyReport& r) {
+  if (r.given("robot.ankle_knee_ratio") && !std::holds_alternative<leg::CoupledAnkle>(c.leg.posture))
+    r.error("robot.ankle_knee_ratio", "not used by posture = \"pantograph\"", "posture = \"coupled\", or no ratio");
 }
 
 void check_numbers(const StudyConfig& c, const KeyReport& r) {
@@ -139,6 +153,7 @@ void check_round(const study::RoundSpec& round, const std::string& p, const Roun
 
 void check_across_keys(const StudyConfig& c, const KeyReport& r) {
   check_chain(c, r);
+  check_posture(c, r);
   check_numbers(c, r);
   RoundNames names;
   for (const study::RoundSpec& round : c.rounds)

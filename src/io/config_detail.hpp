@@ -1,6 +1,7 @@
 #pragma once
 // Private to the io layer: the pieces the loader, the writer, the docs and key-path access share.
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -108,6 +109,10 @@ struct KeyReport {
 // min < max, initial ≤ max step, IHS's n bound, a link's COM on the link, and the rounds' references,
 // parameters and criteria: every check `run` would make, with the public key names.
 void check_across_keys(const study::StudyConfig& config, const KeyReport& report);
+
+// URDF import (issue 14, config_urdf.cpp): when robot.urdf is given, reads the file (a relative path is relative
+// to base_dir, the config file's directory) and replaces the links with its leg, or reports why not.
+void import_urdf_links(study::StudyConfig& config, const std::filesystem::path& base_dir, const KeyReport& report);
 
 // Rebuilds what is derived from the keys (the chain's coefficients) once they are all set.
 void finish(study::StudyConfig& config);

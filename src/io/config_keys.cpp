@@ -31,12 +31,18 @@ using study::StudyConfig;
 
 namespace {
 
-leg::Pantograph& pantograph(StudyConfig& c) { return std::get<leg::Pantograph>(c.leg.posture); }
+// The posture rule's knee branch and fold margin, whichever rule it is.
+leg::KneeBranch& knee_of(StudyConfig& c) {
+  return std::visit([](auto& r) -> leg::KneeBranch& { return r.knee; }, c.leg.posture);
+}
+double& min_fold_rad_of(StudyConfig& c) {
+  return std::visit([](auto& r) -> double& { return r.min_fold_rad; }, c.leg.posture);
+}
 
 // Degrees from radians: a number of degrees that converts back to exactly these radians (so a written config
 // reads back to the same double), the shortest decimal one when there is one.
 ConfigValue get_min_fold_deg(const StudyConfig& c, int) {
-  const double rad = std::get<leg::Pantograph>(c.leg.posture).min_fold_rad;
+  const double rad = leg::min_fold_rad_of(c.leg.posture);
   for (int digits = 15; digits <= 16; ++digits) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, rad_to_deg(rad));
@@ -54,8 +60,30 @@ ConfigValue get_min_fold_deg(const StudyConfig& c, int) {
   return rad_to_deg(rad);
 }
 void set_min_fold_deg(StudyConfig& c, int, const ConfigValue& v) {
-  pantograph(c).min_fold_rad = deg_to_rad(std::get<double>(v));
+  min_fold_rad_of(c) = deg_to_rad(std::get<double>(v));
 }
+
+// Second posture rule (issue 14): choosing the rule keeps the knee branch and fold margin; the coupled rule's
+// ratio starts at 1 (the pantograph's shape) and reads as not set with the pantograph.
+void set_posture(StudyConfig& c, int, const ConfigValue& v) {
+  const leg::KneeBranch knee = knee_of(c);
+  const double fold = min_fold_rad_of(c);
+  if (std::get<std::int64_t>(v) == 0) c.leg.posture = leg::Pantograph{knee, fold};
+  else if (!std::holds_alternative<leg::CoupledAnkle>(c.leg.posture)) c.leg.posture = leg::CoupledAnkle{knee, fold, 1.0};
+}
+ConfigValue get_ankle_knee_ratio(const StudyConfig& c, int) {
+  if (const auto* r = std::get_if<leg::CoupledAnkle>(&c.leg.posture)) return r->ankle_knee_ratio;
+  return std::monostate{};
+}
+std::optional<Bounds> ratio_bounds(const StudyConfig& c, int) {
+  if (!std::holds_alternative<leg::CoupledAnkle>(c.leg.posture)) return std::nullopt;  // config_cross.cpp says so
+  return in_closed(-2.0, 2.0);
+}
+
+// URDF import (issue 14): the urdf keys are inputs of the loader's import, never written back (the written
+// config spells the imported links out), so they read as not set.
+ConfigValue no_value(const StudyConfig&, int) { return std::monostate{}; }
+std::string check_not_empty(std::string_view s) { return s.empty() ? "an empty string" : ""; }
 
 // Setting the mass model, a link's length or its mass re-derives the links' COM offset and inertia from the
 // mass model (com_offset_m and inertia_kg_m2 come after them in the table, so given values win).
@@ -114,16 +142,44 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
     {.path = "robot.mass_model", .type = KeyType::choice, .unit = "", .choices = {"distal_point", "uniform_rod"},
      .doc = "distal_point: each link's mass at its upper joint (paper Table 2); uniform_rod: COM mid-link, I = mL²/12",
      .access = {[](const StudyConfig& c, int) { return to_value(c.mass_model); }, set_mass_model}},
-    {.path = "robot.posture", .type = KeyType::choice, .unit = "", .choices = {"pantograph"},
-     .doc = "the posture rule: pantograph, foot parallel to thigh",
-     .access = {[](const StudyConfig&, int) -> ConfigValue { return std::int64_t{0}; },
-                [](StudyConfig&, int, const ConfigValue&) {}}},
+    {.path = "robot.posture", .type = KeyType::choice, .unit = "", .choices = {"pantograph", "coupled"},
+     .doc = "the posture rule: pantograph, foot parallel to thigh; coupled, ankle angle = −ankle_knee_ratio × knee angle",
+     .access = {[](const StudyConfig& c, int) -> ConfigValue { return std::int64_t(c.leg.posture.index()); },
+                set_posture}},
+    // ---- Second posture rule (issue 14) ----
+    {.path = "robot.ankle_knee_ratio", .type = KeyType::number, .unit = "", .bounds = in_closed(-2.0, 2.0),
+     .doc = "posture = \"coupled\": λ in θ_ankle = −λ θ_knee; 1 is the pantograph, 0 a locked ankle, < 0 curls "
+            "the leg and reaches shorter; beyond ±2 the knee can hardly bend before the ankle's fold limit",
+     .access = {get_ankle_knee_ratio,
+                [](StudyConfig& c, int, const ConfigValue& v) {
+                  std::get<leg::CoupledAnkle>(c.leg.posture).ankle_knee_ratio = std::get<double>(v);
+                }},
+     .bounds_at = ratio_bounds, .default_doc = "1 (with posture = \"coupled\")"},
+    // ---- end of the second posture rule ----
     {.path = "robot.knee", .type = KeyType::choice, .unit = "", .choices = {"forward", "backward"},
      .doc = "knee branch: forward puts the ankle behind and the knee ahead of the paw–hip line",
-     .access = ref([](StudyConfig& c, int) -> auto& { return pantograph(c).knee; })},
+     .access = ref([](StudyConfig& c, int) -> auto& { return knee_of(c); })},
     {.path = "robot.min_fold_deg", .type = KeyType::number, .unit = "deg", .bounds = in_open(0.0, 180.0),
      .doc = "smallest interior angle allowed at ankle and knee",
      .access = {get_min_fold_deg, set_min_fold_deg}},
+    // ---- URDF import (issue 14): the loader imports the file into [[robot.links]] (config_load.cpp) ----
+    {.path = "robot.urdf", .type = KeyType::string, .unit = "",
+     .doc = "a URDF file to import the links from, relative to the config file (then no [[robot.links]] nor "
+            "mass_model); a written config spells the imported links out and names the file in a comment",
+     .access = {no_value, [](StudyConfig& c, int, const ConfigValue& v) { c.urdf.path = std::get<std::string>(v); }},
+     .expected = "the path of a URDF file", .check_string = check_not_empty, .default_doc = "none"},
+    {.path = "robot.urdf_joints", .type = KeyType::string_list, .unit = "", .bounds = in_closed(3.0, 3.0),
+     .doc = "with urdf: the leg's revolute joints from the body down (hip, knee, ankle)",
+     .access = {no_value,
+                [](StudyConfig& c, int, const ConfigValue& v) {
+                  c.urdf.joints = std::get<std::vector<std::string>>(v);
+                }},
+     .expected = "3 joint names from the body down, e.g. [\"hip\", \"knee\", \"ankle\"]", .default_doc = "none"},
+    {.path = "robot.urdf_tip", .type = KeyType::string, .unit = "",
+     .doc = "with urdf: the link whose origin is the contact point (the paw)",
+     .access = {no_value, [](StudyConfig& c, int, const ConfigValue& v) { c.urdf.tip = std::get<std::string>(v); }},
+     .expected = "the name of a URDF link", .check_string = check_not_empty, .default_doc = "none"},
+    // ---- end of URDF import ----
     {.path = "robot.links", .type = KeyType::table_array, .unit = "", .bounds = in_closed(3.0, 3.0),
      .doc = "exactly three [[robot.links]] tables, foot, shin, thigh (from the ground up); absent: the paper's",
      .access = {[](const StudyConfig& c, int) -> ConfigValue {
@@ -139,10 +195,16 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
      .doc = "1 g to 500 kg; a massless link would leave the leg's mass matrix singular",
      .access = {ref([](StudyConfig& c, int k) -> auto& { return c.leg.chain.links[k].mass_kg; }).get,
                 set_link_mass}, .default_doc = "0.5"},
-    {.path = "robot.links[].com_offset_m", .type = KeyType::number, .unit = "m", .bounds = in_closed(0.0, 5.0),
-     .doc = "COM from the lower joint along the link, in [0, length_m]",
+    {.path = "robot.links[].com_offset_m", .type = KeyType::number, .unit = "m", .bounds = in_closed(-5.0, 10.0),
+     .doc = "COM from the lower joint along the link, in [−length_m, 2 length_m] (farther is a unit slip)",
      .access = ref([](StudyConfig& c, int k) -> auto& { return c.leg.chain.links[k].com_offset_m; }),
      .default_doc = "from mass_model: L (distal_point) or L/2"},
+    // ---- URDF import (issue 14): a COM off the link's line ----
+    {.path = "robot.links[].com_lateral_m", .type = KeyType::number, .unit = "m", .bounds = in_closed(-5.0, 5.0),
+     .doc = "COM across the link, + to the left of lower→upper joint; in [−length_m, length_m]",
+     .access = ref([](StudyConfig& c, int k) -> auto& { return c.leg.chain.links[k].com_lateral_m; }),
+     .default_doc = "0"},
+    // ---- end of URDF import ----
     {.path = "robot.links[].inertia_kg_m2", .type = KeyType::number, .unit = "kg·m²",
      .bounds = in_closed(0.0, 1e4),
      .doc = "about the COM, out of the plane; up to 10⁴ (a 500 kg, 5 m rod has mL²/12 ≈ 1042)",

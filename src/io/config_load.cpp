@@ -38,6 +38,11 @@ ConfigValue value_of(const toml::node& node) {
   if (const auto* i = node.as_integer()) return std::int64_t{i->get()};
   if (const auto* d = node.as_floating_point()) return d->get();
   if (const auto* b = node.as_boolean()) return b->get();
+  if (const auto* a = node.as_array(); a != nullptr && a->is_homogeneous(toml::node_type::string)) {
+    std::vector<std::string> list;
+    for (const toml::node& e : *a) list.push_back(e.as_string()->get());
+    return list;
+  }
   return std::monostate{};
 }
 
@@ -242,7 +247,8 @@ class Loader {
 
 }  // namespace
 
-study::StudyConfig load_config_text(std::string_view text, const std::string& source) {
+study::StudyConfig load_config_text(std::string_view text, const std::string& source,
+                                    const std::filesystem::path& base_dir) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -255,6 +261,7 @@ study::StudyConfig load_config_text(std::string_view text, const std::string& so
   study::StudyConfig c = study::paper_study();
   loader.check_unknown(root, "", "");
   loader.apply(c);
+  detail::import_urdf_links(c, base_dir, loader.report());
   detail::check_across_keys(c, loader.report());  // skips what a key's own check refused
   if (loader.errors().empty()) {
     // What the layers below check themselves: nothing should remain after the checks above.
@@ -297,7 +304,7 @@ study::StudyConfig load_config_file(const std::filesystem::path& path) {
   if (!in) throw InputError(where + "cannot read the config file; expected a readable TOML file");
   std::ostringstream text;
   text << in.rdbuf();
-  return load_config_text(text.str(), path.string());
+  return load_config_text(text.str(), path.string(), path.parent_path());
 }
 
 std::string fnv1a64_hex(std::string_view text) {

@@ -34,6 +34,7 @@ std::string allowed(const ConfigKey& key) {
       return (key.bounds_at != nullptr ? std::string("the parameter's range") : interval(key.bounds)) +
              ", or an earlier round's name";
     case KeyType::string:
+    case KeyType::string_list:
     case KeyType::table: return std::string(key.expected.empty() ? "a table" : key.expected);
     case KeyType::table_array:
       return key.bounds.lo == key.bounds.hi ? "exactly " + format_number(key.bounds.lo) + " tables"

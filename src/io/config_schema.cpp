@@ -140,6 +140,7 @@ std::string expected_text(const ConfigKey& key, const std::optional<Bounds>& bou
     case KeyType::number_or_round: return expected_number(b) + " or the name of an earlier round";
     case KeyType::table: return key.expected.empty() ? "a table" : std::string(key.expected);
     case KeyType::string:
+    case KeyType::string_list:
     case KeyType::table_array: return std::string(key.expected);
   }
   return "";
@@ -212,6 +213,16 @@ std::optional<Problem> accept(const ConfigKey& key, const std::optional<Bounds>&
       out = *r;
       return std::nullopt;
     }
+    case KeyType::string_list: {
+      const auto* list = std::get_if<std::vector<std::string>>(&given);
+      if (list == nullptr) return wrong_type("an array of strings");
+      if (!b.contains(static_cast<double>(list->size())))
+        return Problem{std::to_string(list->size()) + " names", expected, ""};
+      for (std::size_t k = 0; k < list->size(); ++k)
+        if ((*list)[k].empty()) return Problem{"an empty string", expected, "[" + std::to_string(k) + "]"};
+      out = *list;
+      return std::nullopt;
+    }
     case KeyType::number_or_round: {
       if (const auto* s = std::get_if<std::string>(&given)) {
         out = *s;
@@ -278,6 +289,12 @@ std::string toml_value(const ConfigKey& key, const ConfigValue& value) {
       const auto& r = std::get<std::array<double, 2>>(value);
       return std::string("[").append(toml_number(r[0])).append(", ").append(toml_number(r[1])).append("]");
     }
+    case 6: {
+      std::string out = "[";
+      for (const std::string& s : std::get<std::vector<std::string>>(value))
+        out.append(out.size() > 1 ? ", " : "").append(toml_string(s));
+      return out + "]";
+    }
     default: return "";
   }
 }
@@ -328,6 +345,10 @@ void set(study::StudyConfig& config, std::span<const std::pair<std::string, Conf
   for (const auto& [path, value] : values) {
     const auto [key, index] = resolve(c, path);
     ConfigValue accepted;
+    if (key->path.starts_with("robot.urdf")) {  // URDF import (issue 14) reads files: the loader's alone
+      error(path, "cannot be set by key path", "a config file's [robot] urdf (the loader imports it into [[robot.links]])");
+      continue;
+    }
     if (key->type == KeyType::table || key->type == KeyType::table_array) {
       if (key->type == KeyType::table_array && std::holds_alternative<std::int64_t>(value) &&
           key->bounds.contains(static_cast<double>(std::get<std::int64_t>(value)))) {

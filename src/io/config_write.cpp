@@ -33,6 +33,12 @@ std::string to_toml(const study::StudyConfig& c) {
     while (end < keys.size() && detail::array_of(keys[end].path) == array) ++end;
     const std::string prefix = std::string(array) + "[].";
     const auto count = std::get<std::int64_t>(find_key(array)->access.get(c, -1));
+    if (array == "robot.links" && !c.urdf.path.empty()) {  // URDF import (issue 14): where the links came from
+      out << "\n# Imported from the URDF \"" << c.urdf.resolved_path << "\" (FNV-1a " << c.urdf.fnv1a64
+          << "; urdf = \"" << c.urdf.path << "\"), joints";
+      for (const std::string& joint : c.urdf.joints) out << " '" << joint << "'";
+      out << " from the body down, tip '" << c.urdf.tip << "'.\n";
+    }
     for (int k = 0; k < count; ++k) {
       out << "\n[[" << array << "]]\n";
       std::string inline_table;  // the sub-table being written inline, "" when none

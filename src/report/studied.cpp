@@ -64,7 +64,6 @@ std::string studied_table(const ResultsData& data) {
   }
   const study::StudyConfig& c = *data.config;
   const leg::ChainModel<3>& chain = c.leg.chain;
-  const auto& pantograph = std::get<leg::Pantograph>(c.leg.posture);
   const leg::Reach reach = leg::reach(c.leg.posture, chain);
   s.append("<table id=\"studied-table\" class=\"data\"><caption>Table 5. What was studied (the run's config.toml; "
            "docs/method.md explains every entry).</caption><thead><tr><th>Part</th><th>Item</th><th>Value</th></tr>"
@@ -80,10 +79,13 @@ std::string studied_table(const ResultsData& data) {
                c.mass_model == leg::MassModel::distal_point ? "distal_point (link mass at its upper joint)"
                                                            : "uniform_rod (COM mid-link, I = mL²/12)"));
   s.append(row("robot", "robot.posture", "posture rule",
-               std::string("pantograph (foot parallel to thigh), knee ") +
-                   (pantograph.knee == leg::KneeBranch::forward ? "forward" : "backward")));
+               (std::holds_alternative<leg::Pantograph>(c.leg.posture)
+                    ? std::string("pantograph (foot parallel to thigh)")
+                    : "coupled (ankle angle = −" + label(std::get<leg::CoupledAnkle>(c.leg.posture).ankle_knee_ratio) +
+                          " × knee angle)") +
+                   ", knee " + (leg::knee_of(c.leg.posture) == leg::KneeBranch::forward ? "forward" : "backward")));
   s.append(row("robot", "robot.min_fold_deg", "fold margin (smallest interior angle at ankle and knee)",
-               label(rad_to_deg(pantograph.min_fold_rad)) + "°: reachable leg length " + label(reach.r_min_m) +
+               label(rad_to_deg(leg::min_fold_rad_of(c.leg.posture))) + "°: reachable leg length " + label(reach.r_min_m) +
                    " m ≤ r &lt; " + label(reach.r_max_m) + " m"));
   s.append(row("controller", "controller", "impedance control (Eq. 3): posture PD",
                "kp = " + label(c.leg.gains.kp_per_s2) + " 1/s², kd = " + label(c.leg.gains.kd_per_s) +

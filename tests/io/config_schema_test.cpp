@@ -127,8 +127,9 @@ TEST(ConfigGetSet, RefusesWithTheLoadersMessages) {
   EXPECT_EQ(set_error(c, "slip.box.l0_m", std::array<double, 2>{0.4, 0.35}),
             "key 'slip.box.l0_m': min 0.4 is not below max 0.35; expected [min, max] with min < max, each a finite "
             "number > 0 and in [0.001, 15]");
-  EXPECT_EQ(set_error(c, "robot.links[1].com_offset_m", 0.3),
-            "key 'robot.links[1].com_offset_m': 0.3 is out of range; expected a number in [0, length_m = 0.25]");
+  EXPECT_EQ(set_error(c, "robot.links[1].com_offset_m", 0.6),
+            "key 'robot.links[1].com_offset_m': 0.6 is out of range; expected a number in [-length_m, 2 length_m] "
+            "with length_m = 0.25");
   EXPECT_EQ(set_error(c, "rounds[0].name", std::string("a/b")),
             "key 'rounds[0].name': \"a/b\" has a character other than A-Z, a-z, 0-9, _ and -; expected a round name "
             "of 1 to 64 characters A-Z, a-z, 0-9, _ or -");
@@ -252,8 +253,8 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
         }
       }
     }
-    EXPECT_EQ(std::get<leg::Pantograph>(back.leg.posture).min_fold_rad,
-              std::get<leg::Pantograph>(c.leg.posture).min_fold_rad);
+    EXPECT_EQ(back.leg.posture.index(), c.leg.posture.index());
+    EXPECT_EQ(leg::min_fold_rad_of(back.leg.posture), leg::min_fold_rad_of(c.leg.posture));
     EXPECT_EQ(back.leg.chain.coupling, c.leg.chain.coupling);
     EXPECT_EQ(back.output_dir, c.output_dir);
   }

@@ -341,3 +341,35 @@ TEST(ConfigHash, Fnv1a64KnownValues) {
 
 }  // namespace
 }  // namespace seareq::io
+
+// The second posture rule (issue 14): posture = "coupled" with its ratio, which the pantograph refuses.
+namespace seareq::io {
+namespace {
+
+TEST(Config, CoupledPostureRoundTrips) {
+  const study::StudyConfig c = load_config_text(
+      "[robot]\nposture = \"coupled\"\nankle_knee_ratio = -0.5\nknee = \"backward\"\nmin_fold_deg = 12.0\n", "t.toml");
+  const auto& rule = std::get<leg::CoupledAnkle>(c.leg.posture);
+  EXPECT_EQ(rule.ankle_knee_ratio, -0.5);
+  EXPECT_EQ(rule.knee, leg::KneeBranch::backward);
+  EXPECT_EQ(rule.min_fold_rad, deg_to_rad(12.0));
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("posture = \"coupled\"\nankle_knee_ratio = -0.5\n"), std::string::npos) << text;
+  EXPECT_EQ(to_toml(load_config_text(text, "again.toml")), text);
+  // Without the ratio: λ = 1, the pantograph's shape. The pantograph writes no ratio.
+  EXPECT_EQ(std::get<leg::CoupledAnkle>(load_config_text("[robot]\nposture = \"coupled\"\n", "t.toml").leg.posture)
+                .ankle_knee_ratio,
+            1.0);
+  EXPECT_EQ(to_toml(study::paper_study()).find("ankle_knee_ratio"), std::string::npos);
+}
+
+TEST(ConfigErrors, AnkleKneeRatio) {
+  EXPECT_EQ(error_of("[robot]\nankle_knee_ratio = 0.5\n"),
+            "t.toml:2:20: key 'robot.ankle_knee_ratio': not used by posture = \"pantograph\"; expected posture = "
+            "\"coupled\", or no ratio");
+  EXPECT_EQ(error_of("[robot]\nposture = \"coupled\"\nankle_knee_ratio = 2.5\n"),
+            "t.toml:3:20: key 'robot.ankle_knee_ratio': 2.5 is out of range; expected a finite number >= -2 and <= 2");
+}
+
+}  // namespace
+}  // namespace seareq::io

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -193,6 +194,134 @@ TEST(InteriorAngleTest, StraightAndFolded) {
   EXPECT_NEAR(interior_angle_rad(0.0, kPi - 0.2), 0.2, 1e-15);
   EXPECT_NEAR(interior_angle_rad(0.0, -(kPi - 0.2)), 0.2, 1e-15);
   EXPECT_NEAR(interior_angle_rad(3.0, 3.0 + 2.0 * kPi + 0.5), kPi - 0.5, 1e-14);
+}
+
+
+// ---- The coupled rule (issue 14): θa = −λ θk ----
+
+double relative_tolerance(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), std::abs(b)); }
+
+TEST(CoupledAnkleTest, ConstraintAndItsDerivatives) {
+  const CoupledAnkle rule = make_coupled_ankle(KneeBranch::forward, deg_to_rad(10.0), -0.5);
+  const Vec<3> phi(2.0, 0.7, 1.6);
+  // c = −(θa + λ θk) with θa = φ2 − φ1 = −1.3, θk = φ3 − φ2 = 0.9.
+  EXPECT_NEAR(rule.constraint(phi), -(-1.3 - 0.5 * 0.9), 1e-15);
+  EXPECT_EQ(rule.constraint_jacobian(phi), Eigen::RowVector3d(1.0, -1.5, 0.5));
+  EXPECT_EQ(rule.constraint_jdot_phidot(phi, Vec<3>(1.0, 2.0, 3.0)), 0.0);
+  // λ = 1 is the pantograph's constraint exactly.
+  const CoupledAnkle one = make_coupled_ankle(KneeBranch::forward, deg_to_rad(10.0), 1.0);
+  EXPECT_EQ(one.constraint(phi), Pantograph{}.constraint(phi));
+  EXPECT_EQ(one.constraint_jacobian(phi), Pantograph{}.constraint_jacobian(phi));
+}
+
+TEST(CoupledAnkleTest, RatioOneIsThePantograph) {
+  for (const ChainModel<3>& model : test_legs()) {
+    for (KneeBranch knee : {KneeBranch::forward, KneeBranch::backward}) {
+      SCOPED_TRACE(branch_name(knee));
+      const Pantograph pantograph = make_pantograph(knee, deg_to_rad(10.0));
+      const CoupledAnkle coupled = make_coupled_ankle(knee, deg_to_rad(10.0), 1.0);
+      const Reach a = pantograph.reach(model), b = coupled.reach(model);
+      EXPECT_LT(relative_tolerance(a.r_min_m, b.r_min_m), 1e-14);
+      EXPECT_LT(relative_tolerance(a.r_max_m, b.r_max_m), 1e-15);
+      std::mt19937_64 rng(7u + static_cast<unsigned>(knee));
+      for (int c = 0; c < 100; ++c) {
+        const double r = uniform(rng, a.r_min_m, a.r_max_m * (1.0 - 1e-6));
+        const double beta = uniform(rng, -kPi, kPi);
+        const Eigen::Vector2d hip = r * Eigen::Vector2d(std::cos(beta), std::sin(beta));
+        const auto p = pantograph.inverse_kinematics(model, hip), q = coupled.inverse_kinematics(model, hip);
+        ASSERT_TRUE(p && q);
+        for (int i = 0; i < 3; ++i) EXPECT_LT(angle_error((*p)[i], (*q)[i]), 1e-9) << "r = " << r << " i = " << i;
+      }
+    }
+  }
+}
+
+TEST(CoupledAnkleTest, ReachLimits) {
+  const ChainModel<3> leg = paper_leg();
+  const double fold = deg_to_rad(10.0);
+  // λ = 0, a locked ankle: foot and shin one link of 2L; the knee's fold limit ends the reach.
+  const Reach locked = make_coupled_ankle(KneeBranch::forward, fold, 0.0).reach(leg);
+  EXPECT_NEAR(locked.r_min_m, std::sqrt(0.25 + 0.0625 - 2.0 * 0.5 * 0.25 * std::cos(fold)), 1e-15);
+  EXPECT_DOUBLE_EQ(locked.r_max_m, 0.75);
+  // λ = −1 with equal links: r = L |sin(3θ/2) / sin(θ/2)|, zero at θ = 120° before the 170° fold limit: the
+  // reach ends at that interior minimum.
+  EXPECT_LT(make_coupled_ankle(KneeBranch::forward, fold, -1.0).reach(leg).r_min_m, 1e-6);
+  // λ = −0.5: r² = L² (3 + 2 cos a + 2 cos 2a + 2 cos 3a), a = θ/2, has its minimum where
+  // sin a + 2 sin 2a + 3 sin 3a = 0 (a ≈ 74°), before the fold limit a = 85°.
+  const Reach curled = make_coupled_ankle(KneeBranch::forward, fold, -0.5).reach(leg);
+  const auto r2 = [](double a) { return 0.0625 * (3.0 + 2.0 * std::cos(a) + 2.0 * std::cos(2 * a) + 2.0 * std::cos(3 * a)); };
+  double lo = deg_to_rad(60.0), hi = deg_to_rad(85.0);  // bisect the derivative's sign change
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (std::sin(mid) + 2.0 * std::sin(2 * mid) + 3.0 * std::sin(3 * mid) > 0.0 ? lo : hi) = mid;
+  }
+  EXPECT_NEAR(curled.r_min_m, std::sqrt(r2(lo)), 1e-12);
+  EXPECT_LT(curled.r_min_m, Pantograph{}.reach(leg).r_min_m);
+
+  for (const ChainModel<3>& model : test_legs()) {
+    for (double ratio : {-1.5, -0.5, 0.0, 0.5, 1.5}) {
+      for (KneeBranch knee : {KneeBranch::forward, KneeBranch::backward}) {
+        SCOPED_TRACE(std::string(branch_name(knee)) + " ratio " + std::to_string(ratio));
+        const CoupledAnkle rule = make_coupled_ankle(knee, fold, ratio);
+        const Reach reach = rule.reach(model);
+        const Eigen::Vector2d dir = Eigen::Vector2d(0.3, 0.95).normalized();
+        const auto at_min = rule.inverse_kinematics(model, reach.r_min_m * dir);
+        ASSERT_TRUE(at_min.has_value());
+        // At r_min either a fold limit binds or r(θ) is at a minimum (the hip Jacobian loses rank along r).
+        const double ankle = interior_angle_rad((*at_min)[0], (*at_min)[1]);
+        const double knee_angle = interior_angle_rad((*at_min)[1], (*at_min)[2]);
+        EXPECT_GE(std::min(ankle, knee_angle), fold - 1e-9);
+        EXPECT_FALSE(rule.inverse_kinematics(model, (reach.r_min_m * (1.0 - 1e-9)) * dir).has_value());
+        EXPECT_FALSE(rule.inverse_kinematics(model, reach.r_max_m * dir).has_value());
+        EXPECT_TRUE(rule.inverse_kinematics(model, (reach.r_max_m * (1.0 - 1e-9)) * dir).has_value());
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        EXPECT_FALSE(rule.inverse_kinematics(model, Eigen::Vector2d(nan, 0.3)).has_value());
+      }
+    }
+  }
+}
+
+TEST(CoupledAnkleTest, ForwardOfInverseKinematicsRoundTrip) {
+  // FK∘IK: random hips inside the reach land where asked, with c = 0, the folds within limits, the knee on
+  // its branch and a regular task Jacobian.
+  for (const ChainModel<3>& model : test_legs()) {
+    for (double ratio : {-1.5, -0.5, 0.0, 0.5, 1.5}) {
+      for (KneeBranch knee : {KneeBranch::forward, KneeBranch::backward}) {
+        const std::uint64_t seed = 555u + static_cast<unsigned>(knee) + static_cast<unsigned>(10 * (ratio + 2));
+        SCOPED_TRACE("seed=" + std::to_string(seed) + " knee=" + branch_name(knee) + " ratio " + std::to_string(ratio));
+        std::mt19937_64 rng(seed);
+        const CoupledAnkle rule = make_coupled_ankle(knee, deg_to_rad(15.0), ratio);
+        const Reach reach = rule.reach(model);
+        for (int c = 0; c < 100; ++c) {
+          // Inside the reach, away from its ends where the Jacobian loses rank.
+          const double r = uniform(rng, reach.r_min_m + 1e-3, reach.r_max_m - 1e-3);
+          const double beta = uniform(rng, -kPi, kPi);
+          const Eigen::Vector2d hip = r * Eigen::Vector2d(std::cos(beta), std::sin(beta));
+          const auto phi = inverse_kinematics(PostureRule{rule}, model, hip);
+          ASSERT_TRUE(phi.has_value());
+          EXPECT_LT((hip_position(model, *phi) - hip).norm(), 1e-13);
+          EXPECT_LT(std::abs(rule.constraint(*phi)), 1e-14);
+          EXPECT_GE(interior_angle_rad((*phi)[0], (*phi)[1]), rule.min_fold_rad - 1e-9);
+          EXPECT_GE(interior_angle_rad((*phi)[1], (*phi)[2]), rule.min_fold_rad - 1e-9);
+          const double knee_angle = std::remainder((*phi)[2] - (*phi)[1], 2.0 * kPi);
+          EXPECT_GT(knee == KneeBranch::forward ? knee_angle : -knee_angle, 0.0);
+          ChainTerms<3> terms;
+          compute_chain_terms(model, *phi, Vec<3>::Zero(), terms);
+          TaskTerms task;
+          compute_task_terms(rule, terms, *phi, Vec<3>::Zero(), task);
+          EXPECT_GT(std::abs(task.jacobian.determinant()), 1e-6);
+        }
+      }
+    }
+  }
+}
+
+TEST(CoupledAnkleTest, BadRuleInputThrows) {
+  EXPECT_THROW(make_coupled_ankle(KneeBranch::forward, deg_to_rad(10.0), 2.5), InputError);
+  EXPECT_THROW(make_coupled_ankle(KneeBranch::forward, deg_to_rad(10.0), std::numeric_limits<double>::quiet_NaN()),
+               InputError);
+  EXPECT_THROW(make_coupled_ankle(KneeBranch::forward, 0.0, 1.0), InputError);
+  EXPECT_NO_THROW(make_coupled_ankle(KneeBranch::backward, deg_to_rad(10.0), -2.0));
 }
 
 }  // namespace

@@ -89,6 +89,41 @@ TEST(IdealLeg, ShoulderFollowsTheSlipStanceOverThePaperBox) {
   EXPECT_EQ(compared, 50) << "only " << compared << " reachable samples in " << drawn << " draws";
 }
 
+// The coupled posture rule (issue 14): λ = 1 is the pantograph's trial; a curling leg (λ = −0.5) reaches the
+// §3 worked example the pantograph cannot, and its shoulder still follows the SLIP stance with c held at 0.
+TEST(IdealLeg, CoupledRuleAtRatioOneIsThePantographTrial) {
+  LegSetup coupled;
+  coupled.posture = leg::make_coupled_ankle(leg::KneeBranch::forward, deg_to_rad(10.0), 1.0);
+  const slip::SlipRecord record = slip::shoot_k(kWorked4);
+  const IdealLegTrial a = run_ideal_leg(LegSetup{}, kWorked4, record), b = run_ideal_leg(coupled, kWorked4, record);
+  ASSERT_EQ(a.status, LegStatus::ok);
+  ASSERT_EQ(b.status, LegStatus::ok);
+  EXPECT_NEAR(a.stance_time_s, b.stance_time_s, 1e-12);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(a.envelope.peak_torque_nm[j], b.envelope.peak_torque_nm[j], 1e-8) << j;
+}
+
+TEST(IdealLeg, CurledLegReachesTheDeepCompressionOfDesign3) {
+  LegSetup setup;
+  const double ratio = -0.5;
+  setup.posture = leg::make_coupled_ankle(leg::KneeBranch::forward, deg_to_rad(10.0), ratio);
+  const slip::SlipRecord record = slip::shoot_k(kWorked3);
+  const IdealLegTrial trial = run_ideal_leg(setup, kWorked3, record);
+  ASSERT_EQ(trial.status, LegStatus::ok);  // the pantograph's is unreachable (DeepCompressionOfDesign3IsUnreachable)
+  EXPECT_LT(trial.r_reach_min_m, record.r_min_m);
+  std::vector<double> times;
+  for (const LegSample& s : trial.trajectory) times.push_back(s.t_s);
+  std::vector<slip::SlipState> slip_states;
+  slip::simulate_stance(kWorked3, record.k_opt_n_per_m, {}, false, times, &slip_states);
+  double worst = 0.0, worst_c = 0.0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const LegSample& s = trial.trajectory[i];
+    worst = std::max(worst, std::hypot(s.hip_x_m - slip_states[i][0], s.hip_y_m - slip_states[i][1]));
+    worst_c = std::max(worst_c, std::abs(s.phi_rad[0] - (1.0 - ratio) * s.phi_rad[1] - ratio * s.phi_rad[2]));
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_LT(worst_c, 1e-8);
+}
+
 TEST(SeaLeg, WorkedExampleOfDesign5) {
   EXPECT_NEAR(sea_run(kWorked4, sea_at(35.0, 0.65)).rmse_m, 0.891e-3, 0.891e-6);
   EXPECT_NEAR(sea_run(kWorked4, sea_at(10.0, 0.3)).rmse_m, 8.24e-3, 8.24e-6);

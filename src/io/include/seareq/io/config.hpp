@@ -5,9 +5,10 @@
 // src/io/config_keys*.cpp), from which the loader, to_toml and docs/config.md are made.
 //
 // Layout (tables in file order):
-//   [robot]           g_m_s2, body_mass_kg, mass_model, posture, knee, min_fold_deg
-//   [[robot.links]]   exactly 3, foot first: length_m, mass_kg, com_offset_m, inertia_kg_m2 (about the COM;
-//                     com_offset_m and inertia_kg_m2 default to what mass_model gives)
+//   [robot]           g_m_s2, body_mass_kg, mass_model, posture, knee, min_fold_deg; urdf, urdf_joints,
+//                     urdf_tip (a URDF leg instead of [[robot.links]]; written back as the links it gave)
+//   [[robot.links]]   exactly 3, foot first: length_m, mass_kg, com_offset_m, com_lateral_m, inertia_kg_m2
+//                     (about the COM; com_offset_m and inertia_kg_m2 default to what mass_model gives)
 //   [controller]      kp_per_s2, kd_per_s                                    (Eq. 3)
 //   [slip.box]        l0_m, u_m_s, v_m_s, theta0_deg = [min, max]            (Table 1)
 //   [sampling]        method, n, seed, duplication, jitter                   (docs/method.md §2)
@@ -34,8 +35,10 @@
 namespace seareq::io {
 
 // Parses and validates TOML text; `source` is the file name the messages start with. The single entry point
-// of every config text (files, tests, the fuzz target).
-study::StudyConfig load_config_text(std::string_view text, const std::string& source);
+// of every config text (files, tests, the fuzz target). A relative [robot] urdf path is relative to base_dir
+// (load_config_file passes the config file's directory; empty: the working directory).
+study::StudyConfig load_config_text(std::string_view text, const std::string& source,
+                                    const std::filesystem::path& base_dir = {});
 
 // Reads and loads a config file; an unreadable file, a directory, a device or a file over 1 MiB is an
 // InputError too ("FILE:1:1: not a regular file; expected a readable TOML file").

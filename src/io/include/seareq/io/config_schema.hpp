@@ -23,9 +23,9 @@
 namespace seareq::io {
 
 // A key's value, as get() returns it and set() takes it: nothing (an optional key not set), a boolean, an
-// integer, a number, a string (also a choice's name or a round name), or a [min, max] pair.
-using ConfigValue =
-    std::variant<std::monostate, bool, std::int64_t, double, std::string, std::array<double, 2>>;
+// integer, a number, a string (also a choice's name or a round name), a [min, max] pair, or a list of strings.
+using ConfigValue = std::variant<std::monostate, bool, std::int64_t, double, std::string, std::array<double, 2>,
+                                 std::vector<std::string>>;
 
 enum class KeyType {
   number,           // a finite double within `bounds`
@@ -34,6 +34,7 @@ enum class KeyType {
   choice,           // one of `choices` (a string)
   string,           // a string, checked by `check_string` when given
   range,            // [min, max], min < max, each within `bounds`
+  string_list,      // an array of non-empty strings; `bounds` is the number of entries
   number_or_round,  // a number within the axis' bounds, or the name of an earlier round
   table,            // a sub-table (only listed when it is required or documented on its own)
   table_array,      // [[name]] tables; `bounds` is the number of entries

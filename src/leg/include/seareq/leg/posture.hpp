@@ -79,9 +79,66 @@ struct Pantograph {
 // A validated pantograph rule. Throws seareq::InputError (key "min_fold_deg") unless 0 < min_fold_rad < π.
 Pantograph make_pantograph(KneeBranch knee, double min_fold_rad);
 
+// docs/method.md §4 `posture = "coupled"`: the ankle angle is a fixed multiple of the knee angle,
+// θa = −λ θk with the relative angles θa = φ2 − φ1 (ankle) and θk = φ3 − φ2 (knee), λ = ankle_knee_ratio.
+// λ = 1 is the pantograph (foot parallel to thigh), λ = 0 a locked ankle (foot in line with the shin), λ < 0
+// folds the ankle the same way as the knee (the leg curls into a C), which reaches shorter legs: with the
+// paper's links and a 10° fold margin r_min is 0.2575 m at λ = 1 or 0, 0.2195 m at λ = −0.25 and 0.1518 m at
+// λ = −0.5 (both at a minimum of r before the fold limit). The model has no self-collision: a curled leg's
+// links may cross.
+//
+// The constraint is linear and rotation invariant: c = φ1 − (1 − λ) φ2 − λ φ3 = −(θa + λ θk). The leg's
+// shape is then one function of the knee angle θ: with the foot along +x, the hip is at
+// q(θ) = L1 u(0) + L2 u(−λθ) + L3 u((1 − λ)θ), and the whole leg turns rigidly about the paw, so the reach is a
+// range of r = |p_hip| alone.
+//
+// Reach: the interior angles π − |θa| and π − |θk| are at least min_fold_rad, so |θ| ≤ θ_fold =
+// (π − min_fold) / max(1, |λ|). r(θ) = |q(θ)| falls from r_max = L1 + L2 + L3 (straight, singular) at θ = 0;
+// the reach ends at θ_fold or at the first minimum of r before it (there dr/dθ = 0: the leg is singular and
+// r_min itself is rejected by the trial as singular or unreachable), r_min = r(θ_end). Found once per call from
+// 128 samples of r and a Brent refinement (Boost).
+//
+// Inverse kinematics: r(θ) = |hip| solved for θ ∈ [0, θ_end] by TOMS 748 to round-off, θ's sign from the knee
+// branch (forward: θk > 0, as the pantograph's forward branch), then the leg turned so q points at the hip.
+// Singularities: only where dr/dθ = 0 (the straight leg, an interior minimum of r), outside the open reach.
+struct CoupledAnkle {
+  KneeBranch knee = KneeBranch::forward;
+  double min_fold_rad = deg_to_rad(10.0);  // the smallest interior angle allowed at ankle and knee, (0, π)
+  double ankle_knee_ratio = 1.0;           // λ in [−2, 2]; 1 is the pantograph
+
+  // c = φ1 − (1 − λ) φ2 − λ φ3, rad.
+  double constraint(const Vec<3>& phi) const {
+    return phi[0] - (1.0 - ankle_knee_ratio) * phi[1] - ankle_knee_ratio * phi[2];
+  }
+  // dc/dφ = (1, λ − 1, −λ), constant.
+  Eigen::RowVector3d constraint_jacobian(const Vec<3>& /*phi*/) const {
+    return {1.0, ankle_knee_ratio - 1.0, -ankle_knee_ratio};
+  }
+  // (d/dt dc/dφ) φ̇ = 0: c is linear in φ.
+  double constraint_jdot_phidot(const Vec<3>& /*phi*/, const Vec<3>& /*phidot*/) const { return 0.0; }
+
+  // The angles putting the hip at `hip` with c = 0 on the chosen branch, or std::nullopt outside reach().
+  std::optional<Vec<3>> inverse_kinematics(const ChainModel<3>& model, const Eigen::Vector2d& hip) const;
+
+  // r_min = r(θ_end), r_max = L1 + L2 + L3.
+  Reach reach(const ChainModel<3>& model) const;
+};
+
+// A validated coupled rule. Throws seareq::InputError (key "min_fold_deg") unless 0 < min_fold_rad < π, (key
+// "ankle_knee_ratio") unless λ is in [−2, 2] (beyond, the ankle's fold limit leaves the knee almost straight).
+CoupledAnkle make_coupled_ankle(KneeBranch knee, double min_fold_rad, double ankle_knee_ratio);
+
 // Every posture rule. The caller visits it once per trial (std::visit) and runs the trial with the concrete
 // rule, so the inner loop has no dispatch.
-using PostureRule = std::variant<Pantograph>;
+using PostureRule = std::variant<Pantograph, CoupledAnkle>;
+
+// The knee branch and fold margin every rule has.
+inline KneeBranch knee_of(const PostureRule& rule) {
+  return std::visit([](const auto& r) { return r.knee; }, rule);
+}
+inline double min_fold_rad_of(const PostureRule& rule) {
+  return std::visit([](const auto& r) { return r.min_fold_rad; }, rule);
+}
 
 // Convenience dispatch for the few calls made once per trial.
 inline Reach reach(const PostureRule& rule, const ChainModel<3>& model) {

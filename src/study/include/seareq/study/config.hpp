@@ -98,8 +98,21 @@ struct FrontierOptions {
   long long bootstrap_seed = 0;  // 0: derived from sampling.seed
 };
 
+// Where the leg's links came from when a URDF gave them ([robot] urdf, urdf_joints, urdf_tip, docs/config.md):
+// the config loader imports the file into leg.chain's links; this only names the source. A written config
+// spells the imported links out as [[robot.links]] (so it reproduces the run even if the file changes later)
+// and names the file in a comment.
+struct UrdfSource {
+  std::string path;                 // as given in the config; empty when the links are the config's own
+  std::string resolved_path;        // the file read (relative paths are relative to the config file)
+  std::vector<std::string> joints;  // the leg's joints from the body down
+  std::string tip;                  // the link whose origin is the contact point
+  std::string fnv1a64;              // FNV-1a of the file's text as imported (16 hex digits)
+};
+
 struct StudyConfig {
   sim::LegSetup leg{};                     // robot, posture, controller gains, tolerances, rmse_points
+  UrdfSource urdf{};                       // set when [robot] urdf gave the links
   leg::MassModel mass_model = leg::MassModel::distal_point;
   sampling::ParameterBox box = sampling::slip_box();
   sampling::SamplingSpec sampling{sampling::SamplingMethod::ihs, 300, 1, 5, false};

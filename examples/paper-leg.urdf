@@ -4,7 +4,8 @@
      paper's I_zz = m L² about the lower joint). The zero configuration hangs the leg straight down from the
      hip; the joints pitch about y, x points forward, z up. The body's 3.0 kg is the config's body_mass_kg
      (seareq does not read the body from the URDF). Imported with the joints hip, knee, ankle and the tip link
-     foot_tip, it gives the TOML paper leg's chain bit for bit (tests/io/urdf_test.cpp). -->
+     foot_tip, it gives the TOML paper leg's chain bit for bit (tests/io/urdf_test.cpp);
+     examples/paper-leg.toml runs the paper study with it (urdf = "paper-leg.urdf"). -->
 <robot name="paper_leg">
   <link name="body">
     <inertial>

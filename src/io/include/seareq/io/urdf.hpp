@@ -1,5 +1,5 @@
 #pragma once
-// URDF import (docs/method.md §4): turns the body-down tree of a robot
+// URDF import (docs/method.md §4, docs/config.md `[robot] urdf`): turns the body-down tree of a robot
 // description into the stance chain of leg::ChainModel, pinned at the paw, with the links numbered from the
 // ground up (docs/method.md §4's convention). It translates and does not simulate, as Pinocchio's URDF
 // parser does: it reads the tree at the URDF's zero configuration and

@@ -165,7 +165,10 @@ seareq.InputError (a ValueError) with the same message, and leaves the config un
   c.def_static("load", [](const std::filesystem::path& path) { return io::load_config_file(path); }, py::arg("path"),
                "Reads a TOML config file (docs/config.md); absent keys take the paper study's values. Raises "
                "seareq.InputError listing every problem, one per line, as `seareq config FILE` prints them.");
-  c.def_static("from_toml", &io::load_config_text, py::arg("text"), py::arg("source") = "<string>",
+  // A lambda: load_config_text's third parameter (the base directory of a relative [robot] urdf) stays the
+  // working directory here.
+  c.def_static("from_toml", [](std::string_view text, const std::string& source) { return io::load_config_text(text, source); },
+               py::arg("text"), py::arg("source") = "<string>",
                "Parses TOML text as Config.load parses a file; `source` is the name the messages start with.");
   c.def("to_toml", &io::to_toml,
         "The complete config as TOML, every key spelled out (what `seareq config` prints and a run writes to "

@@ -140,6 +140,7 @@ void check_round(const study::RoundSpec& round, const std::string& p, const Roun
 void check_across_keys(const StudyConfig& c, const KeyReport& r) {
   check_chain(c, r);
   check_numbers(c, r);
+  check_actuators(c, r);
   RoundNames names;
   for (const study::RoundSpec& round : c.rounds)
     if (!round.name.empty()) names.all.insert(round.name);

@@ -103,11 +103,14 @@ struct KeyReport {
   std::function<bool(const std::string& path)> given;
   std::function<bool(const std::string& path)> failed;
   std::function<void(const std::string& path, const std::string& what, const std::string& expected)> error;
+  bool actuator_file = false;  // an actuator file's tables (io/actuator_file.cpp): every value of a model required
 };
 
 // min < max, initial ≤ max step, IHS's n bound, a link's COM on the link, and the rounds' references,
 // parameters and criteria: every check `run` would make, with the public key names.
 void check_across_keys(const study::StudyConfig& config, const KeyReport& report);
+// The actuator tables' part of it (config_cross_actuator.cpp).
+void check_actuators(const study::StudyConfig& config, const KeyReport& report);
 
 // Rebuilds what is derived from the keys (the chain's coefficients) once they are all set.
 void finish(study::StudyConfig& config);

@@ -159,6 +159,9 @@ void add_control_keys(std::vector<ConfigKey>& keys) {
     {.path = "controller.kd_per_s", .type = KeyType::number, .unit = "1/s", .bounds = in_closed(0.0, 1e4),
      .doc = "posture damping (Eq. 3); up to 10⁴ (critical damping of kp = 10⁶ is 2000)",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.leg.gains.kd_per_s; })},
+  });
+  add_controller_sampling_keys(keys);  // [controller] is one table: its keys stay together
+  keys.insert(keys.end(), {
     {.path = "slip.box.l0_m", .type = KeyType::range, .unit = "m", .bounds = in_closed(1e-3, 15.0),
      .doc = "leg length at touchdown; 1 mm to the three links' longest reach (3 × 5 m)",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.box.ranges[0]; })},

@@ -19,4 +19,9 @@ void add_shooting_keys(std::vector<ConfigKey>& keys);  // [shooting], [shooting.
 void add_sea_keys(std::vector<ConfigKey>& keys);       // [sea], [sea.integration]
 void add_round_keys(std::vector<ConfigKey>& keys);     // [[rounds]], [requirements], [output]
 
+// Actuators as they are built (issue 18; config_keys_actuator.cpp).
+void add_controller_sampling_keys(std::vector<ConfigKey>& keys);  // [controller] rate_hz, delay, sensors
+void add_actuator_keys(std::vector<ConfigKey>& keys);  // [actuator.all], [actuator.ankle], .knee, .hip
+inline constexpr int kAllTable = 3;                    // [actuator.all]'s index after the three joints
+
 }  // namespace seareq::io::detail

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "config_detail.hpp"
+#include "config_tables.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/io/config.hpp"
 
@@ -67,7 +68,9 @@ bool has_children(const std::string& table_path) {
 
 class Loader {
  public:
-  Loader(std::string source, const toml::table& root) : source_(std::move(source)), root_(root) {
+  // `hidden_prefix` is left out of the key names the messages print (an actuator file's "actuator.").
+  Loader(std::string source, const toml::table& root, std::string hidden_prefix = "")
+      : source_(std::move(source)), root_(root), hidden_prefix_(std::move(hidden_prefix)) {
     locations_[""] = root.source();
   }
 
@@ -75,7 +78,8 @@ class Loader {
                 const std::string& expected) {
     const auto line = where.begin.line == 0 ? 1u : where.begin.line;
     const auto column = where.begin.column == 0 ? 1u : where.begin.column;
-    errors_.push_back(source_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": key '" + key +
+    const std::string shown = !hidden_prefix_.empty() && key.starts_with(hidden_prefix_) ? key.substr(hidden_prefix_.size()) : key;
+    errors_.push_back(source_ + ":" + std::to_string(line) + ":" + std::to_string(column) + ": key '" + shown +
                       "': " + what + "; expected " + expected);
     failed_.insert(key);
   }
@@ -119,12 +123,13 @@ class Loader {
     }
   }
 
-  detail::KeyReport report() {
+  detail::KeyReport report(bool actuator_file = false) {
     return {[this](const std::string& p) { return given_.contains(p); },
             [this](const std::string& p) { return failed_.contains(p); },
             [this](const std::string& p, const std::string& what, const std::string& expected) {
               error(p, what, expected);
-            }};
+            },
+            actuator_file};
   }
 
  private:
@@ -234,13 +239,31 @@ class Loader {
 
   std::string source_;
   const toml::table& root_;
+  std::string hidden_prefix_;
   std::vector<std::string> errors_;
   std::map<std::string, toml::source_region> locations_;  // concrete path → where it is in the file
   std::set<std::string> given_, failed_, reported_;
   std::map<std::string, int> counts_;                      // table array → its entries in the file
 };
 
+// Every problem, one per line, as one InputError.
+[[noreturn]] void throw_errors(const std::vector<std::string>& errors) {
+  std::string message;
+  for (const std::string& line : errors) message.append(message.empty() ? "" : "\n").append(line);
+  throw InputError(message);
+}
+
 }  // namespace
+
+study::StudyConfig detail::load_actuator_tables(const toml::table& root, const std::string& source) {
+  Loader loader(source, root, "actuator.");
+  study::StudyConfig c = study::paper_study();
+  loader.check_unknown(root, "", "");
+  loader.apply(c);
+  detail::check_actuators(c, loader.report(true));
+  if (!loader.errors().empty()) throw_errors(loader.errors());
+  return c;
+}
 
 study::StudyConfig load_config_text(std::string_view text, const std::string& source) {
   toml::table root;
@@ -272,11 +295,7 @@ study::StudyConfig load_config_text(std::string_view text, const std::string& so
       loader.error(e.key().empty() ? "rounds" : e.key(), what, expected);
     }
   }
-  if (!loader.errors().empty()) {
-    std::string message;
-    for (const std::string& line : loader.errors()) message.append(message.empty() ? "" : "\n").append(line);
-    throw InputError(message);
-  }
+  if (!loader.errors().empty()) throw_errors(loader.errors());
   return c;
 }
 

@@ -11,7 +11,7 @@ namespace {
 std::string interval(const Bounds& b) {
   const bool has_lo = std::isfinite(b.lo), has_hi = std::isfinite(b.hi);
   if (!has_lo && !has_hi) return "any finite number";
-  if (!has_hi) return (b.lo_open ? "> " : "≥ ") + format_number(b.lo);
+  if (!has_hi) return (b.lo_open ? "> " : "≥ ") + format_number(b.lo) + (b.hi_open ? "" : ", or `inf`");
   if (!has_lo) return (b.hi_open ? "< " : "≤ ") + format_number(b.hi);
   return std::string(b.lo_open ? "(" : "[").append(format_number(b.lo)).append(", ").append(format_number(b.hi)).append(b.hi_open ? ")" : "]");
 }
@@ -19,7 +19,9 @@ std::string interval(const Bounds& b) {
 std::string allowed(const ConfigKey& key) {
   switch (key.type) {
     case KeyType::number:
-      return key.bounds_at != nullptr ? "see below" : interval(key.bounds);
+      // Bounds that depend on another key and are not given here are described below the table.
+      return key.bounds_at != nullptr && !std::isfinite(key.bounds.lo) && !std::isfinite(key.bounds.hi)
+                 ? "see below" : interval(key.bounds);
     case KeyType::integer:
       return "integer in [" + std::to_string(static_cast<long long>(key.bounds.lo)) + ", " +
              std::to_string(static_cast<long long>(key.bounds.hi)) + "]";

@@ -17,6 +17,7 @@ std::span<const ConfigKey> config_keys() {
     detail::add_control_keys(k);
     detail::add_shooting_keys(k);
     detail::add_sea_keys(k);
+    detail::add_actuator_keys(k);
     detail::add_round_keys(k);
     return k;
   }();
@@ -47,6 +48,9 @@ std::string expected_number(const Bounds& b) {
     return std::string("a finite number > 0 and in ")
         .append(b.lo_open ? "(" : "[").append(bound_text(b.lo)).append(", ").append(bound_text(b.hi))
         .append(b.hi_open ? ")" : "]");
+  }
+  if (std::isinf(b.hi) && !b.hi_open) {  // a closed infinite end: inf is a value (e.g. "no filter")
+    return std::string("a number").append(has_lo ? (b.lo_open ? " > " : " >= ") + bound_text(b.lo) : "").append(", or inf");
   }
   std::string s = "a finite number";
   if (has_lo) s += (b.lo_open ? " > " : " >= ") + bound_text(b.lo);
@@ -123,7 +127,10 @@ std::string integer_text(const Bounds& b) {
 
 // A number within bounds, or what is wrong with it.
 std::optional<Problem> check_number(const Bounds& b, double v, const std::string& expected) {
-  if (!std::isfinite(v) || !b.contains(v)) return Problem{format_number(v) + " is out of range", expected, ""};
+  // An infinite value only where the bounds include that end (e.g. a filter's "inf: none").
+  const bool infinite_end = (v == b.hi && !b.hi_open) || (v == b.lo && !b.lo_open);
+  if (!b.contains(v) || (!std::isfinite(v) && !infinite_end))
+    return Problem{format_number(v) + " is out of range", expected, ""};
   return std::nullopt;
 }
 

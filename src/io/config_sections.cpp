@@ -4,7 +4,7 @@
 namespace seareq::io {
 
 std::span<const ConfigSection> config_sections() {
-  static const std::array<ConfigSection, 14> sections{{
+  static const std::array<ConfigSection, 15> sections{{
       {"", "The study config",
        R"(`seareq run CONFIG` reads a TOML file; `seareq run` alone runs the paper study, which is also what
 `seareq config --defaults` prints and what `examples/paper.toml` spells out with a source for every value.
@@ -25,7 +25,11 @@ Every number has a range that keeps one trial bounded in time and memory; the de
        R"(Exactly three tables, from the ground up. Absent: three paper links. Setting `mass_model`, `length_m`
 or `mass_kg` derives `com_offset_m` and `inertia_kg_m2` from the mass model unless they are given.)",
        ""},
-      {"controller", "[controller] — impedance control (paper Eq. 3)", "", ""},
+      {"controller", "[controller] — impedance control (paper Eq. 3) and its sampling", "",
+       R"(`rate_hz = 0` (the default) runs the controller in continuous time on the true state, as the paper does;
+then the sensor keys and `delay_samples` must stay 0. With `rate_hz > 0` the controller reads the joint angles
+at each sample through the encoders and the noise, estimates the rates by a filtered backward difference and
+holds its torques until the next sample (docs/check.md).)"},
       {"slip.box", "[slip.box] — the gaits sampled (paper Table 1)", "Each is `[min, max]` with min < max.", ""},
       {"sampling", "[sampling] (docs/method.md §2)", "",
        R"(With `method = "ihs"`, `n` is at most 23171 (IHS sums its squared distances in 32 bits); its cost grows about as n², about 15 s of one core at n = 10 000. `method = "sobol"` costs O(n) and has no such bound.)"},
@@ -41,6 +45,19 @@ accurate at a far looser tolerance. `initial_step_s` is at most `max_step_s`.)",
       {"integration", "[integration] — the ideal leg (stage 3)", "", ""},
       {"sea", "[sea] (docs/method.md §5)", "", ""},
       {"sea.integration", "[sea.integration] — the SEA leg trials (stage 4)", "", ""},
+      {"actuator.all", "[actuator.*] — the actuators of the SEA trials (docs/method.md §5)",
+       R"(One `[actuator.all]` table for ankle and knee, or one `[actuator.ankle]` and one `[actuator.knee]`;
+`[actuator.hip]` is optional (ideal when absent). Every table takes the keys below (shown for `all`); `model` is
+required in each, and a key its model does not take is an error. Absent: `[actuator.all] model = "parametric"`
+with nothing else set, the paper's same Eq. 10 SEA at knee and ankle.
+
+In a study, each Eq. 10 value (`omega_n_hz`, `xi`, `ks_nm_per_rad`, `rho_per_s`) a parametric table leaves unset
+is the round's grid value; a value it sets stays fixed whatever the round sweeps. The physical model needs all
+of its keys; its rotor is reflected through the gear (Jm = N² Jr, bm = N² br) and `seareq trial` prints its
+equivalent (ωn, ξ, ρ) of Eqs. 6–9. Limits act where they act in hardware (the torque–speed line, then the
+peak); the spring's travel is checked by `seareq check`, not simulated. The actuator file of `seareq check`
+(docs/check.md) has the same tables without the `actuator.` prefix, and there every value of a model is required.)",
+       ""},
       {"rounds[]", "[[rounds]] — the SEA sweeps (docs/method.md §5–6)",
        R"(Each round sweeps two of the four parameters on a grid and fixes the other two. A `min`, `max` or fixed
 value is a number within the parameter's range (below), or the name of an **earlier** round: that round's

@@ -38,13 +38,12 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
   for (const FixedValue& f : round.fixed) v[static_cast<int>(f.param)] = f.value.value;
   const actuator::SeaParams sea{hz_to_rad_s(v[0]), v[1], v[2], v[3]};
   sea.validate("rounds." + round.name);
+  const PointTrials trials(config, v);  // the study's actuators at that corner, as the round runs them
   std::vector<double> per_sample(ok.size());
   std::vector<int> ids(ok.size());
   tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
     const SampleOutcome& o = stages.outcomes[ok[s]];
-    per_sample[s] = sim::run_sea_leg(config.leg, {sea, sea, config.sea_initial, config.ideal_actuators_in_rounds},
-                                     o.params, o.slip, o.leg)
-                        .rmse_m;
+    per_sample[s] = trials.run(o.id, o.params, o.slip, o.leg).rmse_m;
     ids[s] = o.id;
   });
   GridPoint reference;

@@ -101,11 +101,10 @@ class PointEvaluator {
     LineEvaluation e;
     e.per_sample_rmse_m.assign(m, 0.0);
     std::vector<char> failed(m, 0);
-    const actuator::SeaParams sea = sea_params(values);
+    const PointTrials trials(config_, values);
     tbb::parallel_for(std::size_t{0}, m, [&](std::size_t s) {
       const SampleOutcome& o = outcomes_[ok_[s]];
-      const sim::SeaLegTrial trial = sim::run_sea_leg(
-          config_.leg, {sea, sea, config_.sea_initial, config_.ideal_actuators_in_rounds}, o.params, o.slip, o.leg);
+      const PointTrials::Outcome trial = trials.run(o.id, o.params, o.slip, o.leg);
       e.per_sample_rmse_m[s] = trial.rmse_m;
       failed[s] = trial.status != sim::SeaStatus::ok;
     });
@@ -430,14 +429,15 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       for (const FixedValue& f : round.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
       sea_params(v).validate("rounds." + spec.name);
     }
+    std::vector<PointTrials> point_trials;  // the actuators of each grid point, built once
+    point_trials.reserve(points);
+    for (std::size_t p = 0; p < points; ++p) point_trials.emplace_back(config, round.grid[p].values);
     std::vector<double> rmse(points * m, 0.0);
     std::vector<char> failed(points * m, 0);
     parallel_indexed("round " + spec.name, static_cast<long>(points * m), options, [&](long t) {
       const std::size_t p = static_cast<std::size_t>(t) / m, s = static_cast<std::size_t>(t) % m;
       const SampleOutcome& o = result.outcomes[ok[s]];
-      const actuator::SeaParams sea = sea_params(round.grid[p].values);
-      const sim::SeaLegTrial trial =
-          sim::run_sea_leg(config.leg, {sea, sea, config.sea_initial, config.ideal_actuators_in_rounds}, o.params, o.slip, o.leg);
+      const PointTrials::Outcome trial = point_trials[p].run(o.id, o.params, o.slip, o.leg);
       rmse[t] = trial.rmse_m;
       failed[t] = trial.status != sim::SeaStatus::ok;
     });

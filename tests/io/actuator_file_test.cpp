@@ -89,15 +89,21 @@ TEST(ActuatorFile, ControllerTableSetsTheSampledController) {
 
 TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
   EXPECT_EQ(error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = -1\nks_nm_per_rad = 100\nrho_per_s = 5\n"),
-            "act.toml:4:6: key 'all.xi': -1 is out of range; expected a finite number > 0");
+            "act.toml:4:6: key 'all.xi': -1 is out of range; expected a finite number > 0 and <= 10");
   EXPECT_EQ(error_of("[knee]\nmodel = \"motor\"\n[ankle]\nmodel = \"ideal\"\n"),
-            "act.toml:2:9: key 'knee.model': \"motor\" is not a model; expected \"parametric\", \"physical\" or \"ideal\"");
+            "act.toml:2:9: key 'knee.model': unknown model \"motor\"; expected \"ideal\", \"parametric\" or \"physical\"");
   const std::string missing = error_of("[knee]\nmodel = \"ideal\"\n");
   EXPECT_NE(missing.find("key 'ankle': missing"), std::string::npos) << missing;
   const std::string unknown = error_of("[all]\nmodel = \"ideal\"\nxi = 1\n");
-  EXPECT_NE(unknown.find("act.toml:3:1: key 'all.xi': unknown key for this model"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("act.toml:3:6: key 'all.xi': unknown key for this model; expected one of model"),
+            std::string::npos) << unknown;
   const std::string both = error_of("[all]\nmodel = \"ideal\"\n[knee]\nmodel = \"ideal\"\n");
   EXPECT_NE(both.find("key 'knee': given with [all]"), std::string::npos) << both;
+  const std::string gains = error_of("[all]\nmodel = \"ideal\"\n[controller]\nkp_per_s2 = 10\n");
+  EXPECT_NE(gains.find("act.toml:4:1: key 'controller.kp_per_s2': unknown key in an actuator file"), std::string::npos)
+      << gains;
+  const std::string table = error_of("[all]\nmodel = \"ideal\"\n[motor]\nx = 1\n");
+  EXPECT_NE(table.find("key 'motor': unknown table"), std::string::npos) << table;
   const std::string wn = error_of("[all]\nmodel = \"parametric\"\nxi = 1\nks_nm_per_rad = 1\nrho_per_s = 1\n");
   EXPECT_NE(wn.find("'all.omega_n_hz': missing; expected exactly one of omega_n_hz and bandwidth_hz"), std::string::npos)
       << wn;

@@ -4,10 +4,14 @@
 //   [ankle], [knee]   required unless [all] is given; [hip] optional (ideal when absent)
 //   [all]             instead of [ankle] and [knee]: the same actuator at both SEA joints (the hip stays ideal)
 //   [controller]      optional, the sampled impedance controller (sim::ControllerSampling): rate_hz (0:
-//                     continuous), delay_samples, encoder_counts_per_rev, angle_noise_rad, velocity_filter_hz.
-//                     (Until the study config has these keys; they then move to its [controller].)
+//                     continuous), delay_samples, encoder_counts_per_rev, angle_noise_rad, velocity_filter_hz:
+//                     the study config's [controller] sampling keys.
 //
-// Keys of a joint table (units in the names; docs/check.md lists them with their ranges):
+// The tables are read by the study config's key table, as its [actuator.all] / [actuator.<joint>] and
+// [controller] (config_keys_actuator.cpp): one definition of every key, its range, unit and doc. Here, unlike
+// in a study, every value a model takes is required.
+//
+// Keys of a joint table (units in the names; docs/config.md lists them with their ranges):
 //   model = "parametric" | "physical" | "ideal"
 //   parametric (paper Eq. 10): omega_n_hz (or bandwidth_hz, the −3 dB torque bandwidth Ω(ξ)·ωn), xi,
 //     ks_nm_per_rad, rho_per_s
@@ -18,7 +22,8 @@
 //     max_deflection_rad
 //
 // Errors: every problem is collected and thrown as one seareq::InputError with one line per problem,
-// `FILE:LINE:COL: key 'knee.xi': <what is wrong>; expected <what is allowed>`.
+// `FILE:LINE:COL: key 'knee.xi': <what is wrong>; expected <what is allowed>` (the position of the value, or of
+// the enclosing table for a key that is missing).
 
 #include <filesystem>
 #include <string>

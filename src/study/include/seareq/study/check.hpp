@@ -5,7 +5,7 @@
 //
 // The threshold is the study's, computed as the study computes it: by default from the study's first round —
 // rmse_max: its value; reduction_min: (1 − value)·(pooled RMSE of the ok gaits at that round's least demanding
-// corner, run with the paper's SEA as the round runs it); a finished study's threshold (from its results) can be
+// corner, run with the study's actuators ([actuator.*]) as the round runs it); a finished study's threshold (from its results) can be
 // passed instead (CheckOptions::threshold_m).
 //
 // Per gait: pass = the run completed, its RMSE ≤ threshold and its spring stayed within its travel. The reason

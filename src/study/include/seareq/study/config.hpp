@@ -14,6 +14,7 @@
 #include "seareq/sampling/box.hpp"
 #include "seareq/sampling/draw.hpp"
 #include "seareq/sim/leg_trial.hpp"
+#include "seareq/study/actuators.hpp"
 #include "seareq/slip/shooting.hpp"
 
 namespace seareq::study {
@@ -106,6 +107,8 @@ struct StudyConfig {
   slip::ShootingOptions shooting{};
   actuator::SeaInitial sea_initial = actuator::SeaInitial::steady;
   bool ideal_actuators_in_rounds = false;  // diagnostic: every round must then give RMSE 0
+  ActuatorTables actuators{};              // [actuator.*]: the SEA trials' actuators (actuators.hpp)
+  sim::ControllerSampling controller_sampling{};  // [controller] rate_hz, delay_samples, sensors (0: continuous)
   std::vector<RoundSpec> rounds;
   std::array<Demanding, 4> demanding{Demanding::higher, Demanding::higher, Demanding::lower, Demanding::lower};
   FrontierOptions frontier{};

@@ -1,5 +1,7 @@
 #include "seareq/io/results.hpp"
 
+#include "seareq/study/envelope.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
+#include "seareq/study/envelope.hpp"
 
 namespace seareq::io {
 namespace {
@@ -227,6 +230,32 @@ nlohmann::json frontier_json(const study::RoundResult& r) {
   return lines;
 }
 
+// Issue 18: what a motor is chosen by, per SEA joint at the point that meets every requirement (envelope.hpp).
+// Absent (nullopt) when no round set a requirement: requirements.json then has no such key.
+std::optional<nlohmann::json> actuator_envelopes_json(const study::StudyResult& result) {
+  const std::optional<study::RequirementEnvelope> e = study::requirement_envelope(result);
+  if (!e) return std::nullopt;
+  nlohmann::json out = {{"at", values_json(e->at)}, {"round", e->round}, {"gaits", e->completed}};
+  for (int k = 0; k < 3; ++k) {
+    if (e->models[k] == sim::ActuatorModel::ideal) continue;
+    const sim::JointUsage& u = e->envelope.max[k];
+    const actuator::ActuatorLimits& l = e->limits[k];
+    out[std::string(sim::kJointNames[k])] = {
+        {"model", std::string(sim::to_string(e->models[k]))},
+        {"peak_spring_torque_nm", u.peak_spring_torque_nm},
+        {"rms_spring_torque_nm", u.rms_spring_torque_nm},
+        {"peak_deflection_rad", u.peak_deflection_rad},
+        {"peak_motor_speed_rad_s", u.peak_motor_speed_rad_s},
+        {"peak_motor_torque_nm", u.peak_motor_torque_nm},
+        {"peak_motor_torque_sample", e->envelope.peak_motor_torque_gait[k]},
+        {"peak_torque_limited_s", u.peak_torque_s},
+        {"torque_speed_limited_s", u.torque_speed_s},
+        {"limits", {{"peak_torque_nm", l.peak_torque_nm}, {"no_load_speed_rad_s", l.no_load_speed_rad_s},
+                    {"max_deflection_rad", l.max_deflection_rad}}}};
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json requirements_json(const study::StudyResult& result) {
@@ -326,6 +355,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     env[std::string(sim::kJointNames[k])] = joint;
   }
   j["joint_envelopes"] = env;
+  if (auto e = actuator_envelopes_json(result)) j["actuator_envelopes"] = std::move(*e);
   const int n = result.samples.n;
   const int reachable = result.leg_counts.contains("ok") ? result.leg_counts.at("ok") : 0;
   j["counts"] = {{"samples", n},

@@ -44,6 +44,8 @@ svg .legend-ideal { stroke: #000; stroke-width: 2.2; stroke-dasharray: 6 4; } sv
 svg .sample { stroke: none; fill-opacity: 0.8; }
 svg .point, svg .legend-point { fill: #0072b2; fill-opacity: 0.25; }
 svg .envelope { fill: none; stroke: #d55e00; stroke-width: 1.8; stroke-dasharray: 5 3; }
+svg .sea-envelope { fill: none; stroke: #0072b2; stroke-width: 1.6; }
+svg .torque-speed-line { fill: none; stroke: #0072b2; stroke-width: 1.2; stroke-dasharray: 2 2; }
 p.empty { color: #a00; }
 )css";
 

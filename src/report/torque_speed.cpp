@@ -6,6 +6,60 @@
 #include "seareq/report/svg.hpp"
 
 namespace seareq::report {
+namespace {
+
+// One SEA joint's entry of requirements.json's actuator_envelopes (absent: present = false).
+struct SeaEnvelope {
+  bool present = false;
+  double spring_torque_nm = 0.0, motor_speed_rad_s = 0.0;
+  double peak_torque_nm = 0.0, no_load_speed_rad_s = 0.0;  // the limits; 0: none
+};
+
+SeaEnvelope sea_envelope(const nlohmann::json& requirements, const char* joint) {
+  SeaEnvelope e;
+  const auto it = requirements.find("actuator_envelopes");
+  if (it == requirements.end() || !it->is_object() || !it->contains(joint)) return e;
+  const nlohmann::json& j = it->at(joint);
+  e.present = true;
+  e.spring_torque_nm = j.value("peak_spring_torque_nm", 0.0);
+  e.motor_speed_rad_s = j.value("peak_motor_speed_rad_s", 0.0);
+  if (j.contains("limits")) {
+    e.peak_torque_nm = j.at("limits").value("peak_torque_nm", 0.0);
+    e.no_load_speed_rad_s = j.at("limits").value("no_load_speed_rad_s", 0.0);
+  }
+  return e;
+}
+
+bool any_sea_envelope(const nlohmann::json& requirements) {
+  for (const char* joint : {"ankle", "knee", "hip"})
+    if (sea_envelope(requirements, joint).present) return true;
+  return false;
+}
+
+// The torque the actuator can give at each speed (limits.hpp): τp (1 − ω/ω0) above, −τp (1 + ω/ω0) below, each
+// within ±τp, over the plotted speeds.
+std::string torque_speed_line(const Frame& f, const std::array<double, 2>& speeds, const SeaEnvelope& e,
+                              const char* joint) {
+  std::string out;
+  for (int side : {1, -1}) {
+    const auto bound = [&](double w) {
+      const double emf = e.no_load_speed_rad_s > 0.0 ? e.peak_torque_nm * w / e.no_load_speed_rad_s : 0.0;
+      return std::clamp(side * e.peak_torque_nm - emf, -e.peak_torque_nm, e.peak_torque_nm);
+    };
+    constexpr int kPoints = 64;
+    std::string points;
+    for (int k = 0; k <= kPoints; ++k) {
+      const double w = speeds[0] + (speeds[1] - speeds[0]) * k / kPoints;
+      points.append(points.empty() ? "" : " ").append(attr(std::round(f.x(w) * 10) / 10)).append(",");
+      points.append(attr(std::round(f.y(bound(w)) * 10) / 10));
+    }
+    out.append("<polyline class=\"torque-speed-line\" data-joint=\"").append(joint).append("\" points=\"");
+    out.append(points).append("\"/>");
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string torque_speed_figure(const ResultsData& data, int figure_number) {
   const CsvTable& j = data.joints;
@@ -28,8 +82,12 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
       peak_speed = env.at(joint).value("peak_speed_rad_s", 0.0);
       peak_torque = env.at(joint).value("peak_torque_nm", 0.0);
     }
-    const auto sr = nice_range(-std::max(s_max, peak_speed) * 1.05, std::max(s_max, peak_speed) * 1.05, 4);
-    const auto tr = nice_range(-std::max(t_max, peak_torque) * 1.05, std::max(t_max, peak_torque) * 1.05, 4);
+    // The SEA's own envelope at the requirement point (spring torque × motor speed) and its torque–speed line.
+    const SeaEnvelope sea = sea_envelope(data.requirements, joint);
+    const double s_extent = std::max({s_max, peak_speed, sea.motor_speed_rad_s});
+    const double t_extent = std::max({t_max, peak_torque, sea.spring_torque_nm});
+    const auto sr = nice_range(-s_extent * 1.05, s_extent * 1.05, 4);
+    const auto tr = nice_range(-t_extent * 1.05, t_extent * 1.05, 4);
     const double ox = k * panel_w;
     const Frame f = make_frame(ox + 80, 40, panel_w - 105, panel_h - 140, sr, tr);
     body.append("<g class=\"panel\" data-joint=\"").append(joint).append("\">");
@@ -48,6 +106,15 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
     extra.append(attr(peak_speed)).append("\"");
     body.append(rect("envelope", f.x(-peak_speed), f.y(peak_torque), f.x(peak_speed) - f.x(-peak_speed),
                      f.y(-peak_torque) - f.y(peak_torque), extra));
+    if (sea.present) {
+      std::string sea_extra = "data-joint=\"";
+      sea_extra.append(joint).append("\" data-peak-spring-torque-nm=\"").append(attr(sea.spring_torque_nm));
+      sea_extra.append("\" data-peak-motor-speed-rad-s=\"").append(attr(sea.motor_speed_rad_s)).append("\"");
+      body.append(rect("sea-envelope", f.x(-sea.motor_speed_rad_s), f.y(sea.spring_torque_nm),
+                       f.x(sea.motor_speed_rad_s) - f.x(-sea.motor_speed_rad_s),
+                       f.y(-sea.spring_torque_nm) - f.y(sea.spring_torque_nm), sea_extra));
+      if (sea.peak_torque_nm > 0.0) body.append(torque_speed_line(f, sr, sea, joint));
+    }
     std::string note = "peak |τ| ";
     note.append(label(peak_torque, 3)).append(" N·m, peak |ω| ").append(label(peak_speed, 3)).append(" rad/s");
     body.append(text(f.left, panel_h - 38, note, "start", "legend"));
@@ -59,12 +126,26 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
   body.append("\" r=\"3\"/>").append(text(96, ly, "ideal-actuator stance, one point per output instant", "start", "legend"));
   body.append("</g><g class=\"legend-item\">").append(rect("envelope legend-mark", 520, ly - 11, 20, 12, ""));
   body.append(text(546, ly, "envelope: ±peak torque × ±peak speed over all samples", "start", "legend")).append("</g>");
-  out.append(svg_element("torque-speed", "plot", 3 * panel_w, panel_h, body, "Joint torque against speed"));
+  const bool sea_legend = any_sea_envelope(data.requirements);
+  if (sea_legend) {  // a second legend line, below the first
+    body.append("<g class=\"legend-item\">").append(rect("sea-envelope legend-mark", 80, ly + 7, 20, 12, ""));
+    body.append(text(106, ly + 18, "SEA envelope at the requirement point: ±peak spring torque × ±peak motor speed; "
+                                   "dotted: the torque its limits allow", "start", "legend"));
+    body.append("</g>");
+  }
+  out.append(svg_element("torque-speed", "plot", 3 * panel_w, panel_h + (sea_legend ? 22 : 0), body,
+                         "Joint torque against speed"));
   std::string caption = "<figcaption><b>Fig. ";
   caption.append(std::to_string(figure_number)).append(".</b> Torque against relative joint speed of the ideal "
                  "actuators, every sample that completed the stance (").append(std::to_string(j.rows.size()));
   caption.append(" instants per joint). The box is the joint envelope of Table 3; its peaks also count the "
-                 "integration steps between the plotted instants.</figcaption>");
+                 "integration steps between the plotted instants.");
+  if (any_sea_envelope(data.requirements)) {
+    caption.append(" The solid box is each SEA's envelope at the point that meets every requirement, over the same "
+                   "gaits: ±peak spring torque × ±peak motor speed (requirements.json, actuator_envelopes); where the "
+                   "actuator has a peak torque, the lines are the torque it can give at each motor speed.");
+  }
+  caption.append("</figcaption>");
   return out.append(caption).append("</figure>");
 }
 

@@ -5,6 +5,7 @@
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
 #include "seareq/study/config.hpp"
+#include "seareq/study/envelope.hpp"
 
 namespace seareq::study {
 namespace {
@@ -57,6 +58,16 @@ sim::ActuatorSet build_set(const ActuatorTables& tables, const sim::ControllerSa
 
 }  // namespace
 
+std::uint64_t point_noise_key(const std::array<double, 4>& sea) {
+  std::uint64_t key = 0;
+  for (double v : sea) {  // the point's values, bit for bit
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    key = actuator::splitmix64(key ^ bits);
+  }
+  return key;
+}
+
 ActuatorTables::ActuatorTables() {
   joints[0].model = joints[1].model = sim::ActuatorModel::parametric;
 }
@@ -87,12 +98,7 @@ PointTrials::PointTrials(const StudyConfig& config, const std::array<double, 4>&
   set_ = actuators_at(config, sea, context);
   sea_ = {set_.joints[0].parametric.sea, set_.joints[1].parametric.sea, config.sea_initial,
           config.ideal_actuators_in_rounds};
-  // The point's values, bit for bit, into one 64-bit key of the noise.
-  for (double v : sea) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    point_hash_ = actuator::splitmix64(point_hash_ ^ bits);
-  }
+  point_hash_ = point_noise_key(sea);
 }
 
 PointTrials::Outcome PointTrials::run(int sample_id, const slip::SlipParams& params, const slip::SlipRecord& record,

@@ -1,0 +1,42 @@
+#include "seareq/study/envelope.hpp"
+
+#include <tbb/parallel_for.h>
+
+namespace seareq::study {
+
+std::optional<RequirementEnvelope> requirement_envelope(const StudyResult& result) {
+  const StudyConfig& config = result.config;
+  if (config.ideal_actuators_in_rounds || result.ok_ids.empty()) return std::nullopt;
+  const RoundResult* round = nullptr;
+  for (auto r = result.rounds.rbegin(); r != result.rounds.rend() && round == nullptr; ++r)
+    if (!r->spec.lookup && r->ran && r->point.line >= 0) round = &*r;
+  if (round == nullptr) return std::nullopt;
+  RequirementEnvelope out;
+  out.at = round->point.values;
+  out.round = round->spec.name;
+  const sim::ActuatorSet set = actuators_at(config, out.at);
+  for (int j = 0; j < 3; ++j) {
+    out.models[j] = set.joints[j].model;
+    out.limits[j] = set.joints[j].limits();
+  }
+  const actuator::NoiseKey key{static_cast<std::uint64_t>(config.sampling.seed), 0, point_noise_key(out.at)};
+  std::vector<const SampleOutcome*> ok;
+  for (const SampleOutcome& o : result.outcomes)
+    if (o.slip.status == slip::SlipStatus::ok && o.leg.status == sim::LegStatus::ok) ok.push_back(&o);
+  std::vector<GaitCheck> gaits(ok.size());
+  tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
+    const SampleOutcome& o = *ok[s];
+    actuator::NoiseKey noise = key;
+    noise.sample_id = static_cast<std::uint64_t>(o.id);
+    const sim::ActuatedLegTrial t = sim::run_actuated_leg(config.leg, set, o.params, o.slip, o.leg, true, noise);
+    gaits[s].id = o.id;
+    gaits[s].status = t.status;
+    gaits[s].rmse_m = t.rmse_m;
+    gaits[s].usage = t.usage;
+  });
+  for (const GaitCheck& g : gaits) out.completed += g.status == sim::SeaStatus::ok;
+  out.envelope = actuator_envelope(gaits);
+  return out;
+}
+
+}  // namespace seareq::study

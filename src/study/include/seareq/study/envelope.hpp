@@ -1,0 +1,35 @@
+#pragma once
+// The envelope a motor is chosen by (docs/method.md §6, issue 18): per SEA joint over the gaits that are ok at
+// stage 3, the peak and RMS spring torque, the peak spring deflection and the peak motor-side speed and torque,
+// each run (detailed, sim::run_actuated_leg) with the study's actuators ([actuator.*]) at the point that meets
+// every requirement: the requirement point of the last non-lookup round that set one, whose values already hold
+// the earlier rounds' requirements. A parametric SEA's motor torque is its spring torque (it has no motor).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <optional>
+
+#include "seareq/study/check.hpp"
+#include "seareq/study/pipeline.hpp"
+
+namespace seareq::study {
+
+struct RequirementEnvelope {
+  std::array<double, 4> at{};            // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s]: the point run
+  std::string round;                     // the round whose requirement point it is
+  ActuatorEnvelope envelope;             // per joint; an ideal joint's is 0
+  std::array<sim::ActuatorModel, 3> models{};
+  std::array<actuator::ActuatorLimits, 3> limits{};
+  int completed = 0;                     // gaits whose run completed (the envelope is over these)
+};
+
+// The grid-point part of the sensors' noise key of a study's trial at the Eq. 10 values `sea` (PointTrials): a hash
+// of their bits, so the same point draws the same noise whichever round or refinement runs it.
+std::uint64_t point_noise_key(const std::array<double, 4>& sea);
+
+// nullopt when no round set a requirement, no gait is ok, or the rounds run ideal actuators ([sea]
+// ideal_actuators). The same for any thread count (the runs are written by index, reduced in id order).
+std::optional<RequirementEnvelope> requirement_envelope(const StudyResult& result);
+
+}  // namespace seareq::study

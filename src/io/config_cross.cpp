@@ -166,6 +166,7 @@ void check_across_keys(const StudyConfig& c, const KeyReport& r) {
   check_chain(c, r);
   check_posture(c, r);
   check_numbers(c, r);
+  check_actuators(c, r);
   RoundNames names;
   for (const study::RoundSpec& round : c.rounds)
     if (!round.name.empty()) names.all.insert(round.name);

@@ -104,11 +104,14 @@ struct KeyReport {
   std::function<bool(const std::string& path)> given;
   std::function<bool(const std::string& path)> failed;
   std::function<void(const std::string& path, const std::string& what, const std::string& expected)> error;
+  bool actuator_file = false;  // an actuator file's tables (io/actuator_file.cpp): every value of a model required
 };
 
 // min < max, initial ≤ max step, IHS's n bound, a link's COM on the link, and the rounds' references,
 // parameters and criteria: every check `run` would make, with the public key names.
 void check_across_keys(const study::StudyConfig& config, const KeyReport& report);
+// The actuator tables' part of it (config_cross_actuator.cpp).
+void check_actuators(const study::StudyConfig& config, const KeyReport& report);
 
 // URDF import (issue 14, config_urdf.cpp): when robot.urdf is given, reads the file (a relative path is relative
 // to base_dir, the config file's directory) and replaces the links with its leg, or reports why not.

@@ -188,7 +188,7 @@ TEST(ConfigGetSet, PathKindsAndChildren) {
   EXPECT_EQ(message("sampling[0]"), "key 'sampling[0]': sampling is not a table array; expected sampling without an index");
   EXPECT_EQ(message("rounds[x]"), "key 'rounds[x]': not an index; expected rounds[INDEX], INDEX an integer from 0");
   EXPECT_EQ(children_of("robot.links[]"),
-            (std::vector<std::string>{"length_m", "mass_kg", "com_offset_m", "inertia_kg_m2"}));
+            (std::vector<std::string>{"length_m", "mass_kg", "com_offset_m", "com_lateral_m", "inertia_kg_m2"}));
   EXPECT_EQ(table_path_of("rounds[1].x.min"), "rounds[].x.min");
   EXPECT_EQ(expected_at(c, "sampling.n"), "an integer in [2, 1000000]");
 }

@@ -90,6 +90,12 @@ void add_tolerances(std::vector<ConfigKey>& keys, std::string_view table, std::s
   keys.push_back({.path = t + ".max_step_s", .type = KeyType::number, .unit = "s", .bounds = in_closed(1e-5, 0.1),
                   .doc = "largest step; at least 10 µs, so a 2 s stance has at most 200000 steps (time and memory)",
                   .access = ref([](StudyConfig& c, int) -> auto& { return T{}(c).max_step_s; })});
+  // Issue 12, the step budget: bounds a run whatever the tolerances and parameters (a stiff SEA loop).
+  keys.push_back({.path = t + ".max_steps", .type = KeyType::integer, .unit = "steps", .bounds = in_closed(10, 100000),
+                  .doc = "step budget of one run (" + std::string(stage) + "): a run not ended by then stops with "
+                         "the sample's status step_budget; a stance of the paper study takes hundreds, 10⁵ bounds "
+                         "a SEA trial at about 200 MB of history and seconds of CPU",
+                  .access = ref([](StudyConfig& c, int) -> auto& { return T{}(c).max_steps; })});
 }
 struct SlipTolerances {
   ode::Tolerances& operator()(StudyConfig& c) const { return c.shooting.stance.tolerances; }

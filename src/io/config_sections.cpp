@@ -36,7 +36,11 @@ trials, stage 4) take the same keys. Their defaults differ by stage and were cho
 bench/README.md: with each, every k_opt and every per-sample RMSE of the paper study changes by less than 1e-6
 relative against a 100× tighter tolerance. The ideal leg is the reference of every SEA run, so it is
 integrated tightly; the SEA run's steps are set by the SEA's own fast modes, which makes its trajectory
-accurate at a far looser tolerance. `initial_step_s` is at most `max_step_s`.)",
+accurate at a far looser tolerance. `initial_step_s` is at most `max_step_s`. `max_steps` is each run's step
+budget (every Shooting K stance, including those of its root search; every ideal-leg run; every SEA run of the
+grid, the frontier refinement and the bootstrap): a run not ended within it stops, so that no parameters in range
+make a trial hang. Its sample then has the status `step_budget` in samples.csv (Shooting K, ideal leg), or counts
+among the point's failed SEA runs (`n_failed` of the round file, scored holding its last position).)",
        ""},
       {"integration", "[integration] — the ideal leg (stage 3)", "", ""},
       {"sea", "[sea] (docs/method.md §5)", "", ""},

@@ -63,6 +63,16 @@ TEST(ConfigSchema, PaperStudyIsWithinEveryRange) {
   EXPECT_EQ(to_toml(c), to_toml(study::paper_study()));
 }
 
+// Bounded work (issue 12): every numeric key has a finite range, so no accepted value can make one trial
+// unbounded in time or memory (a key whose range depends on another, bounds_at, is bounded there).
+TEST(ConfigSchema, EveryNumericKeyHasAFiniteRange) {
+  for (const ConfigKey& key : config_keys()) {
+    if (key.type != KeyType::number && key.type != KeyType::integer && key.type != KeyType::range) continue;
+    if (key.bounds_at != nullptr) continue;
+    EXPECT_TRUE(std::isfinite(key.bounds.lo) && std::isfinite(key.bounds.hi)) << key.path;
+  }
+}
+
 TEST(ConfigSchema, RoundAxesAndTheirDirections) {
   ASSERT_EQ(round_axes().size(), 4u);
   EXPECT_EQ(round_axis(study::SeaParam::omega_n).key, "omega_n_hz");

@@ -334,6 +334,25 @@ TEST(ConfigErrors, BoundedWork) {
   for (const auto& [text, message] : cases) EXPECT_NE(error_of(text).find(message), std::string::npos) << error_of(text);
 }
 
+// The step budget of each integrating stage (issue 12) is a key of its table; absent, the stage's default.
+TEST(Config, StepBudgetsAreKeysOfEachIntegrationTable) {
+  const study::StudyConfig c = load_config_text(
+      "[shooting.integration]\nmax_steps = 10\n[integration]\nmax_steps = 100000\n", "t.toml");
+  EXPECT_EQ(c.shooting.stance.tolerances.max_steps, 10);
+  EXPECT_EQ(c.leg.tolerances.max_steps, 100000);
+  EXPECT_EQ(c.leg.sea_tolerances.max_steps, ode::Tolerances{}.max_steps);
+  EXPECT_EQ(ode::Tolerances{}.max_steps, 20000);
+  const std::string written = to_toml(c);
+  EXPECT_NE(written.find("max_steps = 10\n"), std::string::npos) << written;
+  EXPECT_EQ(load_config_text(written, "w.toml").leg.tolerances.max_steps, 100000);
+  EXPECT_NE(error_of("[sea.integration]\nmax_steps = 100001\n")
+                .find("t.toml:2:13: key 'sea.integration.max_steps': 100001 is out of range"),
+            std::string::npos) << error_of("[sea.integration]\nmax_steps = 100001\n");
+  EXPECT_NE(error_of("[integration]\nmax_steps = 9\n").find("key 'integration.max_steps': 9 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of("[integration]\nmax_steps = 2e4\n").find("key 'integration.max_steps'"), std::string::npos);
+}
+
 TEST(ConfigHash, Fnv1a64KnownValues) {
   EXPECT_EQ(fnv1a64_hex(""), "cbf29ce484222325");
   EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");

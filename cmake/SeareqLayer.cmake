@@ -33,7 +33,7 @@ function(seareq_warnings target)
   endif()
   # The sanitizers' instrumentation makes GCC's -Wmaybe-uninitialized report false positives inside the
   # standard library (std::regex's std::function members, GCC 12); the release build keeps the warning.
-  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
 endfunction()

@@ -88,7 +88,8 @@ std::string coverage_figure(const ResultsData& data, int figure_number) {
   for (std::size_t r = 0; r < s.rows.size(); ++r) ++counts[status[r] = status_of(s, r, c_slip, c_leg)];
   std::map<std::string, Marker> style;
   std::size_t next = 0;
-  for (const auto& [name, n] : counts) {
+  for (const auto& count : counts) {
+    const std::string& name = count.first;  // a named reference: clang 14 cannot capture a structured binding
     const auto known = std::find_if(kKnown.begin(), kKnown.end(), [&](const auto& k) { return name == k.first; });
     style[name] = known != kKnown.end() ? known->second : kOther[next++ % kOther.size()];
   }

@@ -1,18 +1,17 @@
-# Fuzz targets (the `fuzz` preset: clang, -fsanitize=fuzzer-no-link,address,undefined). Each runs as a ctest
-# test for SEAREQ_FUZZ_SECONDS from its checked-in seed corpus (tests/fuzz/corpus/<target>); new inputs it
-# finds go to a scratch corpus in the build tree. A crash leaves crash-* in the build directory: turn it into a
-# regression test (tests/io/config_test.cpp, tests/apps/*_cli_test.cpp) and add it to the seed corpus.
+# Fuzz targets (SEAREQ_FUZZ: clang, -fsanitize=fuzzer-no-link,address,undefined), built by the `asan` preset
+# beside the test suite and by the `fuzz` preset alone. Each runs as a ctest test labelled `fuzz` for
+# SEAREQ_FUZZ_SECONDS from its checked-in seed corpus (tests/fuzz/corpus/<target>); new inputs it finds go to a
+# scratch corpus in the build tree. `ctest --preset fuzz` runs them (the asan test preset leaves them out;
+# .ci/run's fuzz stage runs them in the asan build). A finding leaves crash-*, leak-* or timeout-* in the build
+# directory: turn it into a regression test of the normal suite (a config: tests/io/config_test.cpp; a command
+# line: tests/apps/) and add it to the seed corpus.
 set(SEAREQ_FUZZ_SECONDS 60 CACHE STRING "How long each fuzz test runs")
 
 add_executable(fuzz_config config_fuzz.cpp)
 target_link_libraries(fuzz_config PRIVATE seareq::io)
 
-file(GLOB fuzz_app_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/apps/*.cpp")
-list(FILTER fuzz_app_sources EXCLUDE REGEX "/main\\.cpp$")
-add_executable(fuzz_cli cli_fuzz.cpp ${fuzz_app_sources})
-target_include_directories(fuzz_cli PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-target_link_libraries(fuzz_cli PRIVATE seareq::report CLI11::CLI11)
-target_compile_definitions(fuzz_cli PRIVATE SEAREQ_VERSION="${PROJECT_VERSION}" SEAREQ_GIT_REVISION="fuzz")
+add_executable(fuzz_cli cli_fuzz.cpp)
+target_link_libraries(fuzz_cli PRIVATE seareq_commands)  # apps/: the commands without main.cpp
 
 foreach(target config cli)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

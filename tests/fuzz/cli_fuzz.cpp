@@ -1,5 +1,6 @@
 // libFuzzer target: the command line (every subcommand's CLI11 setup of apps/, without running a command).
-// The input is split at NUL bytes into argv. Parse errors are CLI::ParseError (main prints them, exit 2);
+// The input is split at NUL bytes into argv. A bad command line must end as CLI::Error (help, version and parse
+// errors: main prints them, exit 0 or 2) or seareq::InputError (a bad value a parse-time check rejects: exit 2);
 // anything else escaping, a crash or a sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "seareq/core/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> words{"seareq"};
@@ -31,6 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     root.parse(static_cast<int>(words.size()), argv.data());
   } catch (const CLI::Error&) {
+  } catch (const seareq::InputError&) {
   }
   return 0;
 }

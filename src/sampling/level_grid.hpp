@@ -38,8 +38,11 @@ class LevelGrid {
   }
   void prefetch_list(const std::int32_t* q) const {
     const std::vector<std::uint16_t>& list = near_[static_cast<std::size_t>(cell_of(q))];
+    // Only addresses inside the list: an empty list's data() is null, and offsetting null (or past the end)
+    // is undefined behaviour even for a hint (UBSan reported it).
+    if (list.empty()) return;
     __builtin_prefetch(list.data());
-    __builtin_prefetch(list.data() + 32);
+    if (list.size() > 32) __builtin_prefetch(list.data() + 32);
   }
 
   // The exact minimum over the stored points of the squared Euclidean distance to q, if it lies in [lo, hi]

@@ -32,6 +32,44 @@ std::vector<double> log_ticks(double lo, double hi) {
 
 }  // namespace
 
+// The points whose verdict failed SEA runs decide (the frontier file's failed_decided column, "value:id id;…"), as a
+// caption sentence naming each line, value and sample ids; empty when there are none. docs/method.md §5: a failed
+// run counts with its held last position, so such a verdict rests on runs that did not finish.
+std::string failed_decided_text(const RoundTable& round) {
+  if (!round.frontier) return "";
+  const CsvTable& t = *round.frontier;
+  if (std::find(t.header.begin(), t.header.end(), "failed_decided") == t.header.end()) return "";
+  const std::size_t fixed_param = t.column("fixed_param"), fixed_value = t.column("fixed_value"),
+                    param = t.column("param"), decided = t.column("failed_decided");
+  std::string points;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string& field = t.field(r, decided);
+    if (field.empty()) continue;
+    std::string on_line;
+    std::size_t start = 0;
+    while (start <= field.size()) {
+      const std::size_t end = std::min(field.find(';', start), field.size());
+      const std::string entry = field.substr(start, end - start);
+      if (const std::size_t colon = entry.find(':'); colon != std::string::npos) {
+        if (!on_line.empty()) on_line.append(", ");
+        on_line.append(escape(symbol(t.field(r, param)))).append(" = ").append(escape(entry.substr(0, colon)));
+        if (const std::string unit = unit_text(t.field(r, param)); !unit.empty()) on_line.append(" ").append(escape(unit));
+        on_line.append(" (samples ").append(escape(entry.substr(colon + 1))).append(")");
+      }
+      start = end + 1;
+    }
+    if (on_line.empty()) continue;
+    if (!points.empty()) points.append("; ");
+    points.append("at ").append(escape(symbol(t.field(r, fixed_param)))).append(" = ");
+    points.append(escape(t.field(r, fixed_value)));
+    if (const std::string unit = unit_text(t.field(r, fixed_param)); !unit.empty()) points.append(" ").append(escape(unit));
+    points.append(": ").append(on_line);
+  }
+  if (points.empty()) return "";
+  return " <span class=\"failed-decided\">Verdicts decided by failed SEA runs (counted with their held last "
+         "position): " + points + ".</span>";
+}
+
 std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int figure_number) {
   const CsvTable& g = round.grid;
   const std::size_t cx = g.column(round.x_key), cy = g.column(round.y_key), cr = g.column("rmse_m");
@@ -245,7 +283,7 @@ std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int
   if (mark.present && mark.has_ci95)
     caption.append(label(mark.ci95_hi, 4)).append(" ").append(escape(unit_text(mark.along_x ? round.x_key : round.y_key))).append(")");
   if (mark.present && !mark.refined) caption.append(", here at the grid's least demanding edge: no bound within the range");
-  caption.append(".</figcaption>");
+  caption.append(".").append(failed_decided_text(round)).append("</figcaption>");
   (void)data;
   return out.append(caption).append("</figure>");
 }

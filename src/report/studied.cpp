@@ -1,6 +1,7 @@
 // "What was studied": the config a reader needs to judge the result — the robot, the controller, the gaits and
 // how they were sampled, the SEA model and each round's criterion — from the run's resolved config.toml.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -29,17 +30,42 @@ std::string value_of(const study::ValueSource& v) {
   return label(v.value);
 }
 
+// The statistic judged: Eq. 11's pooled RMSE, or the 95th percentile or worst of the per-sample RMSEs.
+std::string statistic_text(study::Statistic statistic) {
+  switch (statistic) {
+    case study::Statistic::pooled: return "pooled RMSE";
+    case study::Statistic::p95: return "95th percentile of the per-sample RMSE";
+    case study::Statistic::max: return "worst per-sample RMSE";
+  }
+  return "";
+}
+
+// Where a relative criterion's reference lies, as the criterion states it (docs/method.md §6).
+std::string reference_text(const study::Criterion& c) {
+  std::string explicit_entries;
+  for (study::SeaParam p : study::kSeaParams) {
+    const std::optional<double>& v = c.reference[static_cast<int>(p)];
+    if (!v) continue;
+    if (!explicit_entries.empty()) explicit_entries.append(", ");
+    explicit_entries.append(study::key_of(p)).append(" = ").append(label(*v));
+  }
+  if (!explicit_entries.empty()) {
+    return "the reference point " + explicit_entries + " (other parameters at the round's least demanding end or "
+                                                       "fixed value)";
+  }
+  if (!c.round.empty()) return "round " + c.round + "'s reference point";
+  return "the least demanding corner of this round's grid";
+}
+
 std::string criterion_text(const study::Criterion& c) {
+  const std::string statistic = statistic_text(c.statistic);
   switch (c.kind) {
     case study::Criterion::Kind::rmse:
-      return std::string("pooled RMSE ≤ ").append(label(c.value * 1e3)).append(" mm");
-    case study::Criterion::Kind::reduction_min: {
-      std::string s = "pooled RMSE ≤ (1 − ";
-      s.append(label(c.value)).append(") × the RMSE at the least demanding corner of round ");
-      return s.append(c.round.empty() ? std::string("itself") : c.round);
-    }
+      return statistic + " ≤ " + label(c.value * 1e3) + " mm";
+    case study::Criterion::Kind::reduction_min:
+      return statistic + " ≤ (1 − " + label(c.value) + ") × its value at " + reference_text(c);
     case study::Criterion::Kind::rmse_of_round:
-      return std::string("pooled RMSE ≤ the threshold round ").append(c.round).append(" held its requirement to");
+      return statistic + " ≤ the threshold round " + c.round + " held its requirement to";
   }
   return "";
 }
@@ -125,7 +151,8 @@ std::string studied_table(const ResultsData& data) {
                        std::to_string(r.x.points) + " × " + std::to_string(r.y.points) + " points; fixed " +
                        escape(std::string(study::key_of(r.fixed[0].param))) + " = " + escape(value_of(r.fixed[0].value)) +
                        ", " + escape(std::string(study::key_of(r.fixed[1].param))) + " = " +
-                       escape(value_of(r.fixed[1].value)) + "; criterion: " + escape(criterion_text(r.criterion));
+                       escape(value_of(r.fixed[1].value)) + "; criterion: " + escape(criterion_text(r.criterion)) +
+                       (r.lookup ? "; a lookup (maps the trade-off, sets no requirement)" : "");
     s.append(row("criteria", "rounds", "round " + r.name, what));
   }
   std::string demanding;

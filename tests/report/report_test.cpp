@@ -112,6 +112,24 @@ TEST(Report, DrawsEveryDataElementOfTheFiles) {
 // cell: on the 3 × 2 grid, the crossings along ωn at ξ = 0.3 and ξ = 1 share the cell [10, 35] × [0.3, 1] and form
 // one segment; the crossing along ξ at 60 Hz lies on another cell alone (a dot); edges and lines without a bound
 // add nothing. Without spectrum.csv the frequency figure says so instead of drawing spectra.
+// A verdict that failed SEA runs decide is named in the round's caption, with its line, value and sample ids.
+TEST(Report, HeatmapCaptionNamesVerdictsDecidedByFailedRuns) {
+  const fs::path dir = synthetic_dir("failed_decided");
+  std::string text = seareq::test::read_file(dir / "requirements.json");
+  text.replace(text.find("\"file\": \"round-I.csv\","), 22, "\"file\": \"round-I.csv\", \"frontier_file\": \"round-I-frontier.csv\",");
+  write(dir / "requirements.json", text);
+  write(dir / "round-I-frontier.csv",
+        "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status,failed_decided\n"
+        "xi,0.3,omega_n_hz,30,28,32,crossed,35:4 17;60:17\n"
+        "xi,1,omega_n_hz,20,,,crossed,\n");
+  const std::string html = report_html(read_results_dir(dir));
+  EXPECT_EQ(count(html, "class=\"failed-decided\""), 1u);
+  EXPECT_NE(html.find("Verdicts decided by failed SEA runs (counted with their held last position): at ξ = 0.3: "
+                      "ωn = 35 Hz (samples 4 17), ωn = 60 Hz (samples 17)."),
+            std::string::npos)
+      << html.substr(html.find("<figcaption><b>Fig. 1"), 1200);
+}
+
 TEST(Report, FrontierJoinsTheCrossingsCellByCell) {
   const fs::path dir = synthetic_dir("frontier");
   std::string text = seareq::test::read_file(dir / "requirements.json");
@@ -158,10 +176,31 @@ TEST(Report, StudiedTableShowsTheRunsConfig) {
   EXPECT_NE(html.find("l0 ∈ [0.35, 0.4] m; u ∈ [1.5, 3] m/s; v ∈ [−1.75, 0.5] m/s; θ0 ∈ [35, 45] deg"),
             std::string::npos);
   EXPECT_NE(html.find("ihs, N = 300, seed 1, duplication D = 5, cell centres"), std::string::npos);
-  EXPECT_NE(html.find("criterion: pooled RMSE ≤ (1 − 0.939) × the RMSE at the least demanding corner of round I"),
+  EXPECT_NE(html.find("criterion: pooled RMSE ≤ (1 − 0.939) × its value at the least demanding corner of this "
+                      "round&#39;s grid"),
+            std::string::npos);
+  EXPECT_NE(html.find("criterion: pooled RMSE ≤ (1 − 0.939) × its value at round I&#39;s reference point"),
             std::string::npos);
   EXPECT_NE(html.find("criterion: pooled RMSE ≤ the threshold round II held its requirement to"), std::string::npos);
+  EXPECT_EQ(count(html, "a lookup (maps the trade-off, sets no requirement)"), 1u);  // round IV
   EXPECT_EQ(count(html, "<tr class=\"studied\" data-group=\"criteria\" data-key=\"rounds\""), 4u);  // rounds I–IV
+}
+
+// A statistic other than the pooled RMSE and an explicit reference are what the table states, not the defaults.
+TEST(Report, StudiedTableStatesTheStatisticAndAnExplicitReference) {
+  const fs::path dir = synthetic_dir("studied_statistic");
+  study::StudyConfig config = study::paper_study();
+  config.rounds[0].criterion.statistic = study::Statistic::p95;
+  config.rounds[0].criterion.reference[static_cast<int>(study::SeaParam::omega_n)] = 12.5;
+  config.rounds[1].criterion.statistic = study::Statistic::max;
+  write(dir / "config.toml", io::to_toml(config));
+  write_report(dir);
+  const std::string html = test::read_file(dir / "report.html");
+  EXPECT_NE(html.find("criterion: 95th percentile of the per-sample RMSE ≤ (1 − 0.939) × its value at the reference "
+                      "point omega_n_hz = 12.5"),
+            std::string::npos);
+  EXPECT_NE(html.find("criterion: worst per-sample RMSE ≤ (1 − 0.939) × its value at round I&#39;s reference point"),
+            std::string::npos);
 }
 
 TEST(Report, MalformedConfigIsOneInputErrorNamingIt) {

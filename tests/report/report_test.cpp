@@ -108,17 +108,19 @@ TEST(Report, DrawsEveryDataElementOfTheFiles) {
   EXPECT_EQ(html.find("@import"), std::string::npos);
 }
 
-// The frontier is drawn through the frontier file's refined crossings only, joined when they lie on one grid
-// cell: on the 3 × 2 grid, the crossings along ωn at ξ = 0.3 and ξ = 1 share the cell [10, 35] × [0.3, 1] and form
-// one segment; the crossing along ξ at 60 Hz lies on another cell alone (a dot); edges and lines without a bound
-// add nothing. Without spectrum.csv the frequency figure says so instead of drawing spectra.
-// A verdict that failed SEA runs decide is named in the round's caption, with its line, value and sample ids.
-TEST(Report, HeatmapCaptionNamesVerdictsDecidedByFailedRuns) {
-  const fs::path dir = synthetic_dir("failed_decided");
+// A synthetic results directory whose round I names a frontier file with the given content.
+fs::path with_frontier_file(const std::string& name, const std::string& frontier_csv) {
+  const fs::path dir = synthetic_dir(name);
   std::string text = seareq::test::read_file(dir / "requirements.json");
   text.replace(text.find("\"file\": \"round-I.csv\","), 22, "\"file\": \"round-I.csv\", \"frontier_file\": \"round-I-frontier.csv\",");
   write(dir / "requirements.json", text);
-  write(dir / "round-I-frontier.csv",
+  write(dir / "round-I-frontier.csv", frontier_csv);
+  return dir;
+}
+
+// A verdict that failed SEA runs decide is named in the round's caption, with its line, value and sample ids.
+TEST(Report, HeatmapCaptionNamesVerdictsDecidedByFailedRuns) {
+  const fs::path dir = with_frontier_file("failed_decided",
         "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status,failed_decided\n"
         "xi,0.3,omega_n_hz,30,28,32,crossed,35:4 17;60:17\n"
         "xi,1,omega_n_hz,20,,,crossed,\n");
@@ -130,12 +132,12 @@ TEST(Report, HeatmapCaptionNamesVerdictsDecidedByFailedRuns) {
       << html.substr(html.find("<figcaption><b>Fig. 1"), 1200);
 }
 
+// The frontier is drawn through the frontier file's refined crossings only, joined when they lie on one grid
+// cell: on the 3 × 2 grid, the crossings along ωn at ξ = 0.3 and ξ = 1 share the cell [10, 35] × [0.3, 1] and form
+// one segment; the crossing along ξ at 60 Hz lies on another cell alone (a dot); edges and lines without a bound
+// add nothing. Without spectrum.csv the frequency figure says so instead of drawing spectra.
 TEST(Report, FrontierJoinsTheCrossingsCellByCell) {
-  const fs::path dir = synthetic_dir("frontier");
-  std::string text = seareq::test::read_file(dir / "requirements.json");
-  text.replace(text.find("\"file\": \"round-I.csv\","), 22, "\"file\": \"round-I.csv\", \"frontier_file\": \"round-I-frontier.csv\",");
-  write(dir / "requirements.json", text);
-  write(dir / "round-I-frontier.csv",
+  const fs::path dir = with_frontier_file("frontier",
         "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status\n"
         "xi,0.3,omega_n_hz,30,28,32,crossed\n"
         "xi,1,omega_n_hz,20,,,crossed_more_than_once\n"

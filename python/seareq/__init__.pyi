@@ -154,4 +154,5 @@ class Check:
 def check(actuator: Union[str, os.PathLike[str], Mapping[str, Mapping[str, Union[bool, int, float, str]]]],
           config: Optional[Config] = None, study: Optional[Union[str, os.PathLike[str]]] = None,
           threads: Optional[int] = None) -> Check:
-    """Checks an actuator (a file, or its tables as a dict; units in the key names) against the study's task."""
+    """Checks an actuator (a file, or its tables as a dict; units in the key names) against the study's task.
+    Ctrl-C: KeyboardInterrupt."""

@@ -117,8 +117,7 @@ def check(actuator, config=None, study=None, threads=None):
               its last round's threshold [m], and the margins of the actuator to its requirements in .json.
     threads:  worker threads, None for all cores (the results do not depend on it).
     Raises seareq.InputError with the command line's message for an actuator, study or value not allowed.
-    The simulation runs with the GIL released. It cannot be stopped midway: Ctrl-C raises KeyboardInterrupt
-    when it returns (the paper study's check takes a few tenths of a second on two cores).
+    The simulation runs with the GIL released; Ctrl-C stops it within a second and raises KeyboardInterrupt.
     """
     if isinstance(actuator, Mapping):
         text, is_text = _actuator_toml(actuator), True

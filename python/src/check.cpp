@@ -10,6 +10,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
+#include "worker.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/io/actuator_file.hpp"
 #include "seareq/io/check_results.hpp"
@@ -78,14 +79,18 @@ std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const s
     options.threshold_source = requirements->threshold_source;
   }
   auto out = std::make_unique<CheckRun>();
-  {
-    py::gil_scoped_release release;
-    const study::CheckResult result = study::run_check(config ? *config : study::paper_study(), actuators, options);
-    const TemporaryDirectory dir;
-    io::write_check(result, actuators, requirements, dir.path());
-    out->json_text = read_all(dir.path() / "check.json");
-    out->csv_text = read_all(dir.path() / "check.csv");
-  }
+  Channel channel;
+  run_watched(
+      [&](const std::atomic<bool>& stop) {
+        study::CheckOptions watched = options;
+        watched.cancel = &stop;
+        const study::CheckResult result = study::run_check(config ? *config : study::paper_study(), actuators, watched);
+        const TemporaryDirectory dir;
+        io::write_check(result, actuators, requirements, dir.path());
+        out->json_text = read_all(dir.path() / "check.json");
+        out->csv_text = read_all(dir.path() / "check.csv");
+      },
+      channel, py::none());
   return out;
 }
 

@@ -1,13 +1,8 @@
 // seareq.run: the whole study (study::run_study) on a worker thread while the calling thread, with the GIL
-// released between checks, delivers progress and watches for Ctrl-C; its result files come from the io writers
+// released between checks, delivers progress and watches for Ctrl-C (worker.hpp); its result files come from the io writers
 // the command line uses, so the Python package parses the very text `seareq run` writes.
-#include <chrono>
-#include <condition_variable>
 #include <atomic>
-#include <deque>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 #include <tbb/info.h>
 
@@ -15,6 +10,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
+#include "worker.hpp"
 #include "seareq/core/error.hpp"
 #include "seareq/io/manifest.hpp"
 #include "seareq/io/results.hpp"
@@ -27,56 +23,9 @@ namespace py = pybind11;
 namespace seareq::python {
 namespace {
 
-// How often the calling thread checks for signals: well under the second Ctrl-C may take.
-constexpr std::chrono::milliseconds kPollInterval{50};
-
 struct StudyRun {
   study::StudyResult result;
   io::RunInfo info;  // version, revision, start and end of the study, threads (end_utc set again by write)
-};
-
-struct ProgressEvent {
-  std::string stage;
-  long done, total;
-};
-
-// What the worker thread hands to the calling thread.
-struct Channel {
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::deque<ProgressEvent> events;
-  bool finished = false;
-  std::exception_ptr error;
-};
-
-// Runs the study on a worker thread; the destructor asks it to stop and joins it, so that however the caller
-// leaves (a KeyboardInterrupt, an exception from the progress callable) no thread outlives the run.
-class Worker {
- public:
-  Worker(const study::StudyConfig& config, study::RunOptions options, Channel& channel, study::StudyResult& out)
-      : thread_([config, options = std::move(options), &channel, &out] {
-          try {
-            out = study::run_study(config, options);
-          } catch (...) {
-            std::lock_guard lock(channel.mutex);
-            channel.error = std::current_exception();
-          }
-          std::lock_guard lock(channel.mutex);
-          channel.finished = true;
-          channel.changed.notify_all();
-        }) {}
-  Worker(const Worker&) = delete;
-  Worker& operator=(const Worker&) = delete;
-  ~Worker() { join(); }
-
-  void join() {
-    if (!thread_.joinable()) return;
-    py::gil_scoped_release release;
-    thread_.join();
-  }
-
- private:
-  std::thread thread_;
 };
 
 std::unique_ptr<StudyRun> run(const study::StudyConfig& config, std::optional<int> threads, py::object progress) {
@@ -88,34 +37,15 @@ std::unique_ptr<StudyRun> run(const study::StudyConfig& config, std::optional<in
   Channel channel;
   study::RunOptions options;
   options.threads = threads.value_or(0);
-  if (!progress.is_none()) {
-    options.progress = [&channel](const std::string& stage, long done, long total) {
-      std::lock_guard lock(channel.mutex);
-      channel.events.push_back({stage, done, total});
-      channel.changed.notify_all();
-    };
-  }
-  std::atomic<bool> stop{false};
-  options.cancel = &stop;
-  Worker worker(config, std::move(options), channel, run->result);
-  struct StopOnExit {  // declared after the worker: it asks the run to stop before the worker is joined
-    std::atomic<bool>& stop;
-    ~StopOnExit() { stop.store(true); }
-  } stop_on_exit{stop};
-  for (bool finished = false; !finished;) {
-    std::deque<ProgressEvent> events;
-    {
-      py::gil_scoped_release release;
-      std::unique_lock lock(channel.mutex);
-      channel.changed.wait_for(lock, kPollInterval, [&] { return channel.finished || !channel.events.empty(); });
-      events.swap(channel.events);
-      finished = channel.finished;
-    }
-    for (const ProgressEvent& e : events) progress(e.stage, e.done, e.total);
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // KeyboardInterrupt from Ctrl-C
-  }
-  worker.join();
-  if (channel.error) std::rethrow_exception(channel.error);
+  if (!progress.is_none())
+    options.progress = [&channel](const std::string& stage, long done, long total) { channel.post(stage, done, total); };
+  run_watched(
+      [&](const std::atomic<bool>& stop) {
+        study::RunOptions watched = options;
+        watched.cancel = &stop;
+        run->result = study::run_study(config, watched);
+      },
+      channel, progress);
   run->info.end_utc = io::utc_now_iso8601();
   return run;
 }

@@ -19,9 +19,10 @@ double least_demanding_end(const Axis& axis, Demanding d) {
   return (axis.min.value * (axis.points - 1) + axis.max.value * 0) / (axis.points - 1);
 }
 
-// The first round's threshold over the ok gaits, as run_study computes it.
+// The first round's threshold over the ok gaits, as run_study computes it. Skips its trials once *cancel reads
+// true (the result is then meaningless; the caller throws Cancelled).
 double first_round_threshold(const StudyConfig& config, const StudyResult& stages, const std::vector<int>& ok,
-                             std::string& source) {
+                             const std::atomic<bool>* cancel, std::string& source) {
   if (config.rounds.empty()) {
     throw InputError("CONFIG", "a study without rounds", "a study with a round (its criterion is the threshold)");
   }
@@ -42,6 +43,7 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
   std::vector<double> per_sample(ok.size());
   std::vector<int> ids(ok.size());
   tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;  // the caller throws Cancelled
     const SampleOutcome& o = stages.outcomes[ok[s]];
     per_sample[s] = trials.run(o.id, o.params, o.slip, o.leg).rmse_m;
     ids[s] = o.id;
@@ -89,6 +91,7 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
   stages_only.rounds.clear();
   RunOptions run_options;
   run_options.threads = options.threads;
+  run_options.cancel = options.cancel;
   const StudyResult stages = run_study(stages_only, run_options);
   std::vector<int> ok;
   for (int k = 0; k < static_cast<int>(stages.outcomes.size()); ++k)
@@ -100,11 +103,16 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
     result.threshold_m = *options.threshold_m;
     result.threshold_source = options.threshold_source;
   } else {
-    result.threshold_m = first_round_threshold(config, stages, ok, result.threshold_source);
+    result.threshold_m = first_round_threshold(config, stages, ok, options.cancel, result.threshold_source);
   }
 
+  const auto cancelled = [&options] {
+    return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed);
+  };
+  if (cancelled()) throw Cancelled();
   result.gaits.resize(ok.size());
   tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
+    if (cancelled()) return;
     const SampleOutcome& o = stages.outcomes[ok[s]];
     // The sensors' noise is keyed by (study seed, sample id, grid point 0): the same whatever the threads.
     const actuator::NoiseKey noise{static_cast<std::uint64_t>(config.sampling.seed), static_cast<std::uint64_t>(o.id), 0};
@@ -118,6 +126,7 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
     g.usage = trial.usage;
     judge(actuators, result.threshold_m, g);
   });
+  if (cancelled()) throw Cancelled();
 
   // Pooled in id order, as the study pools (fixed order, whatever the threads).
   std::vector<double> per_sample;

@@ -1,5 +1,5 @@
 """How the binding behaves as a Python citizen: the GIL is released while C++ runs (run, trial, check), Ctrl-C interrupts a run
-within a second, and repeated trials do not leak."""
+or a check within a second, and repeated trials do not leak."""
 
 import os
 import pathlib
@@ -77,6 +77,32 @@ def test_ctrl_c_interrupts_a_run_within_a_second(tmp_path):
     process = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, env=os.environ)
     assert process.stdout.readline().strip() == "started"
     time.sleep(0.2)
+    sent = time.monotonic()
+    process.send_signal(signal.SIGINT)
+    line = process.stdout.readline().split()
+    process.wait(timeout=10)
+    assert line[0] == "interrupted" and process.returncode == 0
+    assert float(line[1]) - sent < 1.0
+
+
+def test_ctrl_c_interrupts_a_check_within_a_second(tmp_path):
+    script = textwrap.dedent(f"""
+        import sys, time, seareq
+        config = seareq.Config.default()
+        config["sampling.method"] = "lhs"
+        config["sampling.n"] = 5000  # tens of seconds of gaits to check: far longer than the test waits
+        print("started", flush=True)
+        try:
+            seareq.check({str(PAPER_POINT)!r}, config=config)
+        except KeyboardInterrupt:
+            print("interrupted", time.monotonic(), flush=True)
+            sys.exit(0)
+        print("finished", flush=True)
+        sys.exit(1)
+    """)
+    process = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, env=os.environ)
+    assert process.stdout.readline().strip() == "started"
+    time.sleep(1.0)  # inside the check (its stages 1-3 and the gaits are all cancellable)
     sent = time.monotonic()
     process.send_signal(signal.SIGINT)
     line = process.stdout.readline().split()

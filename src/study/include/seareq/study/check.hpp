@@ -15,6 +15,7 @@
 // threshold — the study's own criterion — and no gait failed its run or exceeded its travel.
 
 #include <array>
+#include <atomic>
 #include <map>
 #include <optional>
 #include <string>
@@ -29,6 +30,9 @@ struct CheckOptions {
   int threads = 0;                      // 0: oneTBB's default
   std::optional<double> threshold_m;    // a finished study's threshold; else computed from the first round
   std::string threshold_source;         // how threshold_m was obtained (for the report)
+  // Polled before each trial (stages 1–3 and every gait, as RunOptions::cancel): once it reads true, run_check
+  // throws study::Cancelled (pipeline.hpp) within one trial per thread. May be null.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct GaitCheck {
@@ -60,7 +64,8 @@ struct ActuatorEnvelope {
 };
 ActuatorEnvelope actuator_envelope(const std::vector<GaitCheck>& gaits);
 
-// Throws InputError for invalid actuators (ActuatorSet::validate) or a study without rounds and no threshold.
+// Throws InputError for invalid actuators (ActuatorSet::validate) or a study without rounds and no threshold;
+// study::Cancelled when options.cancel is set during the run.
 CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuators, const CheckOptions& options = {});
 
 // The one-line verdict a person reads.

@@ -58,25 +58,30 @@ def test_run_and_trial_release_the_gil():
     assert during > 0.2 * rate * elapsed, (during, rate, elapsed)
 
 
-def test_ctrl_c_interrupts_a_run_within_a_second(tmp_path):
+def assert_ctrl_c_interrupts_within_a_second(call, wait_s):
+    """Runs `call` (Python source using `config`, a 5000-gait study: tens of seconds) in a fresh interpreter,
+    sends SIGINT `wait_s` after it prints "started", and checks KeyboardInterrupt arrived within a second."""
     script = textwrap.dedent("""
         import sys, time, seareq
         config = seareq.Config.default()
         config["sampling.method"] = "lhs"
-        config["sampling.n"] = 5000  # tens of seconds: far longer than the test waits
+        config["sampling.n"] = 5000
+        started = []
         def progress(stage, done, total):
-            print("started", flush=True)
+            if not started:  # once: the next line the test reads must be the interruption's
+                started.append(True)
+                print("started", flush=True)
         try:
-            seareq.run(config, progress=progress)
+            CALL
         except KeyboardInterrupt:
             print("interrupted", time.monotonic(), flush=True)
             sys.exit(0)
         print("finished", flush=True)
         sys.exit(1)
-    """)
+    """).replace("CALL", call)
     process = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, env=os.environ)
     assert process.stdout.readline().strip() == "started"
-    time.sleep(0.2)
+    time.sleep(wait_s)
     sent = time.monotonic()
     process.send_signal(signal.SIGINT)
     line = process.stdout.readline().split()
@@ -85,30 +90,15 @@ def test_ctrl_c_interrupts_a_run_within_a_second(tmp_path):
     assert float(line[1]) - sent < 1.0
 
 
-def test_ctrl_c_interrupts_a_check_within_a_second(tmp_path):
-    script = textwrap.dedent(f"""
-        import sys, time, seareq
-        config = seareq.Config.default()
-        config["sampling.method"] = "lhs"
-        config["sampling.n"] = 5000  # tens of seconds of gaits to check: far longer than the test waits
-        print("started", flush=True)
-        try:
-            seareq.check({str(PAPER_POINT)!r}, config=config)
-        except KeyboardInterrupt:
-            print("interrupted", time.monotonic(), flush=True)
-            sys.exit(0)
-        print("finished", flush=True)
-        sys.exit(1)
-    """)
-    process = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, env=os.environ)
-    assert process.stdout.readline().strip() == "started"
-    time.sleep(1.0)  # inside the check (its stages 1-3 and the gaits are all cancellable)
-    sent = time.monotonic()
-    process.send_signal(signal.SIGINT)
-    line = process.stdout.readline().split()
-    process.wait(timeout=10)
-    assert line[0] == "interrupted" and process.returncode == 0
-    assert float(line[1]) - sent < 1.0
+def test_ctrl_c_interrupts_a_run_within_a_second():
+    assert_ctrl_c_interrupts_within_a_second("seareq.run(config, progress=progress)", 0.2)
+
+
+def test_ctrl_c_interrupts_a_check_within_a_second():
+    # check has no progress: "started" is printed just before it; 1 s later it is inside stages 1-3 or the gaits,
+    # all of which poll the cancel flag.
+    assert_ctrl_c_interrupts_within_a_second(
+        f"progress(0, 0, 0); seareq.check({str(PAPER_POINT)!r}, config=config)", 1.0)
 
 
 def rss_kb():

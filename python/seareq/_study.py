@@ -68,9 +68,10 @@ class Study:
         return self._result.config
 
     def write(self, dir):
-        """Writes into `dir` (created if needed) the files `seareq run -o dir` writes: samples.csv,
-        round-<name>.csv, requirements.json, trajectories.csv, joints.csv, report.html, config.toml and
-        manifest.json (last). Returns dir."""
+        """Writes into `dir` (created if needed) the files `seareq run -o dir` writes, as one transaction:
+        samples.csv, round-<name>.csv, round-<name>-frontier.csv, requirements.json, trajectories.csv,
+        joints.csv, spectrum.csv, report.html, config.toml, manifest.json and the .seareq-results marker
+        (README lists what each holds). Returns dir."""
         self._result.write(os.fspath(dir))
         return dir
 

@@ -72,7 +72,8 @@ std::vector<std::vector<std::size_t>> frontier_chains(const std::vector<Frontier
     next[a].push_back(b);
     next[b].push_back(a);
   };
-  for (const auto& [cell, in] : cells) {
+  for (const auto& entry : cells) {
+    const auto& in = entry.second;  // a named reference, not a structured binding: clang 14 cannot capture one
     if (in.size() == 2) {
       join(in[0], in[1]);
     } else if (in.size() == 4) {  // a saddle: the pairing of least total length

@@ -76,7 +76,7 @@ void bind_study(py::module_& m) {
     return names;
   });
   s.def("round_csv", [](const StudyRun& x, const std::string& name) {
-    return text_of([&](std::ostream& o) { io::write_round_csv(o, round_named(x, name)); });
+    return text_of([&](std::ostream& o) { io::write_round_csv(o, round_named(x, name), x.result.config); });
   });
   s.def("requirements_json", [](const StudyRun& x) { return io::requirements_json(x.result).dump(2) + "\n"; });
   s.def("statement", [](const StudyRun& x) { return io::requirement_statement(x.result); });

@@ -81,7 +81,36 @@ void check_source(const study::ValueSource& v, const std::string& path, const st
           "a number or the name of an earlier round");
 }
 
-void check_round(const study::RoundSpec& round, const std::string& p, const RoundNames& names, const KeyReport& r) {
+bool is_design_key(const StudyConfig& c, study::RoundParam p) {
+  return !p.is_sea() && c.key_params[static_cast<std::size_t>(p.index - 4)].robot;
+}
+
+// A swept key must name a value the config runs with: an actuator table the config gives, whose model takes
+// the key, or an existing link.
+void check_key_axis(const StudyConfig& c, const study::RoundSpec& round, study::RoundParam param,
+                    const std::string& path, const KeyReport& r) {
+  (void)round;
+  const std::string key = study::key_of(c, param);
+  const auto [table, index] = normalize(key);
+  if (key.rfind("actuator.", 0) == 0) {
+    const std::string model = key.substr(0, key.rfind('.')) + ".model";
+    const ConfigKey* m = find_key(model);
+    if (m == nullptr || std::holds_alternative<std::monostate>(m->access.get(c, -1))) {
+      r.error(path, in_quotes(key) + ": the config has no [" + key.substr(0, key.rfind('.')) + "] table",
+              "a key of an actuator table the config gives ([actuator.all] stands for ankle and knee)");
+      return;
+    }
+    const ConfigKey* k = find_key(table);
+    if (k->bounds_at != nullptr && !k->bounds_at(c, -1))
+      r.error(path, in_quotes(key) + ": not a key of that table's model", "a key its model takes (docs/config.md)");
+  }
+  if (key.rfind("robot.links[", 0) == 0 && (index < 0 || static_cast<std::size_t>(index) >= c.leg.chain.links.size()))
+    r.error(path, in_quotes(key) + ": no such link",
+            "a link index below " + std::to_string(c.leg.chain.links.size()));
+}
+
+void check_round(const StudyConfig& c, const study::RoundSpec& round, const std::string& p, const RoundNames& names,
+                 const KeyReport& r) {
   if (r.given(p + ".name") && usable(r, p + ".name") && names.earlier.contains(round.name))
     r.error(p + ".name", "a second round named " + in_quotes(round.name), "a name no other round has");
 
@@ -105,10 +134,17 @@ void check_round(const study::RoundSpec& round, const std::string& p, const Roun
     }
   }
 
+  for (auto [name, axis, ok] : {std::tuple{"x", &round.x, x_ok}, std::tuple{"y", &round.y, y_ok}})
+    if (ok && !axis->param.is_sea()) check_key_axis(c, round, axis->param, p + "." + name + ".param", r);
+  if (x_ok && y_ok && is_design_key(c, round.x.param) != is_design_key(c, round.y.param))
+    r.error(p + ".y.param", "a robot key swept with a SEA parameter or actuator key",
+            "two robot keys (a leg-design round) or none");
+
   if (r.given(p + ".fixed")) {
-    std::set<study::SeaParam> swept;
+    std::set<study::RoundParam> swept;
     if (x_ok) swept.insert(round.x.param);
     if (y_ok) swept.insert(round.y.param);
+    const int sea_swept = static_cast<int>(x_ok && round.x.param.is_sea()) + static_cast<int>(y_ok && round.y.param.is_sea());
     int count = 0;
     for (study::SeaParam param : study::kSeaParams) {
       const std::string fp = p + ".fixed." + std::string(round_axis(param).key);
@@ -122,8 +158,9 @@ void check_round(const study::RoundSpec& round, const std::string& p, const Roun
       for (const study::FixedValue& f : round.fixed)
         if (f.param == param) check_source(f.value, fp, round.name, names, r);
     }
-    if (params_ok && count != 2)
-      r.error(p + ".fixed", std::to_string(count) + " fixed parameters", "exactly the two parameters not swept");
+    if (params_ok && count != 4 - sea_swept)
+      r.error(p + ".fixed", std::to_string(count) + " fixed parameters",
+              "exactly the " + std::to_string(4 - sea_swept) + " SEA parameters not swept");
   }
 
   const std::string cp = p + ".criterion";
@@ -140,10 +177,9 @@ void check_round(const study::RoundSpec& round, const std::string& p, const Roun
     if (cr.kind != Kind::reduction_min)
       r.error(rp, "a reference with kind = \"" + std::string(study::to_string(cr.kind)) + "\"",
               "a reference only with kind = \"reduction_min\"");
-    else if (x_ok && y_ok && param != round.x.param && param != round.y.param)
+    else if (x_ok && y_ok && round.x.param != param && round.y.param != param)
       r.error(rp, "the parameter is not swept by this round",
-              "a swept parameter (" + std::string(round_axis(round.x.param).key) + " or " +
-                  std::string(round_axis(round.y.param).key) + ")");
+              "a swept parameter (" + study::key_of(c, round.x.param) + " or " + study::key_of(c, round.y.param) + ")");
   }
   if (r.given(cp + ".round")) {
     if (!usable(r, cp + ".round")) return;
@@ -171,7 +207,7 @@ void check_across_keys(const StudyConfig& c, const KeyReport& r) {
   for (const study::RoundSpec& round : c.rounds)
     if (!round.name.empty()) names.all.insert(round.name);
   for (std::size_t k = 0; k < c.rounds.size(); ++k) {
-    check_round(c.rounds[k], "rounds[" + std::to_string(k) + "]", names, r);
+    check_round(c, c.rounds[k], "rounds[" + std::to_string(k) + "]", names, r);
     if (!c.rounds[k].name.empty()) names.earlier.insert(c.rounds[k].name);
   }
 }

@@ -3,6 +3,7 @@
 // parameters are fixed, what a criterion kind needs) is checked in config_cross.cpp.
 #include "config_detail.hpp"
 #include "config_keys.hpp"
+#include "seareq/core/error.hpp"
 
 namespace seareq::io {
 
@@ -46,34 +47,81 @@ std::string check_round_name(std::string_view s) {
 
 std::string check_dir(std::string_view s) { return s.empty() ? "the path is empty" : ""; }
 
-// The fixed pair of a round is always "the two parameters not swept", in axis order; keeps the values of the
-// parameters that stay fixed. Does nothing when the swept pair is not two different parameters.
+// The fixed values of a round are always "the SEA parameters not swept", in SeaParam order (two, three or all
+// four); keeps the values of the parameters that stay fixed. Does nothing when x and y are the same parameter.
 void realign_fixed(study::RoundSpec& round) {
   if (round.x.param == round.y.param) return;
-  std::array<study::FixedValue, 2> fixed{};
-  std::size_t n = 0;
+  std::vector<study::FixedValue> fixed;
   for (SeaParam p : study::kSeaParams) {
-    if (p == round.x.param || p == round.y.param) continue;
-    fixed[n] = {p, {}};
+    if (round.x.param == p || round.y.param == p) continue;
+    fixed.push_back({p, {}});
     for (const study::FixedValue& old : round.fixed)
-      if (old.param == p) fixed[n].value = old.value;
-    ++n;
+      if (old.param == p) fixed.back().value = old.value;
   }
   round.fixed = fixed;
 }
 
+// The keys the rounds sweep, rebuilt from their axes in order of first use (so a round changed back to SEA
+// parameters leaves no key behind) with each axis' RoundParam renumbered; `paths` holds every key axis' path.
+void rebuild_key_params(StudyConfig& c, const std::vector<std::array<std::string, 2>>& paths) {
+  std::vector<study::KeyParam> keys;
+  for (std::size_t r = 0; r < c.rounds.size(); ++r) {
+    study::Axis* axes[2] = {&c.rounds[r].x, &c.rounds[r].y};
+    for (int a = 0; a < 2; ++a) {
+      const std::string& path = paths[r][a];
+      if (path.empty()) continue;
+      std::size_t k = 0;
+      while (k < keys.size() && keys[k].path != path) ++k;
+      if (k == keys.size()) {
+        if (keys.size() == static_cast<std::size_t>(study::kMaxKeyParams))
+          throw InputError("rounds[" + std::to_string(r) + "]." + (a == 0 ? "x" : "y") + ".param", path,
+                           "at most " + std::to_string(study::kMaxKeyParams) + " different swept keys in a study");
+        keys.push_back(key_param_of(path, "rounds[" + std::to_string(r) + "].param"));
+      }
+      axes[a]->param = study::RoundParam(4 + static_cast<int>(k));
+    }
+  }
+  c.key_params = std::move(keys);
+  for (std::size_t k = 0; k < c.key_params.size(); ++k) c.demanding[4 + k] = c.key_params[k].demanding;
+}
+
+// The path of every key axis of `c` (empty for a SEA parameter).
+std::vector<std::array<std::string, 2>> key_paths(const StudyConfig& c) {
+  std::vector<std::array<std::string, 2>> paths(c.rounds.size());
+  for (std::size_t r = 0; r < c.rounds.size(); ++r) {
+    if (!c.rounds[r].x.param.is_sea()) paths[r][0] = study::key_of(c, c.rounds[r].x.param);
+    if (!c.rounds[r].y.param.is_sea()) paths[r][1] = study::key_of(c, c.rounds[r].y.param);
+  }
+  return paths;
+}
+
 template <study::Axis study::RoundSpec::*A>
 KeyAccess param_access() {
-  return {[](const StudyConfig& c, int k) { return to_value((c.rounds[k].*A).param); },
+  return {[](const StudyConfig& c, int k) -> ConfigValue { return study::key_of(c, (c.rounds[k].*A).param); },
           [](StudyConfig& c, int k, const ConfigValue& v) {
-            from_value(v, (c.rounds[k].*A).param);
+            const std::string& name = std::get<std::string>(v);
+            std::vector<std::array<std::string, 2>> paths = key_paths(c);
+            const int a = &(c.rounds[k].*A) == &c.rounds[k].x ? 0 : 1;
+            if (const auto sea = study::parse_sea_param(name)) {
+              (c.rounds[k].*A).param = *sea;
+              paths[k][a].clear();
+            } else {
+              paths[k][a] = name;
+            }
+            rebuild_key_params(c, paths);
             realign_fixed(c.rounds[k]);
           }};
 }
 
 template <study::Axis study::RoundSpec::*A>
 std::optional<Bounds> axis_bounds(const StudyConfig& c, int k) {
-  return round_axis((c.rounds[k].*A).param).bounds;
+  const study::RoundParam p = (c.rounds[k].*A).param;
+  if (p.is_sea()) return round_axis(p.sea()).bounds;
+  const std::string path = study::key_of(c, p);
+  const ConfigKey* key = find_key(table_path_of(path));
+  Bounds b = key->bounds;
+  if (sweepable_key(path)->zero_is_none && b.lo <= 0.0) b = {0.0, b.hi, true, b.hi_open};  // 0 means none
+  return b;
 }
 
 template <SeaParam P>
@@ -102,14 +150,16 @@ std::optional<Bounds> criterion_value_bounds(const StudyConfig& c, int k) {
 template <study::Axis study::RoundSpec::*A>
 void add_axis(std::vector<ConfigKey>& keys, const std::string& name) {
   const std::string p = "rounds[]." + name;
-  std::vector<std::string_view> params;
-  for (const RoundAxis& a : round_axes()) params.push_back(a.key);
   keys.push_back({.path = p, .type = KeyType::table, .unit = "",
                   .doc = "{ param = \"<parameter>\", min = …, max = …, points = 5 }: a swept parameter",
                   .required = true, .expected = "{param, min, max, points}"});
-  keys.push_back({.path = p + ".param", .type = KeyType::choice, .unit = "", .choices = params,
-                  .doc = "the parameter swept (the two of x and y differ)", .access = param_access<A>(),
-                  .required = true, .choice_noun = "parameter"});
+  keys.push_back({.path = p + ".param", .type = KeyType::string, .unit = "",
+                  .doc = "the parameter swept (the two of x and y differ): omega_n_hz, xi, ks, rho, or a swept key's "
+                         "path as the config writes it (\"actuator.knee.peak_torque_nm\", \"controller.rate_hz\", "
+                         "\"robot.links[1].length_m\"; the list below)",
+                  .access = param_access<A>(), .required = true,
+                  .expected = "\"omega_n_hz\", \"xi\", \"ks\", \"rho\" or a swept key's path (docs/config.md)",
+                  .check_string = check_round_param});
   for (std::string_view end : {"min", "max"}) {
     keys.push_back({.path = p + "." + std::string(end), .type = KeyType::number_or_round, .unit = "the parameter's",
                     .doc = std::string(end == "min" ? "lower" : "upper") +
@@ -193,6 +243,7 @@ void add_round_keys(std::vector<ConfigKey>& keys) {
                              },
                              [](StudyConfig& c, int, const ConfigValue& v) {
                                c.rounds.assign(static_cast<std::size_t>(std::get<std::int64_t>(v)), {});
+                               c.key_params.clear();  // every round sweeps SEA parameters until told otherwise
                              }},
                   .expected = "1 to 100 [[rounds]] tables", .default_doc = "the paper's rounds I, II, III"});
   keys.push_back({.path = "rounds[].name", .type = KeyType::string, .unit = "",

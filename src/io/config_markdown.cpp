@@ -1,6 +1,7 @@
 // docs/config.md from the key table: one table of keys per section, with the prose of config_sections.cpp.
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "config_detail.hpp"
 #include "seareq/core/error.hpp"
@@ -84,6 +85,15 @@ std::string axes_table() {
   for (const RoundAxis& a : round_axes()) {
     out << "| `" << a.key << "` | " << (a.unit.empty() ? "–" : a.unit) << " | " << interval(a.bounds) << " | "
         << study::to_string(a.demanding) << " | " << a.doc << " |\n";
+  }
+  // The swept keys (issues 14 and 18): any of these paths is a round axis too.
+  for (const SweepableKey& k : sweepable_keys()) {
+    const ConfigKey* key = find_key(k.table_path);
+    if (key == nullptr) throw std::logic_error("swept key " + std::string(k.table_path) + " is not in the key table");
+    Bounds b = key->bounds;
+    if (k.zero_is_none && b.lo <= 0.0) b = {0.0, b.hi, true, b.hi_open};
+    out << "| `" << k.table_path << "` | " << (key->unit.empty() ? "–" : key->unit) << " | " << interval(b) << " | "
+        << (k.robot ? "– (leg design)" : study::to_string(k.demanding)) << " | " << k.why << " |\n";
   }
   std::string s = out.str();
   s.pop_back();

@@ -72,9 +72,16 @@ peak); the spring's travel is checked by `seareq check`, not simulated. The actu
 (docs/check.md) has the same tables without the `actuator.` prefix, and there every value of a model is required.)",
        ""},
       {"rounds[]", "[[rounds]] — the SEA sweeps (docs/method.md §5–6)",
-       R"(Each round sweeps two of the four parameters on a grid and fixes the other two. A `min`, `max` or fixed
-value is a number within the parameter's range (below), or the name of an **earlier** round: that round's
-requirement on the same parameter (e.g. round II's `min = "I"` starts at round I's ωn*).)",
+       R"(Each round sweeps two parameters on a grid and fixes the SEA parameters it does not sweep (`fixed` holds
+two, three or all four of them). A parameter is one of the four SEA parameters or a swept key: a numeric
+actuator or controller key written as the config writes it (`x = { param = "actuator.knee.peak_torque_nm",
+min = 5, max = 40, points = 5 }`, `"controller.rate_hz"`), which the round sets at every point in place of the
+config's value, so a round derives "peak torque ≥ … N·m" or "control rate ≥ … Hz" with the same frontier,
+refinement, bootstrap and statement as for ωn; the key's joint table must be one the config gives
+(`actuator.all.*` when one table stands for ankle and knee). A key that 0 turns off (a limit, the control
+rate, the encoder) is swept above 0. A `min`, `max` or fixed value is a number within the parameter's range
+(below), or the name of an **earlier** round: that round's requirement on the same parameter (e.g. round II's
+`min = "I"` starts at round I's ωn*).)",
        R"(The parameters a round sweeps, their ranges and which way each is harder to build by default:
 
 @AXES@

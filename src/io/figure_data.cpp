@@ -49,7 +49,8 @@ TrajectoryPlan plan_trajectories(const study::StudyResult& result) {
   const bool chosen = round->requirement.chosen.has_value();
   const std::size_t i = chosen ? static_cast<std::size_t>(round->requirement.chosen->i) : nx / 2;
   const std::size_t j = chosen ? static_cast<std::size_t>(round->requirement.chosen->j) : ny / 2;
-  const std::array<double, 4> reference = round->grid[i * ny + j].values;
+  const study::PointValues& at = round->grid[i * ny + j].values;
+  const std::array<double, 4> reference{at[0], at[1], at[2], at[3]};  // the Eq. 10 values (run_sea_leg's)
 
   // Per-sample RMSE at the reference point, written by index.
   std::vector<double> rmse(ok.size());

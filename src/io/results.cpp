@@ -24,12 +24,16 @@
 namespace seareq::io {
 namespace {
 
+using study::RoundParam;
 using study::SeaParam;
+using study::StudyConfig;
 
 std::string num(double v) { return format_number(v); }
 
-std::string symbol(SeaParam p) {
-  switch (p) {
+// A swept key is named by its path ("actuator.knee.peak_torque_nm"), a SEA parameter by its symbol.
+std::string symbol(const StudyConfig& c, RoundParam rp) {
+  if (!rp.is_sea()) return study::key_of(c, rp);
+  switch (rp.sea()) {
     case SeaParam::omega_n: return "ωn";
     case SeaParam::xi: return "ξ";
     case SeaParam::ks: return "Ks";
@@ -38,14 +42,9 @@ std::string symbol(SeaParam p) {
   return "?";
 }
 
-std::string unit(SeaParam p) {
-  switch (p) {
-    case SeaParam::omega_n: return " Hz";
-    case SeaParam::xi: return "";
-    case SeaParam::ks: return " N·m/rad";
-    case SeaParam::rho: return " 1/s";
-  }
-  return "";
+std::string unit(const StudyConfig& c, RoundParam rp) {  // " Hz", "" for none
+  const std::string u = study::unit_of(c, rp);
+  return u.empty() ? u : " " + u;
 }
 
 std::string fixed_precision(double v, int digits) {
@@ -54,9 +53,9 @@ std::string fixed_precision(double v, int digits) {
   return buffer;
 }
 
-nlohmann::json corner_json(const study::Corner& c, const study::RoundResult& r) {
-  return {{std::string(study::key_of(r.spec.x.param)), c.x},
-          {std::string(study::key_of(r.spec.y.param)), c.y},
+nlohmann::json corner_json(const study::Corner& c, const study::RoundResult& r, const StudyConfig& config) {
+  return {{study::key_of(config, r.spec.x.param), c.x},
+          {study::key_of(config, r.spec.y.param), c.y},
           {"worst_rmse_m", c.worst_rmse_m},
           {"demand", c.demand}};
 }
@@ -65,7 +64,8 @@ nlohmann::json corner_json(const study::Corner& c, const study::RoundResult& r) 
 
 std::vector<ParameterRequirement> final_requirements(const study::StudyResult& result) {
   std::vector<ParameterRequirement> out;
-  for (SeaParam p : study::kSeaParams) {
+  for (int index = 0; index < study::param_count(result.config); ++index) {
+    const RoundParam p(index);
     if (const study::RoundResult* r = study::requirement_round(result, p)) {
       const study::FrontierLine& line = r->frontier[static_cast<std::size_t>(r->point.line)];
       const study::Demanding d = result.config.demanding[static_cast<int>(p)];
@@ -83,7 +83,7 @@ std::vector<ParameterRequirement> final_requirements(const study::StudyResult& r
       req.edge = !req.refined && req.bound == least;
       if (req.refined && !std::isnan(line.ci95_lo)) req.ci95 = std::array<double, 2>{line.ci95_lo, line.ci95_hi};
       if (req.refined) req.bound_for_any = r->point.bound_for_any;
-      if (p == SeaParam::omega_n) {
+      if (p == RoundParam(SeaParam::omega_n)) {
         // The bandwidth depends on ξ too: take the ξ that holds at this point.
         const double ratio = actuator::torque_bandwidth_ratio(r->point.values[1]);
         req.bandwidth_hz = ratio * req.bound;
@@ -97,66 +97,68 @@ std::vector<ParameterRequirement> final_requirements(const study::StudyResult& r
 
 namespace {
 
-std::string value_with_unit(SeaParam p, double v) { return fixed_precision(v, 4) + unit(p); }
+std::string value_with_unit(const StudyConfig& c, RoundParam p, double v) { return fixed_precision(v, 4) + unit(c, p); }
 
-std::string range_text(const study::Axis& a) {
-  return std::string("[") + fixed_precision(a.min.value, 6) + ", " + fixed_precision(a.max.value, 6) + "]" + unit(a.param);
+std::string range_text(const StudyConfig& c, const study::Axis& a) {
+  return std::string("[") + fixed_precision(a.min.value, 6) + ", " + fixed_precision(a.max.value, 6) + "]" + unit(c, a.param);
 }
 
-const study::Axis& axis_of(const study::RoundSpec& spec, SeaParam p) { return spec.x.param == p ? spec.x : spec.y; }
+const study::Axis& axis_of(const study::RoundSpec& spec, RoundParam p) { return spec.x.param == p ? spec.x : spec.y; }
 
 std::string op(study::Demanding d) { return d == study::Demanding::higher ? " ≥ " : " ≤ "; }
 
 // "ωn ≥ 46.5 Hz [45.9, 47.1]" for a refined crossing, "no bound on ωn within [10, 60] Hz" for an edge.
-std::string bound_text(const study::FrontierLine& line, const study::RoundSpec& spec,
-                       const std::array<study::Demanding, 4>& demanding, double xi) {
-  const SeaParam p = line.param;
-  if (!line.refined()) return std::string("no bound on ") + symbol(p) + " within " + range_text(axis_of(spec, p));
-  std::string s = symbol(p) + op(demanding[static_cast<int>(p)]) + value_with_unit(p, line.crossing);
+std::string bound_text(const study::FrontierLine& line, const study::RoundSpec& spec, const StudyConfig& c, double xi) {
+  const auto& demanding = c.demanding;
+  const RoundParam p = line.param;
+  if (!line.refined()) return std::string("no bound on ") + symbol(c, p) + " within " + range_text(c, axis_of(spec, p));
+  std::string s = symbol(c, p) + op(demanding[static_cast<int>(p)]) + value_with_unit(c, p, line.crossing);
   if (!std::isnan(line.ci95_lo)) s += std::string(" [") + fixed_precision(line.ci95_lo, 4) + ", " + fixed_precision(line.ci95_hi, 4) + "]";
-  if (p == SeaParam::omega_n)
+  if (p == RoundParam(SeaParam::omega_n))
     s += std::string(" (bandwidth") + op(demanding[0]) + fixed_precision(actuator::torque_bandwidth_ratio(xi) * line.crossing, 4) + " Hz)";
   return s;
 }
 
 // ξ on a line of round r (fixed or swept), for the bandwidth.
 double xi_on(const study::RoundResult& r, const study::FrontierLine& line) {
-  if (line.fixed_param == SeaParam::xi) return line.fixed_value;
+  if (line.fixed_param == RoundParam(SeaParam::xi)) return line.fixed_value;
   for (const study::FixedValue& f : r.spec.fixed)
     if (f.param == SeaParam::xi) return f.value.value;
   return r.point.values[1];  // ξ varies along the line: the point's
 }
 
-std::string fixed_text(const study::RoundResult& r) {
+std::string fixed_text(const study::RoundResult& r, const StudyConfig& c) {
   std::string s;
   for (const study::FixedValue& f : r.spec.fixed)
-    s.append(s.empty() ? "" : ", ").append(symbol(f.param)).append(" = ").append(value_with_unit(f.param, f.value.value));
+    s.append(s.empty() ? "" : ", ").append(symbol(c, f.param)).append(" = ").append(value_with_unit(c, f.param, f.value.value));
   return s;
 }
 
 // One round's requirement: the bound, the condition on the other swept parameter, the fixed values.
-std::string round_statement(const study::RoundResult& r, const std::array<study::Demanding, 4>& demanding) {
+std::string round_statement(const study::RoundResult& r, const StudyConfig& c) {
+  const auto& demanding = c.demanding;
   const study::FrontierLine& line = r.frontier[static_cast<std::size_t>(r.point.line)];
-  const SeaParam q = line.fixed_param;
+  const RoundParam q = line.fixed_param;
   const study::Axis& qa = axis_of(r.spec, q);
   const double least_q = demanding[static_cast<int>(q)] == study::Demanding::higher ? qa.min.value : qa.max.value;
-  std::string s = bound_text(line, r.spec, demanding, xi_on(r, line));
-  const std::string any_q = std::string("for any ") + symbol(q) + " in " + range_text(qa);
+  std::string s = bound_text(line, r.spec, c, xi_on(r, line));
+  const std::string any_q = std::string("for any ") + symbol(c, q) + " in " + range_text(c, qa);
   if (!line.refined()) {
-    s += line.fixed_value == least_q ? std::string(" and no bound on ") + symbol(q) + " within " + range_text(qa)
-                                     : std::string(" at ") + symbol(q) + " = " + value_with_unit(q, line.fixed_value);
+    s += line.fixed_value == least_q ? std::string(" and no bound on ") + symbol(c, q) + " within " + range_text(c, qa)
+                                     : std::string(" at ") + symbol(c, q) + " = " + value_with_unit(c, q, line.fixed_value);
   } else if (line.fixed_value == least_q && r.point.bound_for_any &&
              std::fabs(*r.point.bound_for_any - line.crossing) <= 1e-3 * std::fabs(line.crossing)) {
     s += " " + any_q;
   } else {
-    s += std::string(" at ") + symbol(q) + " = " + value_with_unit(q, line.fixed_value);
+    s += std::string(" at ") + symbol(c, q) + " = " + value_with_unit(c, q, line.fixed_value);
     if (r.point.bound_for_any)
-      s += std::string(" (") + any_q + ": " + symbol(line.param) + op(demanding[static_cast<int>(line.param)]) +
-           value_with_unit(line.param, *r.point.bound_for_any) + ")";
+      s += std::string(" (") + any_q + ": " + symbol(c, line.param) + op(demanding[static_cast<int>(line.param)]) +
+           value_with_unit(c, line.param, *r.point.bound_for_any) + ")";
     else
-      s += std::string(" (at some ") + symbol(q) + " in " + range_text(qa) + " no " + symbol(line.param) + " in range suffices)";
+      s += std::string(" (at some ") + symbol(c, q) + " in " + range_text(c, qa) + " no " + symbol(c, line.param) +
+           " in range suffices)";
   }
-  return s + " — at " + fixed_text(r);
+  return s + " — at " + fixed_text(r, c);
 }
 
 }  // namespace
@@ -168,7 +170,7 @@ std::string requirement_statement(const study::StudyResult& result) {
   std::string s;
   for (const study::RoundResult& r : result.rounds) {
     if (std::find(rounds_used.begin(), rounds_used.end(), r.spec.name) == rounds_used.end()) continue;
-    s.append(s.empty() ? "" : "; ").append(round_statement(r, result.config.demanding));
+    s.append(s.empty() ? "" : "; ").append(round_statement(r, result.config));
   }
   for (const study::RoundResult& r : result.rounds) {
     if (!r.ran) s += (s.empty() ? "" : "; ") + std::string("round ") + r.spec.name + " skipped: " + r.skipped_because;
@@ -182,7 +184,7 @@ std::string requirement_statement(const study::StudyResult& result) {
 std::string summary_statement(const study::StudyResult& result) {
   std::string s = "requirement: " + requirement_statement(result) + "\n";
   for (const study::RoundResult& r : result.rounds)
-    if (r.spec.lookup) s += "lookup " + lookup_statement(r, result.config.demanding) + "\n";
+    if (r.spec.lookup) s += "lookup " + lookup_statement(r, result.config) + "\n";
   return s;
 }
 
@@ -194,40 +196,43 @@ std::string study_status(const study::StudyResult& result) {
   return "ok";
 }
 
-std::string lookup_statement(const study::RoundResult& r, const std::array<study::Demanding, 4>& demanding) {
+std::string lookup_statement(const study::RoundResult& r, const StudyConfig& c) {
   if (!r.ran || r.frontier.empty()) return "round " + r.spec.name + ": not run";
-  const SeaParam p = r.spec.x.param, q = r.spec.y.param;
-  std::string s = "round " + r.spec.name + ", " + symbol(p) + " against " + symbol(q) + ":";
+  const RoundParam p = r.spec.x.param, q = r.spec.y.param;
+  std::string s = "round " + r.spec.name + ", " + symbol(c, p) + " against " + symbol(c, q) + ":";
   for (const study::FrontierLine& line : r.frontier) {
     if (line.param != p) continue;
-    s += std::string("\n  ") + symbol(q) + " = " + value_with_unit(q, line.fixed_value) + ": ";
-    if (line.refined()) s += bound_text(line, r.spec, demanding, xi_on(r, line));
-    else if (line.status == study::LineStatus::holds_everywhere) s += std::string("no bound on ") + symbol(p) + " within " + range_text(r.spec.x);
-    else s += std::string("no ") + symbol(p) + " within " + range_text(r.spec.x) + " suffices";
+    s += std::string("\n  ") + symbol(c, q) + " = " + value_with_unit(c, q, line.fixed_value) + ": ";
+    if (line.refined()) s += bound_text(line, r.spec, c, xi_on(r, line));
+    else if (line.status == study::LineStatus::holds_everywhere)
+      s += std::string("no bound on ") + symbol(c, p) + " within " + range_text(c, r.spec.x);
+    else s += std::string("no ") + symbol(c, p) + " within " + range_text(c, r.spec.x) + " suffices";
     if (line.status == study::LineStatus::crossed_more_than_once) s += " (crosses more than once)";
   }
-  return s + "\n  at " + fixed_text(r);
+  return s + "\n  at " + fixed_text(r, c);
 }
 
 namespace {
 
 nlohmann::json number_or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
-nlohmann::json values_json(const std::array<double, 4>& v, std::optional<SeaParam> skip = std::nullopt) {
+// Every round parameter's value at a point, by key (the swept keys after the four SEA parameters).
+nlohmann::json values_json(const study::PointValues& v, const StudyConfig& c,
+                           std::optional<RoundParam> skip = std::nullopt) {
   nlohmann::json j = nlohmann::json::object();
-  for (SeaParam p : study::kSeaParams)
-    if (p != skip) j[std::string(study::key_of(p))] = v[static_cast<int>(p)];
+  for (int k = 0; k < study::param_count(c); ++k)
+    if (RoundParam(k) != skip) j[study::key_of(c, RoundParam(k))] = v[static_cast<std::size_t>(k)];
   return j;
 }
 
-nlohmann::json frontier_json(const study::RoundResult& r) {
+nlohmann::json frontier_json(const study::RoundResult& r, const StudyConfig& c) {
   nlohmann::json lines = nlohmann::json::array();
   for (const study::FrontierLine& l : r.frontier) {
     nlohmann::json flagged = nlohmann::json::array();
     for (const study::LineEvaluation& e : l.points)
       if (e.decided_by_failed) flagged.push_back({{"value", e.value}, {"failed_ids", e.failed_ids}});
-    lines.push_back({{"param", std::string(study::key_of(l.param))},
-                     {"fixed_param", std::string(study::key_of(l.fixed_param))},
+    lines.push_back({{"param", study::key_of(c, l.param)},
+                     {"fixed_param", study::key_of(c, l.fixed_param)},
                      {"fixed_value", l.fixed_value},
                      {"status", std::string(study::to_string(l.status))},
                      {"crossing", number_or_null(l.crossing)},
@@ -242,7 +247,7 @@ nlohmann::json frontier_json(const study::RoundResult& r) {
 std::optional<nlohmann::json> actuator_envelopes_json(const study::StudyResult& result) {
   const std::optional<study::RequirementEnvelope> e = study::requirement_envelope(result);
   if (!e) return std::nullopt;
-  nlohmann::json out = {{"at", values_json(e->at)}, {"round", e->round}, {"gaits", e->completed}};
+  nlohmann::json out = {{"at", values_json(e->at, result.config)}, {"round", e->round}, {"gaits", e->completed}};
   for (int k = 0; k < 3; ++k) {
     if (e->models[k] == sim::ActuatorModel::ideal) continue;
     const sim::JointUsage& u = e->envelope.max[k];
@@ -276,7 +281,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     p["grid"] = r.grid;
     p["edge"] = r.edge;
     p["refined"] = r.refined;
-    p["at"] = values_json(r.at, r.param);
+    p["at"] = values_json(r.at, result.config, r.param);
     p["ci95"] = r.ci95 ? nlohmann::json(*r.ci95) : nlohmann::json(nullptr);
     p["round"] = r.round;
     if (r.refined) p["for_any_other"] = r.bound_for_any ? nlohmann::json(*r.bound_for_any) : nlohmann::json(nullptr);
@@ -284,7 +289,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
       p["bandwidth_hz_min"] = *r.bandwidth_hz;
       p["bandwidth_ci95"] = r.bandwidth_ci95 ? nlohmann::json(*r.bandwidth_ci95) : nlohmann::json(nullptr);
     }
-    params[std::string(study::key_of(r.param))] = p;
+    params[study::key_of(result.config, r.param)] = p;
   }
   j["requirements"] = params;
   j["statement"] = requirement_statement(result);
@@ -293,7 +298,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
   for (const study::RoundResult& r : result.rounds) {
     if (!r.spec.lookup || !r.ran) continue;
     nlohmann::json table = nlohmann::json::array();
-    const std::string p = std::string(study::key_of(r.spec.x.param)), q = std::string(study::key_of(r.spec.y.param));
+    const std::string p = study::key_of(result.config, r.spec.x.param), q = study::key_of(result.config, r.spec.y.param);
     const bool higher = result.config.demanding[static_cast<int>(r.spec.x.param)] == study::Demanding::higher;
     for (const study::FrontierLine& l : r.frontier) {
       if (l.param != r.spec.x.param) continue;
@@ -303,7 +308,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
                        {"status", std::string(study::to_string(l.status))}});
     }
     nlohmann::json at = nlohmann::json::object();
-    for (const study::FixedValue& f : r.spec.fixed) at[std::string(study::key_of(f.param))] = f.value.value;
+    for (const study::FixedValue& f : r.spec.fixed) at[study::key_of(result.config, f.param)] = f.value.value;
     lookups.push_back({{"round", r.spec.name}, {"param", p}, {"as_function_of", q}, {"at", at}, {"table", table}});
   }
   j["lookup"] = lookups;
@@ -312,7 +317,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     nlohmann::json rj;
     rj["name"] = r.spec.name;
     rj["file"] = "round-" + r.spec.name + ".csv";
-    rj["swept"] = {std::string(study::key_of(r.spec.x.param)), std::string(study::key_of(r.spec.y.param))};
+    rj["swept"] = {study::key_of(result.config, r.spec.x.param), study::key_of(result.config, r.spec.y.param)};
     rj["ran"] = r.ran;
     rj["lookup"] = r.spec.lookup;
     if (!r.ran) {
@@ -320,35 +325,35 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
       rounds.push_back(rj);
       continue;
     }
-    rj["ranges"] = {{std::string(study::key_of(r.spec.x.param)), {r.x_values.front(), r.x_values.back(), r.x_values.size()}},
-                    {std::string(study::key_of(r.spec.y.param)), {r.y_values.front(), r.y_values.back(), r.y_values.size()}}};
-    for (const study::FixedValue& f : r.spec.fixed) rj["fixed"][std::string(study::key_of(f.param))] = f.value.value;
+    rj["ranges"] = {{study::key_of(result.config, r.spec.x.param), {r.x_values.front(), r.x_values.back(), r.x_values.size()}},
+                    {study::key_of(result.config, r.spec.y.param), {r.y_values.front(), r.y_values.back(), r.y_values.size()}}};
+    for (const study::FixedValue& f : r.spec.fixed) rj["fixed"][study::key_of(result.config, f.param)] = f.value.value;
     rj["criterion"] = {{"kind", std::string(study::to_string(r.spec.criterion.kind))},
                        {"value", r.spec.criterion.value},
                        {"statistic", std::string(study::to_string(r.spec.criterion.statistic))},
                        {"threshold_m", r.requirement.threshold_m}};
     if (r.spec.criterion.kind == study::Criterion::Kind::reduction_min) {
       rj["criterion"]["reference_rmse_m"] = r.requirement.reference_rmse_m;
-      rj["criterion"]["reference"] = values_json(r.reference_values);
+      rj["criterion"]["reference"] = values_json(r.reference_values, result.config);
       rj["criterion"]["reference_evaluated"] = r.reference_evaluated;
     }
     if (r.spec.criterion.kind == study::Criterion::Kind::rmse_of_round) rj["criterion"]["round"] = r.spec.criterion.round;
-    rj["chosen"] = r.requirement.chosen ? corner_json(*r.requirement.chosen, r) : nlohmann::json(nullptr);
+    rj["chosen"] = r.requirement.chosen ? corner_json(*r.requirement.chosen, r, result.config) : nlohmann::json(nullptr);
     rj["pareto"] = nlohmann::json::array();
-    for (const study::Corner& c : r.requirement.pareto) rj["pareto"].push_back(corner_json(c, r));
+    for (const study::Corner& c : r.requirement.pareto) rj["pareto"].push_back(corner_json(c, r, result.config));
     rj["frontier_file"] = "round-" + r.spec.name + "-frontier.csv";
     if (r.point.line >= 0) {
       const study::FrontierLine& l = r.frontier[static_cast<std::size_t>(r.point.line)];
-      rj["requirement_point"] = {{"values", values_json(r.point.values)},
+      rj["requirement_point"] = {{"values", values_json(r.point.values, result.config)},
                                  {"demand", r.point.demand},
-                                 {"line", {{"param", std::string(study::key_of(l.param))},
-                                           {"fixed_param", std::string(study::key_of(l.fixed_param))},
+                                 {"line", {{"param", study::key_of(result.config, l.param)},
+                                           {"fixed_param", study::key_of(result.config, l.fixed_param)},
                                            {"fixed_value", l.fixed_value},
                                            {"status", std::string(study::to_string(l.status))}}}};
     } else {
       rj["requirement_point"] = nullptr;
     }
-    rj["frontier"] = frontier_json(r);
+    rj["frontier"] = frontier_json(r, result.config);
     rounds.push_back(rj);
   }
   j["rounds"] = rounds;
@@ -390,10 +395,14 @@ void write_samples_csv(std::ostream& out, const study::StudyResult& result) {
   }
 }
 
-void write_round_csv(std::ostream& out, const study::RoundResult& round) {
-  out << "omega_n_hz,xi,ks,rho,rmse_m,rmse_max_m,rmse_p95_m,n_ok,n_failed,worst_ids\n";
+void write_round_csv(std::ostream& out, const study::RoundResult& round, const StudyConfig& config) {
+  // The four SEA columns, then one per swept key of the study (none for a study that sweeps no key).
+  out << "omega_n_hz,xi,ks,rho,";
+  for (const study::KeyParam& k : config.key_params) out << k.path << ',';
+  out << "rmse_m,rmse_max_m,rmse_p95_m,n_ok,n_failed,worst_ids\n";
+  const int columns = study::param_count(config);
   for (const study::GridPoint& g : round.grid) {
-    for (double v : g.values) out << num(v) << ',';
+    for (int k = 0; k < columns; ++k) out << num(g.values[static_cast<std::size_t>(k)]) << ',';
     out << num(g.rmse_m) << ',' << num(g.rmse_max_m) << ',' << num(g.rmse_p95_m) << ',' << g.n_ok << ',' << g.n_failed
         << ',';
     for (std::size_t k = 0; k < g.worst_ids.size(); ++k) out << (k ? " " : "") << g.worst_ids[k];
@@ -401,7 +410,7 @@ void write_round_csv(std::ostream& out, const study::RoundResult& round) {
   }
 }
 
-void write_frontier_csv(std::ostream& out, const study::RoundResult& round) {
+void write_frontier_csv(std::ostream& out, const study::RoundResult& round, const StudyConfig& config) {
   out << "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status,grid_holding,grid_failing,sign_changes,"
          "evaluations,converged,bootstrap_undetermined,failed_decided\n";
   const auto maybe = [](double v) { return std::isnan(v) ? std::string() : num(v); };
@@ -413,7 +422,7 @@ void write_frontier_csv(std::ostream& out, const study::RoundResult& round) {
       for (std::size_t k = 0; k < e.failed_ids.size(); ++k)
         flagged.append(k ? " " : "").append(std::to_string(e.failed_ids[k]));
     }
-    out << study::key_of(l.fixed_param) << ',' << num(l.fixed_value) << ',' << study::key_of(l.param) << ','
+    out << study::key_of(config, l.fixed_param) << ',' << num(l.fixed_value) << ',' << study::key_of(config, l.param) << ','
         << maybe(l.crossing) << ',' << maybe(l.ci95_lo) << ',' << maybe(l.ci95_hi) << ',' << study::to_string(l.status)
         << ',' << maybe(l.grid_holding) << ',' << maybe(l.grid_failing) << ',' << l.sign_changes << ','
         << l.refine_evaluations << ',' << (l.converged ? "true" : "false") << ',' << l.bootstrap_undetermined << ','
@@ -464,10 +473,10 @@ void write_results(const study::StudyResult& result, const std::filesystem::path
   for (const study::RoundResult& r : result.rounds) {
     if (!r.ran) continue;
     std::ostringstream round;
-    write_round_csv(round, r);
+    write_round_csv(round, r, result.config);
     write_file_atomically(dir / ("round-" + r.spec.name + ".csv"), round.str());
     std::ostringstream frontier;
-    write_frontier_csv(frontier, r);
+    write_frontier_csv(frontier, r, result.config);
     write_file_atomically(dir / ("round-" + r.spec.name + "-frontier.csv"), frontier.str());
   }
   write_file_atomically(dir / "requirements.json", requirements_json(result).dump(2) + "\n");
@@ -494,8 +503,8 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
       for (const auto& e : l.points) {
         if (!e.decided_by_failed) continue;
         if (flagged++ > 0) continue;
-        first_flagged.append(symbol(l.fixed_param)).append(" = ").append(num(l.fixed_value)).append(", ");
-        first_flagged.append(symbol(l.param)).append(" = ").append(num(e.value)).append(": samples");
+        first_flagged.append(symbol(result.config, l.fixed_param)).append(" = ").append(num(l.fixed_value)).append(", ");
+        first_flagged.append(symbol(result.config, l.param)).append(" = ").append(num(e.value)).append(": samples");
         for (int id : e.failed_ids) first_flagged.append(" ").append(std::to_string(id));
       }
     }

@@ -145,13 +145,15 @@ std::string studied_table(const ResultsData& data) {
                "SLIP " + tolerance(c.shooting.stance.tolerances) + "; ideal leg " + tolerance(c.leg.tolerances) +
                    "; SEA leg " + tolerance(c.leg.sea_tolerances)));
   for (const study::RoundSpec& r : c.rounds) {
-    std::string what = escape(std::string(study::key_of(r.x.param))) + " ∈ [" + escape(value_of(r.x.min)) + ", " +
-                       escape(value_of(r.x.max)) + "] × " + escape(std::string(study::key_of(r.y.param))) + " ∈ [" +
+    std::string fixed;
+    for (const study::FixedValue& f : r.fixed)
+      fixed.append(fixed.empty() ? "" : ", ").append(study::key_of(f.param)).append(" = ").append(value_of(f.value));
+    std::string what = escape(study::key_of(c, r.x.param)) + " ∈ [" + escape(value_of(r.x.min)) + ", " +
+                       escape(value_of(r.x.max)) + "] × " + escape(study::key_of(c, r.y.param)) + " ∈ [" +
                        escape(value_of(r.y.min)) + ", " + escape(value_of(r.y.max)) + "], " +
-                       std::to_string(r.x.points) + " × " + std::to_string(r.y.points) + " points; fixed " +
-                       escape(std::string(study::key_of(r.fixed[0].param))) + " = " + escape(value_of(r.fixed[0].value)) +
-                       ", " + escape(std::string(study::key_of(r.fixed[1].param))) + " = " +
-                       escape(value_of(r.fixed[1].value)) + "; criterion: " + escape(criterion_text(r.criterion)) +
+                       std::to_string(r.x.points) + " × " + std::to_string(r.y.points) + " points" +
+                       (fixed.empty() ? "" : "; fixed " + escape(fixed)) + "; criterion: " +
+                       escape(criterion_text(r.criterion)) +
                        (r.lookup ? "; a lookup (maps the trade-off, sets no requirement)" : "");
     s.append(row("criteria", "rounds", "round " + r.name, what));
   }
@@ -161,6 +163,9 @@ std::string studied_table(const ResultsData& data) {
     demanding.append(symbol(std::string(study::key_of(p)))).append(" ");
     demanding.append(c.demanding[static_cast<int>(p)] == study::Demanding::higher ? "higher" : "lower");
   }
+  for (std::size_t k = 0; k < c.key_params.size(); ++k)  // the swept keys'
+    demanding.append(", ").append(c.key_params[k].path).append(" ").append(
+        c.key_params[k].demanding == study::Demanding::higher ? "higher" : "lower");
   s.append(row("criteria", "requirements", "harder to build when", escape(demanding)));
   return s.append("</tbody></table></section>");
 }

@@ -58,6 +58,13 @@ bool same_values(const std::vector<double>& a, const std::vector<double>& b) {
   return true;
 }
 
+bool same_fixed(const std::vector<FixedValue>& a, const std::vector<FixedValue>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k].param != b[k].param || a[k].value.value != b[k].value.value) return false;
+  return true;
+}
+
 void compare_round(const RoundResult& a, const RoundResult& ref, const std::vector<int>& ids, ResultChanges& c) {
   if (a.ran != ref.ran || a.point.line != ref.point.line || a.frontier.size() != ref.frontier.size()) {
     c.same_requirements = false;
@@ -71,8 +78,7 @@ void compare_round(const RoundResult& a, const RoundResult& ref, const std::vect
   // A round whose grid comes from an earlier round's refined crossing sits at slightly different points in
   // the two runs: its per-sample RMSEs are not comparable (its crossings are).
   if (a.grid.size() != ref.grid.size() || !same_values(a.x_values, ref.x_values) ||
-      !same_values(a.y_values, ref.y_values) || a.spec.fixed[0].value.value != ref.spec.fixed[0].value.value ||
-      a.spec.fixed[1].value.value != ref.spec.fixed[1].value.value) {
+      !same_values(a.y_values, ref.y_values) || !same_fixed(a.spec.fixed, ref.spec.fixed)) {
     return;
   }
   for (std::size_t p = 0; p < a.grid.size(); ++p) {

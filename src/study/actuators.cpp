@@ -58,14 +58,20 @@ sim::ActuatorSet build_set(const ActuatorTables& tables, const sim::ControllerSa
 
 }  // namespace
 
-std::uint64_t point_noise_key(const std::array<double, 4>& sea) {
+std::uint64_t point_noise_key(const PointValues& values, int count) {
   std::uint64_t key = 0;
-  for (double v : sea) {  // the point's values, bit for bit
+  for (int k = 0; k < count; ++k) {  // the point's values, bit for bit
     std::uint64_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
+    std::memcpy(&bits, &values[static_cast<std::size_t>(k)], sizeof bits);
     key = actuator::splitmix64(key ^ bits);
   }
   return key;
+}
+
+StudyConfig with_keys_at(const StudyConfig& config, const PointValues& values) {
+  StudyConfig applied = config;
+  for (std::size_t k = 0; k < config.key_params.size(); ++k) config.key_params[k].set(applied, values[4 + k]);
+  return applied;
 }
 
 ActuatorTables::ActuatorTables() {
@@ -88,17 +94,31 @@ sim::ActuatorSet actuators_at(const StudyConfig& config, const std::array<double
   return build_set(config.actuators, config.controller_sampling, config.sea_initial, &sea, context);
 }
 
+sim::ActuatorSet actuators_at_point(const StudyConfig& config, const PointValues& values, const std::string& context) {
+  const std::array<double, 4> sea{values[0], values[1], values[2], values[3]};
+  if (config.key_params.empty()) return actuators_at(config, sea, context);
+  return actuators_at(with_keys_at(config, values), sea, context);
+}
+
 sim::ActuatorSet fixed_actuators(const ActuatorTables& tables, const sim::ControllerSampling& controller,
                                  actuator::SeaInitial initial) {
   return build_set(tables, controller, initial, nullptr, "actuator");
 }
 
-PointTrials::PointTrials(const StudyConfig& config, const std::array<double, 4>& sea, const std::string& context)
-    : config_(config), paper_like_(paper_like(config.actuators, config.controller_sampling)) {
-  set_ = actuators_at(config, sea, context);
+PointTrials::PointTrials(const StudyConfig& config, const PointValues& values, const std::string& context)
+    : config_(config) {
+  const std::array<double, 4> sea{values[0], values[1], values[2], values[3]};
+  if (config.key_params.empty()) {
+    paper_like_ = paper_like(config.actuators, config.controller_sampling);
+    set_ = actuators_at(config, sea, context);
+  } else {  // the swept keys' values, applied once for every trial of the point
+    const StudyConfig applied = with_keys_at(config, values);
+    paper_like_ = paper_like(applied.actuators, applied.controller_sampling);
+    set_ = actuators_at(applied, sea, context);
+  }
   sea_ = {set_.joints[0].parametric.sea, set_.joints[1].parametric.sea, config.sea_initial,
           config.ideal_actuators_in_rounds};
-  point_hash_ = point_noise_key(sea);
+  point_hash_ = point_noise_key(values, param_count(config));
 }
 
 PointTrials::Outcome PointTrials::run(int sample_id, const slip::SlipParams& params, const slip::SlipRecord& record,

@@ -33,7 +33,7 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
     return criterion.value;
   }
   // reduction_min (the first round cannot refer to an earlier one): the reference at the least demanding corner.
-  std::array<double, 4> v{};
+  PointValues v = point_values(config, {});
   v[static_cast<int>(round.x.param)] = least_demanding_end(round.x, config.demanding[static_cast<int>(round.x.param)]);
   v[static_cast<int>(round.y.param)] = least_demanding_end(round.y, config.demanding[static_cast<int>(round.y.param)]);
   for (const FixedValue& f : round.fixed) v[static_cast<int>(f.param)] = f.value.value;

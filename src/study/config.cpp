@@ -1,5 +1,6 @@
 #include "seareq/study/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -21,6 +22,35 @@ std::optional<SeaParam> parse_sea_param(std::string_view key) {
   for (SeaParam p : kSeaParams)
     if (key_of(p) == key) return p;
   return std::nullopt;
+}
+
+std::string key_of(const StudyConfig& config, RoundParam p) {
+  if (p.is_sea()) return std::string(key_of(p.sea()));
+  return config.key_params.at(static_cast<std::size_t>(p.index - 4)).path;
+}
+
+std::string unit_of(const StudyConfig& config, RoundParam p) {
+  if (!p.is_sea()) return config.key_params.at(static_cast<std::size_t>(p.index - 4)).unit;
+  switch (p.sea()) {
+    case SeaParam::omega_n: return "Hz";
+    case SeaParam::xi: return "";
+    case SeaParam::ks: return "N·m/rad";
+    case SeaParam::rho: return "1/s";
+  }
+  return "";
+}
+
+PointValues point_values(const StudyConfig& config, const std::array<double, 4>& sea) {
+  PointValues v{};
+  std::copy(sea.begin(), sea.end(), v.begin());
+  for (std::size_t k = 0; k < config.key_params.size(); ++k) v[4 + k] = config.key_params[k].get(config);
+  return v;
+}
+
+bool is_design_round(const StudyConfig& config, const RoundSpec& round) {
+  for (const Axis* a : {&round.x, &round.y})
+    if (!a->param.is_sea() && config.key_params.at(static_cast<std::size_t>(a->param.index - 4)).robot) return true;
+  return false;
 }
 
 std::string_view to_string(Criterion::Kind kind) {
@@ -104,8 +134,19 @@ void validate_rounds(const StudyConfig& config) {
     const std::string key = "rounds[" + std::to_string(r) + "]";
     if (round.name.empty()) throw InputError(key + ".name", "\"\"", "a non-empty round name");
     if (earlier.contains(round.name)) throw InputError(key + ".name", round.name, "a name no other round has");
-    std::set<SeaParam> seen{round.x.param, round.y.param, round.fixed[0].param, round.fixed[1].param};
-    if (seen.size() != 4) throw InputError(key + ".fixed", round.name, "two swept and two fixed parameters, all different");
+    for (const Axis* a : {&round.x, &round.y}) {
+      if (a->param.index < 0 || a->param.index >= param_count(config))
+        throw InputError(key + "." + (a == &round.x ? "x" : "y") + ".param", std::to_string(a->param.index),
+                         "a SEA parameter or a key of config.key_params");
+    }
+    if (round.x.param == round.y.param)
+      throw InputError(key + ".y.param", key_of(config, round.y.param), "a parameter other than x's");
+    // Every SEA parameter is swept or fixed, once.
+    std::set<RoundParam> seen{round.x.param, round.y.param};
+    std::size_t sea_swept = round.x.param.is_sea() + round.y.param.is_sea();
+    for (const FixedValue& f : round.fixed) seen.insert(f.param);
+    if (seen.size() != 2 + round.fixed.size() || sea_swept + round.fixed.size() != 4)
+      throw InputError(key + ".fixed", round.name, "the SEA parameters not swept, each once");
     auto check_source = [&](const ValueSource& s, const std::string& what) {
       if (!s.from_round.empty() && !earlier.contains(s.from_round))
         throw InputError(key + "." + what, s.from_round, "the name of an earlier round");
@@ -129,10 +170,10 @@ void validate_rounds(const StudyConfig& config) {
       if (!v) continue;
       if (round.criterion.kind != Criterion::Kind::reduction_min)
         throw InputError(key + ".criterion.reference", std::string(key_of(p)), "a reference only with reduction_min");
-      if (p != round.x.param && p != round.y.param)
+      if (RoundParam(p) != round.x.param && RoundParam(p) != round.y.param)
         throw InputError(key + ".criterion.reference." + std::string(key_of(p)), format_number(*v),
-                         "a value of a swept parameter (" + std::string(key_of(round.x.param)) + " or " +
-                             std::string(key_of(round.y.param)) + ")");
+                         "a value of a swept parameter (" + key_of(config, round.x.param) + " or " +
+                             key_of(config, round.y.param) + ")");
       if (!std::isfinite(*v) || *v < 0.0 || (p == SeaParam::omega_n && *v <= 0.0) || (p == SeaParam::xi && *v <= 0.0))
         throw InputError(key + ".criterion.reference." + std::string(key_of(p)), format_number(*v),
                          "a valid SEA parameter value");

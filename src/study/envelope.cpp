@@ -14,12 +14,12 @@ std::optional<RequirementEnvelope> requirement_envelope(const StudyResult& resul
   RequirementEnvelope out;
   out.at = round->point.values;
   out.round = round->spec.name;
-  const sim::ActuatorSet set = actuators_at(config, out.at);
+  const sim::ActuatorSet set = actuators_at_point(config, out.at);
   for (int j = 0; j < 3; ++j) {
     out.models[j] = set.joints[j].model;
     out.limits[j] = set.joints[j].limits();
   }
-  const actuator::NoiseKey key{static_cast<std::uint64_t>(config.sampling.seed), 0, point_noise_key(out.at)};
+  const actuator::NoiseKey key{static_cast<std::uint64_t>(config.sampling.seed), 0, point_noise_key(out.at, param_count(config))};
   std::vector<const SampleOutcome*> ok;
   for (const SampleOutcome& o : result.outcomes)
     if (o.slip.status == slip::SlipStatus::ok && o.leg.status == sim::LegStatus::ok) ok.push_back(&o);

@@ -112,11 +112,11 @@ Crossing refine_crossing(const std::function<double(double)>& statistic_at, doub
   return c;
 }
 
-RequirementPoint choose_requirement_point(const std::vector<FrontierLine>& lines, SeaParam x, double x_lo,
-                                          double x_hi, SeaParam y, double y_lo, double y_hi,
-                                          const std::array<double, 4>& fixed,
-                                          const std::array<Demanding, 4>& demanding) {
-  const auto demand = [&](SeaParam p, double v) {
+RequirementPoint choose_requirement_point(const std::vector<FrontierLine>& lines, RoundParam x, double x_lo,
+                                          double x_hi, RoundParam y, double y_lo, double y_hi,
+                                          const PointValues& fixed,
+                                          const std::array<Demanding, kMaxRoundParams>& demanding) {
+  const auto demand = [&](RoundParam p, double v) {
     const bool is_x = p == x;
     const double lo = is_x ? x_lo : y_lo, hi = is_x ? x_hi : y_hi;
     const double t = hi > lo ? (v - lo) / (hi - lo) : 0.0;
@@ -127,7 +127,7 @@ RequirementPoint choose_requirement_point(const std::vector<FrontierLine>& lines
   for (std::size_t l = 0; l < lines.size(); ++l) {
     const FrontierLine& line = lines[l];
     if (line.status == LineStatus::holds_nowhere) continue;
-    std::array<double, 4> v = fixed;
+    PointValues v = fixed;
     v[static_cast<int>(line.param)] = line.crossing;
     v[static_cast<int>(line.fixed_param)] = line.fixed_value;
     const double d = demand(x, v[static_cast<int>(x)]) + demand(y, v[static_cast<int>(y)]);
@@ -141,7 +141,7 @@ RequirementPoint choose_requirement_point(const std::vector<FrontierLine>& lines
   }
   if (best.line < 0) return best;
   // The most demanding crossing over every line along the same parameter.
-  const SeaParam p = lines[static_cast<std::size_t>(best.line)].param;
+  const RoundParam p = lines[static_cast<std::size_t>(best.line)].param;
   std::optional<double> any;
   bool all_bounded = true;
   for (const FrontierLine& line : lines) {

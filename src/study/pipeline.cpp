@@ -39,7 +39,7 @@ void parallel_indexed(const std::string& stage, long n, const RunOptions& option
 
 double value_in_si(SeaParam p, double v) { return p == SeaParam::omega_n ? hz_to_rad_s(v) : v; }
 
-actuator::SeaParams sea_params(const std::array<double, 4>& v) {
+actuator::SeaParams sea_params(const PointValues& v) {
   return {value_in_si(SeaParam::omega_n, v[0]), v[1], v[2], v[3]};
 }
 
@@ -65,14 +65,15 @@ const RoundResult* find_round(const std::vector<RoundResult>& done, const std::s
 }
 
 // Fills in the values a round takes from earlier rounds; returns the reason if one has no requirement.
-std::string resolve(RoundSpec& spec, const std::vector<RoundResult>& done, const std::array<Demanding, 4>& demanding) {
+std::string resolve(RoundSpec& spec, const std::vector<RoundResult>& done, const StudyConfig& config) {
+  const auto& demanding = config.demanding;
   std::string missing;
-  auto fill = [&](ValueSource& s, SeaParam p, ValueUse use) {
+  auto fill = [&](ValueSource& s, RoundParam p, ValueUse use) {
     if (s.from_round.empty()) return;
     const RoundResult* r = find_round(done, s.from_round);
     const auto v = r ? round_value(*r, p, use) : std::nullopt;
     if (v) s.value = *v;
-    else if (missing.empty()) missing = "round " + s.from_round + " set no requirement on " + std::string(key_of(p));
+    else if (missing.empty()) missing = "round " + s.from_round + " set no requirement on " + key_of(config, p);
   };
   for (Axis* axis : {&spec.x, &spec.y}) {
     const bool higher = demanding[static_cast<int>(axis->param)] == Demanding::higher;
@@ -86,9 +87,9 @@ std::string resolve(RoundSpec& spec, const std::vector<RoundResult>& done, const
     else if (missing.empty()) missing = "round " + spec.criterion.round + " did not run, so it has no threshold";
   }
   if (missing.empty() && !(spec.x.min.value < spec.x.max.value))
-    missing = "its " + std::string(key_of(spec.x.param)) + " range from earlier rounds is empty";
+    missing = "its " + key_of(config, spec.x.param) + " range from earlier rounds is empty";
   if (missing.empty() && !(spec.y.min.value < spec.y.max.value))
-    missing = "its " + std::string(key_of(spec.y.param)) + " range from earlier rounds is empty";
+    missing = "its " + key_of(config, spec.y.param) + " range from earlier rounds is empty";
   return missing;
 }
 
@@ -100,7 +101,9 @@ struct EvaluatedPoint {
   std::vector<double> per_sample_rmse_m;
   std::vector<int> failed_ids;
 };
-using EvaluationCache = std::map<std::array<double, 4>, EvaluatedPoint>;
+// Keyed by every round parameter's value (the swept keys' too): a point's actuators and noise depend on
+// the config and these values alone, so a stored point is never reused for another actuator or controller.
+using EvaluationCache = std::map<PointValues, EvaluatedPoint>;
 
 // Runs every stage-3 ok sample's SEA trial at one point (in parallel, written by index), or takes the point
 // from the cache.
@@ -110,7 +113,7 @@ class PointEvaluator {
                  const EvaluationCache& cache)
       : config_(config), outcomes_(outcomes), ok_(ok), cache_(cache) {}
 
-  LineEvaluation operator()(const std::array<double, 4>& values) const {
+  LineEvaluation operator()(const PointValues& values) const {
     const std::size_t m = ok_.size();
     LineEvaluation e;
     if (const auto known = cache_.find(values); known != cache_.end()) {
@@ -194,9 +197,10 @@ std::vector<FrontierLine> grid_lines(const RoundResult& round) {
   return lines;
 }
 
-std::array<double, 4> values_on(const RoundResult& round, const FrontierLine& line, double v) {
-  std::array<double, 4> values{};
-  for (const FixedValue& f : round.spec.fixed) values[static_cast<int>(f.param)] = f.value.value;
+// A point on a line: the round's grid point values (its fixed values, the keys it does not sweep) with the
+// line's two swept values.
+PointValues values_on(const RoundResult& round, const FrontierLine& line, double v) {
+  PointValues values = round.grid.front().values;
   values[static_cast<int>(line.fixed_param)] = line.fixed_value;
   values[static_cast<int>(line.param)] = v;
   return values;
@@ -221,11 +225,11 @@ void remember(EvaluationCache& cache, const RoundResult& round) {
 std::vector<LineEvaluation> known_on(const EvaluationCache& cache, const RoundResult& round, const FrontierLine& line,
                                      double lo, double hi, Statistic statistic) {
   std::vector<LineEvaluation> out;
-  const std::array<double, 4> on = values_on(round, line, 0.0);
+  const PointValues on = values_on(round, line, 0.0);
   const int p = static_cast<int>(line.param);
   for (const auto& [values, point] : cache) {
     bool same_line = true;
-    for (int k = 0; k < 4; ++k) same_line = same_line && (k == p || values[k] == on[k]);
+    for (int k = 0; k < kMaxRoundParams; ++k) same_line = same_line && (k == p || values[k] == on[k]);
     if (!same_line || !(values[p] > std::min(lo, hi) && values[p] < std::max(lo, hi))) continue;
     LineEvaluation e;
     e.value = values[p];
@@ -327,8 +331,7 @@ void set_reference(RoundResult& round, const std::vector<RoundResult>& done, con
   };
   const bool explicit_reference = std::any_of(c.reference.begin(), c.reference.end(), [](auto v) { return v.has_value(); });
   if (explicit_reference) {
-    std::array<double, 4> v{};
-    for (const FixedValue& f : round.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
+    PointValues v = round.grid.front().values;
     v[static_cast<int>(round.spec.x.param)] = round.x_values[least(round.spec.x, round.x_values)];
     v[static_cast<int>(round.spec.y.param)] = round.y_values[least(round.spec.y, round.y_values)];
     for (SeaParam p : kSeaParams)
@@ -353,7 +356,7 @@ void set_reference(RoundResult& round, const std::vector<RoundResult>& done, con
 
 }  // namespace
 
-std::optional<double> round_value(const RoundResult& round, SeaParam param, ValueUse use) {
+std::optional<double> round_value(const RoundResult& round, RoundParam param, ValueUse use) {
   if (!round.ran || round.point.line < 0) return std::nullopt;
   const FrontierLine& line = round.frontier[static_cast<std::size_t>(round.point.line)];
   if (line.param == param && use != ValueUse::fixed && line.refined())
@@ -361,7 +364,7 @@ std::optional<double> round_value(const RoundResult& round, SeaParam param, Valu
   return round.point.values[static_cast<int>(param)];
 }
 
-const RoundResult* requirement_round(const StudyResult& result, SeaParam param) {
+const RoundResult* requirement_round(const StudyResult& result, RoundParam param) {
   for (auto r = result.rounds.rbegin(); r != result.rounds.rend(); ++r) {
     if (r->spec.lookup || !r->ran || r->point.line < 0) continue;
     if (r->spec.x.param == param || r->spec.y.param == param) return &*r;
@@ -460,17 +463,22 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
   const Resamples resamples =
       draw_resamples(resample_count, static_cast<int>(m), bootstrap_seed(config));
 
+  const PointValues base = point_values(config, {});  // the swept keys at the config's values
+
   // Stage 4 and 5: the rounds, in order, each resolved against the ones before.
   for (std::size_t index = 0; index < config.rounds.size(); ++index) {
     const RoundSpec& spec = config.rounds[index];
     RoundResult round;
     round.spec = spec;
     round.skipped_because =
-        ok.empty() ? "no sample is ok at the ideal-leg stage" : resolve(round.spec, result.rounds, config.demanding);
+        ok.empty() ? "no sample is ok at the ideal-leg stage" : resolve(round.spec, result.rounds, config);
     if (!round.skipped_because.empty()) {
       result.rounds.push_back(std::move(round));
       continue;
     }
+    if (is_design_round(config, round.spec))
+      throw InputError("rounds." + spec.name + ".x.param", key_of(config, round.spec.x.param),
+                       "a SEA parameter or an actuator or controller key (leg-design rounds are not run yet)");
     StageClock round_clock("round " + spec.name);
     round.ran = true;
     round.x_values = axis_values(round.spec.x);
@@ -479,6 +487,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     round.grid.resize(points);
     for (std::size_t p = 0; p < points; ++p) {
       auto& v = round.grid[p].values;
+      v = base;
       v[static_cast<int>(round.spec.x.param)] = round.x_values[p / ny];
       v[static_cast<int>(round.spec.y.param)] = round.y_values[p % ny];
       for (const FixedValue& f : round.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
@@ -548,8 +557,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       remember(cache, round);
       for (FrontierLine& line : round.frontier)
         for (LineEvaluation& e : line.points) flag_failed(e, criterion.statistic, threshold, ok_ids);
-      std::array<double, 4> fixed{};
-      for (const FixedValue& f : round.spec.fixed) fixed[static_cast<int>(f.param)] = f.value.value;
+      const PointValues& fixed = round.grid.front().values;  // the fixed values and the keys not swept
       round.point = choose_requirement_point(round.frontier, round.spec.x.param, round.x_values.front(),
                                              round.x_values.back(), round.spec.y.param, round.y_values.front(),
                                              round.y_values.back(), fixed, config.demanding);

@@ -102,11 +102,12 @@ TEST(Frontier, TheRequirementPointIsTheLeastDemandingPointOfTheFrontier) {
                                   line(SeaParam::omega_n, SeaParam::xi, 1.0, LineStatus::crossed, 46.0),
                                   line(SeaParam::xi, SeaParam::omega_n, 35, LineStatus::holds_nowhere, NAN),
                                   line(SeaParam::xi, SeaParam::omega_n, 47.5, LineStatus::holds_everywhere, 0.3)};
-  const std::array<Demanding, 4> d{Demanding::higher, Demanding::higher, Demanding::lower, Demanding::lower};
+  const std::array<Demanding, study::kMaxRoundParams> d{Demanding::higher, Demanding::higher, Demanding::lower,
+                                                        Demanding::lower};
   const RequirementPoint p =
       choose_requirement_point(lines, SeaParam::omega_n, 10, 60, SeaParam::xi, 0.3, 1.0, {0, 0, 100, 5}, d);
   ASSERT_EQ(p.line, 0);  // (46.5, 0.3): demand 0.73, against (46, 1): 0.72 + 1 and (47.5, 0.3): 0.75
-  EXPECT_EQ(p.values, (std::array<double, 4>{46.5, 0.3, 100, 5}));
+  EXPECT_EQ(p.values, (study::PointValues{46.5, 0.3, 100, 5}));
   EXPECT_NEAR(p.demand, 36.5 / 50, 1e-12);
   ASSERT_TRUE(p.bound_for_any);
   EXPECT_EQ(*p.bound_for_any, 46.5);  // the most demanding ωn crossing over every ξ line

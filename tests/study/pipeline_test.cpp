@@ -97,7 +97,7 @@ TEST(Pipeline, AnExplicitReferenceIsEvaluatedOffTheGrid) {
   c.rounds[0].criterion.reference = {12.0, std::nullopt, std::nullopt, std::nullopt};  // not a grid value
   const StudyResult off = run_study(c);
   EXPECT_TRUE(off.rounds[0].reference_evaluated);
-  EXPECT_EQ(off.rounds[0].reference_values, (std::array<double, 4>{12.0, 0.3, 100.0, 5.0}));
+  EXPECT_EQ(off.rounds[0].reference_values, (study::PointValues{12.0, 0.3, 100.0, 5.0}));
   // A faster reference actuator tracks better: a lower threshold.
   EXPECT_LT(off.rounds[0].requirement.threshold_m, base.rounds[0].requirement.threshold_m);
 }

@@ -13,7 +13,7 @@
 namespace seareq::study {
 namespace {
 
-actuator::SeaParams sea_of(const std::array<double, 4>& v) {  // (ωn [Hz], ξ, Ks, ρ) as in GridPoint::values
+actuator::SeaParams sea_of(const PointValues& v) {  // (ωn [Hz], ξ, Ks, ρ) as in GridPoint::values
   return {hz_to_rad_s(v[0]), v[1], v[2], v[3]};
 }
 
@@ -41,7 +41,7 @@ TEST(StudyStepBudget, FrontierRefinementRunsUnderTheSeaBudget) {
   ASSERT_NE(sample, free_run.outcomes.end());
   const RoundResult& round = free_run.rounds.at(0);
   ASSERT_TRUE(round.ran) << round.skipped_because;
-  const auto steps_at = [&](const std::array<double, 4>& v, const sim::LegSetup& leg) {
+  const auto steps_at = [&](const PointValues& v, const sim::LegSetup& leg) {
     const actuator::SeaParams sea = sea_of(v);
     return sim::run_sea_leg(leg, {sea, sea, config.sea_initial}, sample->params, sample->slip, sample->leg);
   };
@@ -60,7 +60,7 @@ TEST(StudyStepBudget, FrontierRefinementRunsUnderTheSeaBudget) {
   int failed = 0, ok = 0, refinement_points = 0;
   for (const FrontierLine& line : cut.frontier) {
     for (const LineEvaluation& e : line.points) {
-      std::array<double, 4> v{};
+      PointValues v{};
       for (const FixedValue& f : cut.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
       v[static_cast<int>(line.param)] = e.value;
       v[static_cast<int>(line.fixed_param)] = line.fixed_value;

@@ -99,6 +99,26 @@ struct RoundAxis {
 std::span<const RoundAxis> round_axes();
 const RoundAxis& round_axis(study::SeaParam param);
 
+// ---- Swept keys (issues 14 and 18, config_round_keys.cpp): the numeric keys a round may sweep besides the
+// four SEA parameters, by table path, with the way each is harder to build (the requirement a round derives
+// reads "≥" for higher, "≤" for lower). Actuator and controller keys are run at stage 4 like the SEA values;
+// robot keys change the leg, so a round sweeping one re-runs stages 2–3 at every point (a leg-design round).
+struct SweepableKey {
+  std::string_view table_path;  // "actuator.knee.peak_torque_nm", "robot.links[].length_m"
+  study::Demanding demanding;
+  bool robot;                   // a leg-design key
+  bool zero_is_none;            // 0 means "no limit" / "continuous": an axis must stay above 0
+  std::string_view why;         // why that way is harder (docs/config.md)
+};
+std::span<const SweepableKey> sweepable_keys();
+// The sweepable key of a concrete path ("actuator.knee.peak_torque_nm", "robot.links[1].length_m"), or nullptr.
+const SweepableKey* sweepable_key(std::string_view path);
+// The round parameter a key path stands for, resolved once: its table-array index and the key's accessors.
+// Throws InputError naming `where` when the path is not a sweepable key.
+study::KeyParam key_param_of(std::string_view path, const std::string& where);
+// What is wrong with `path` as a round axis ("" when it is a SEA parameter or a sweepable key).
+std::string check_round_param(std::string_view path);
+
 // The section headings of docs/config.md: a table path prefix ("robot", "[[rounds]]"), its title and the
 // prose that goes before (intro) and after (notes) its table of keys.
 struct ConfigSection {

@@ -19,7 +19,7 @@ namespace seareq::io {
 // The final requirement on one SEA parameter, from the latest non-lookup round that swept it and found a
 // requirement point (the least demanding point of its frontier, docs/method.md §6).
 struct ParameterRequirement {
-  study::SeaParam param = study::SeaParam::omega_n;
+  study::RoundParam param = study::SeaParam::omega_n;  // a SEA parameter or a swept key
   study::Demanding direction = study::Demanding::higher;
   double bound = 0.0;           // config units (Hz for ωn): the refined crossing, or the grid value of the point
   std::string round;
@@ -27,7 +27,7 @@ struct ParameterRequirement {
   double grid = 0.0;            // the grid value it came from (the bracket's holding side for a crossing)
   bool refined = false;         // a crossing refined on this parameter's line (else the line's grid value)
   bool edge = false;            // at the grid's least demanding end: no requirement within the range
-  std::array<double, 4> at{};   // the requirement point (this parameter's entry is `bound`)
+  study::PointValues at{};      // the requirement point (this parameter's entry is `bound`)
   std::optional<std::array<double, 2>> ci95;            // refined only, with the bootstrap on
   std::optional<std::array<double, 2>> bandwidth_ci95;  // ωn refined only
   std::optional<double> bound_for_any;  // refined only: the bound over every grid value of the other parameter
@@ -45,7 +45,7 @@ std::string requirement_statement(const study::StudyResult& result);
 std::string study_status(const study::StudyResult& result);
 
 // Per lookup round: "round IV: ωn ≥ 15.2 Hz [..] at Ks = 10 N·m/rad, ... (ξ = 0.3, ρ = 10 1/s)".
-std::string lookup_statement(const study::RoundResult& round, const std::array<study::Demanding, 4>& demanding);
+std::string lookup_statement(const study::RoundResult& round, const study::StudyConfig& config);
 
 // What the run found, exactly as `seareq run` prints it: "requirement: " + requirement_statement, then one
 // "lookup " + lookup_statement per lookup round, each line ending in '\n'. requirements.json keeps it as
@@ -54,7 +54,9 @@ std::string summary_statement(const study::StudyResult& result);
 
 nlohmann::json requirements_json(const study::StudyResult& result);
 void write_samples_csv(std::ostream& out, const study::StudyResult& result);
-void write_round_csv(std::ostream& out, const study::RoundResult& round);
+// round-<name>.csv: omega_n_hz,xi,ks,rho, one column per swept key of the study (its path), then the
+// statistics.
+void write_round_csv(std::ostream& out, const study::RoundResult& round, const study::StudyConfig& config);
 // round-<name>-frontier.csv, one row per grid line (lines along x at every y value, then along y at every x):
 //   fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status,grid_holding,grid_failing,sign_changes,
 //   evaluations,converged,bootstrap_undetermined,failed_decided
@@ -63,7 +65,7 @@ void write_round_csv(std::ostream& out, const study::RoundResult& round);
 // bootstrap interval of a refined crossing (else empty); grid_holding/grid_failing: the bracket's grid values;
 // evaluations: SEA points run to refine it; failed_decided: the line's points whose verdict failed SEA runs
 // decide, as "value:id id ..." joined by ";" (empty when none). Parameters in config units.
-void write_frontier_csv(std::ostream& out, const study::RoundResult& round);
+void write_frontier_csv(std::ostream& out, const study::RoundResult& round, const study::StudyConfig& config);
 
 // Writes every result file into dir (created if needed; `seareq run` passes its staging directory,
 // io/transaction.hpp).

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,8 @@
 namespace seareq::study {
 
 struct StudyConfig;
+inline constexpr int kPointValueCount = 12;  // kMaxRoundParams (config.hpp)
+using PointValues = std::array<double, kPointValueCount>;
 
 // One joint's table.
 struct ActuatorTable {
@@ -54,6 +57,9 @@ bool paper_like(const ActuatorTables& tables, const sim::ControllerSampling& con
 // validate (sim::ActuatorSet::validate).
 sim::ActuatorSet actuators_at(const StudyConfig& config, const std::array<double, 4>& sea,
                               const std::string& context = "actuator");
+// The same at a round point: its swept keys' values applied to a copy of the config first (once per point).
+sim::ActuatorSet actuators_at_point(const StudyConfig& config, const PointValues& values,
+                                    const std::string& context = "actuator");
 
 // The actuators of an actuator file or of a config's tables alone: every value must be set. Throws InputError
 // naming the first unset key ("actuator.knee.xi") or what does not validate.
@@ -67,7 +73,9 @@ sim::ActuatorSet fixed_actuators(const ActuatorTables& tables, const sim::Contro
 class PointTrials {
  public:
   // Throws InputError naming "<context>.<key>" for actuators that do not validate.
-  PointTrials(const StudyConfig& config, const std::array<double, 4>& sea, const std::string& context = "actuator");
+  // `values`: the point's values of every round parameter (the swept keys' applied to the actuators and
+  // controller once, here); the noise is keyed by all of them.
+  PointTrials(const StudyConfig& config, const PointValues& values, const std::string& context = "actuator");
   struct Outcome {
     sim::SeaStatus status;
     double rmse_m;
@@ -77,7 +85,7 @@ class PointTrials {
 
  private:
   const StudyConfig& config_;
-  bool paper_like_;
+  bool paper_like_ = true;
   sim::SeaConfig sea_{};
   sim::ActuatorSet set_{};
   std::uint64_t point_hash_ = 0;

@@ -3,6 +3,8 @@
 // (paper_study()). The io layer reads and writes it as TOML; this layer only runs it.
 
 #include <array>
+#include <compare>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,6 +27,43 @@ inline constexpr std::array<SeaParam, 4> kSeaParams{SeaParam::omega_n, SeaParam:
 std::string_view key_of(SeaParam p);  // "omega_n_hz", "xi", "ks", "rho"
 std::optional<SeaParam> parse_sea_param(std::string_view key);
 
+// Which way each parameter is harder to build (docs/method.md §6): ωn, ξ higher; Ks, ρ lower.
+enum class Demanding { higher, lower };
+std::string_view to_string(Demanding d);
+
+// ---- Round parameters (issues 14 and 18): what a round may sweep. ----
+// One of the four SEA parameters (index 0–3, in SeaParam order) or a numeric config key the study sweeps
+// (index 4 + k: StudyConfig::key_params[k], e.g. "actuator.knee.peak_torque_nm"). The SEA parameters are one
+// case of it: a SeaParam converts implicitly, and every point of a study carries the values of all of them.
+inline constexpr int kMaxKeyParams = 8;                     // distinct swept keys in one study, at most
+inline constexpr int kMaxRoundParams = 4 + kMaxKeyParams;
+struct RoundParam {
+  int index = 0;
+  constexpr RoundParam() = default;
+  constexpr RoundParam(SeaParam p) : index(static_cast<int>(p)) {}  // NOLINT: a SEA parameter is a round parameter
+  constexpr explicit RoundParam(int i) : index(i) {}
+  constexpr explicit operator int() const { return index; }
+  constexpr bool is_sea() const { return index < 4; }
+  constexpr SeaParam sea() const { return static_cast<SeaParam>(index); }  // only when is_sea()
+  friend constexpr auto operator<=>(RoundParam, RoundParam) = default;
+};
+
+// The values of every round parameter at one point: ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s], then the study's swept
+// keys in their own units (the config's value where the round does not sweep one); unused entries are 0.
+static_assert(kMaxRoundParams == kPointValueCount);  // PointValues is declared in actuators.hpp
+
+// A config key a round sweeps. The config loader (io) resolves the path once, into `get` and `set` on a
+// StudyConfig, so a point applies its values without string lookups. `robot` keys change the leg: stages 2–3
+// (Shooting K and the ideal leg) are run again for every point (a leg-design round, docs/method.md §6).
+struct KeyParam {
+  std::string path;    // as the config writes it: "actuator.knee.peak_torque_nm", "robot.links[1].length_m"
+  std::string unit;    // "N·m", "" for none
+  Demanding demanding{};
+  bool robot = false;
+  std::function<double(const StudyConfig&)> get;
+  std::function<void(StudyConfig&, double)> set;
+};
+
 // A number given literally or taken from an earlier round's requirement on the same parameter
 // (from_round non-empty; `value` is then filled in when that round has run). What an earlier round gives:
 //   - as a fixed value: its requirement point's value of the parameter (the refined crossing when the parameter
@@ -38,13 +77,13 @@ struct ValueSource {
 };
 
 struct Axis {
-  SeaParam param;
+  RoundParam param;
   ValueSource min, max;
   int points = 5;            // ≥ 2, uniformly spaced, both ends included
 };
 
 struct FixedValue {
-  SeaParam param;
+  SeaParam param;  // a key the round does not sweep keeps the config's value
   ValueSource value;
 };
 
@@ -74,7 +113,7 @@ std::string_view to_string(Criterion::Kind kind);
 struct RoundSpec {
   std::string name;
   Axis x, y;                       // the swept pair
-  std::array<FixedValue, 2> fixed; // the other two
+  std::vector<FixedValue> fixed;   // the SEA parameters not swept (two, three or all four)
   Criterion criterion;
   // A lookup round (config key rounds[].lookup) maps a trade-off (its frontier, e.g. ωn_min as a function of
   // Ks) and sets no final requirement: the study's requirement on a parameter comes from the latest non-lookup
@@ -82,9 +121,6 @@ struct RoundSpec {
   bool lookup = false;
 };
 
-// Which way each parameter is harder to build (docs/method.md §6): ωn, ξ higher; Ks, ρ lower.
-enum class Demanding { higher, lower };
-std::string_view to_string(Demanding d);
 
 // How frontiers are refined and their uncertainty estimated (docs/method.md §6); the [frontier] config keys.
 struct FrontierOptions {
@@ -118,10 +154,23 @@ struct StudyConfig {
   ActuatorTables actuators{};              // [actuator.*]: the SEA trials' actuators (actuators.hpp)
   sim::ControllerSampling controller_sampling{};  // [controller] rate_hz, delay_samples, sensors (0: continuous)
   std::vector<RoundSpec> rounds;
-  std::array<Demanding, 4> demanding{Demanding::higher, Demanding::higher, Demanding::lower, Demanding::lower};
+  std::vector<KeyParam> key_params;  // the keys the rounds sweep, in order of first use (RoundParam 4 + k)
+  // Per RoundParam index: the SEA parameters' directions, then each swept key's (KeyParam::demanding).
+  std::array<Demanding, kMaxRoundParams> demanding{Demanding::higher, Demanding::higher, Demanding::lower,
+                                                   Demanding::lower};
   FrontierOptions frontier{};
   std::string output_dir = "seareq-out/paper";
 };
+
+// The key a round parameter is written by: "omega_n_hz", …, or a swept key's path.
+std::string key_of(const StudyConfig& config, RoundParam p);
+std::string unit_of(const StudyConfig& config, RoundParam p);  // "Hz", "", "N·m/rad", "1/s" or the key's
+// The values of a point at the SEA values `sea`: the swept keys at the config's values.
+PointValues point_values(const StudyConfig& config, const std::array<double, 4>& sea);
+// Number of meaningful entries of a PointValues: 4 + key_params.size().
+inline int param_count(const StudyConfig& config) { return 4 + static_cast<int>(config.key_params.size()); }
+// True when a round sweeps a robot key (a leg-design round).
+bool is_design_round(const StudyConfig& config, const RoundSpec& round);
 
 // The paper's study (docs/method.md §5–6): Table 1 box, N = 300 IHS (seed 1, D = 5), rounds I–III, and the
 // lookup round IV (ωn × Ks at the required ξ and ρ, beyond the paper).

@@ -16,7 +16,7 @@
 namespace seareq::study {
 
 struct RequirementEnvelope {
-  std::array<double, 4> at{};            // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s]: the point run
+  PointValues at{};                      // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s], the swept keys: the point run
   std::string round;                     // the round whose requirement point it is
   ActuatorEnvelope envelope;             // per joint; an ideal joint's is 0
   std::array<sim::ActuatorModel, 3> models{};
@@ -24,9 +24,13 @@ struct RequirementEnvelope {
   int completed = 0;                     // gaits whose run completed (the envelope is over these)
 };
 
-// The grid-point part of the sensors' noise key of a study's trial at the Eq. 10 values `sea` (PointTrials): a hash
-// of their bits, so the same point draws the same noise whichever round or refinement runs it.
-std::uint64_t point_noise_key(const std::array<double, 4>& sea);
+// The grid-point part of the sensors' noise key of a study's trial at a point (PointTrials): a hash of the bits
+// of its first `count` values (param_count: the four Eq. 10 values, then the swept keys'), so the same point
+// draws the same noise whichever round or refinement runs it; a study that sweeps no key hashes the four alone.
+std::uint64_t point_noise_key(const PointValues& values, int count);
+
+// The config with the swept keys (StudyConfig::key_params) set to a point's values.
+StudyConfig with_keys_at(const StudyConfig& config, const PointValues& values);
 
 // nullopt when no round set a requirement, no gait is ok, or the rounds run ideal actuators ([sea]
 // ideal_actuators). The same for any thread count (the runs are written by index, reduced in id order).

@@ -98,8 +98,8 @@ struct LineEvaluation {
 };
 
 struct FrontierLine {
-  SeaParam param = SeaParam::omega_n;        // varies along the line
-  SeaParam fixed_param = SeaParam::xi;       // the other swept parameter, held at ...
+  RoundParam param = SeaParam::omega_n;      // varies along the line
+  RoundParam fixed_param = SeaParam::xi;     // the other swept parameter, held at ...
   double fixed_value = 0.0;                  // ... this grid value
   int fixed_index = 0;                       // its index on its axis
   LineStatus status = LineStatus::holds_nowhere;
@@ -117,7 +117,7 @@ struct FrontierLine {
 // The least demanding point of a round's frontier.
 struct RequirementPoint {
   int line = -1;                   // index into the round's frontier; -1: no line has a bound
-  std::array<double, 4> values{};  // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s]
+  PointValues values{};            // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s], then the swept keys
   double demand = 0.0;             // normalised demand sum in [0, 2]
   // The bound on the line's parameter that holds for every value of the other swept parameter on the grid:
   // the most demanding crossing over all lines along that parameter (empty when one of them has no bound).
@@ -126,10 +126,11 @@ struct RequirementPoint {
 
 // Chooses among the lines that have a bound (crossed*, holds_everywhere) the point (crossing, fixed value)
 // with the smallest normalised demand sum over the axes [x_lo, x_hi] × [y_lo, y_hi]; ties go to the smaller
-// demand along x, then to the earlier line. `fixed` holds the round's two fixed values (by SeaParam index).
-RequirementPoint choose_requirement_point(const std::vector<FrontierLine>& lines, SeaParam x, double x_lo,
-                                          double x_hi, SeaParam y, double y_lo, double y_hi,
-                                          const std::array<double, 4>& fixed,
-                                          const std::array<Demanding, 4>& demanding);
+// demand along x, then to the earlier line. `fixed` holds the values of the parameters not swept (by
+// RoundParam index).
+RequirementPoint choose_requirement_point(const std::vector<FrontierLine>& lines, RoundParam x, double x_lo,
+                                          double x_hi, RoundParam y, double y_lo, double y_hi,
+                                          const PointValues& fixed,
+                                          const std::array<Demanding, kMaxRoundParams>& demanding);
 
 }  // namespace seareq::study

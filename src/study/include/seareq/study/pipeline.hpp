@@ -31,7 +31,7 @@ struct SampleOutcome {
 
 // One grid point of a round, pooled over the samples that are ok at stage 3 (Eq. 11).
 struct GridPoint {
-  std::array<double, 4> values{};  // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s]
+  PointValues values{};            // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s], then the swept keys
   double rmse_m = 0.0;             // sqrt(mean over samples of the per-sample mean squared error)
   double rmse_max_m = 0.0;         // largest per-sample RMSE
   double rmse_p95_m = 0.0;         // 95th percentile of the per-sample RMSE (linear interpolation)
@@ -53,7 +53,7 @@ struct RoundResult {
   // criterion as a bound on the statistic, reference_rmse_m the reference point's statistic (relative only).
   RequirementResult requirement;
   // The relative criterion's reference point (also for criteria that copy it from an earlier round).
-  std::array<double, 4> reference_values{};
+  PointValues reference_values{};
   std::vector<double> reference_per_sample_rmse_m;
   bool reference_evaluated = false;  // true: its own SEA runs (not a grid point of this round)
   std::vector<FrontierLine> frontier;  // lines along x (one per y value), then along y (one per x value)
@@ -120,11 +120,11 @@ slip::SlipParams slip_params_of(const sampling::SampleSet& samples, int index, c
 // when it has none. As an axis end (least_demanding_end or !least_demanding_end), the parameter the point
 // bounds gives its bracket's grid value on that side instead (ValueSource).
 enum class ValueUse { fixed, least_demanding_end, most_demanding_end };
-std::optional<double> round_value(const RoundResult& round, SeaParam param, ValueUse use = ValueUse::fixed);
+std::optional<double> round_value(const RoundResult& round, RoundParam param, ValueUse use = ValueUse::fixed);
 
 // The round the final requirement on `param` comes from: the latest non-lookup round that ran, swept it and
 // found a requirement point; nullptr when none did.
-const RoundResult* requirement_round(const StudyResult& result, SeaParam param);
+const RoundResult* requirement_round(const StudyResult& result, RoundParam param);
 
 // Pooled statistics of per-sample RMSEs (Eq. 11): fills rmse, max, p95, worst ids of `point`.
 void pool_rmse(const std::vector<double>& per_sample_rmse, const std::vector<int>& ids, GridPoint& point);

@@ -1,0 +1,98 @@
+// Swept keys (issues 14 and 18): the numeric actuator, controller and robot keys a [[rounds]] axis may name
+// besides the four SEA parameters (`x = { param = "actuator.knee.peak_torque_nm", … }`). Each entry points
+// at a key of the one key table (config_keys*.cpp) for its type, unit, bounds and accessors; this table adds
+// only which way the key is harder to build and whether it changes the leg.
+#include <limits>
+#include <stdexcept>
+
+#include "config_detail.hpp"
+#include "config_keys.hpp"
+#include "seareq/core/error.hpp"
+
+namespace seareq::io {
+
+using study::Demanding;
+
+std::span<const SweepableKey> sweepable_keys() {
+  static const std::array<SweepableKey, 32> keys = [] {
+    std::array<SweepableKey, 32> k{};
+    std::size_t n = 0;
+    // One entry per joint table: the same key of [actuator.all], [actuator.ankle], [actuator.knee], [actuator.hip].
+    static const std::array<std::string, 4 * 6> paths = [] {
+      std::array<std::string, 24> out;
+      std::size_t m = 0;
+      for (const char* table : {"all", "ankle", "knee", "hip"})
+        for (const char* leaf : {"peak_torque_nm", "no_load_speed_rad_s", "max_deflection_rad", "rotor_inertia_kg_m2",
+                                 "rotor_damping_nms_per_rad", "derivative_filter_hz"})
+          out[m++] = std::string("actuator.") + table + "." + leaf;
+      return out;
+    }();
+    for (std::size_t j = 0; j < paths.size(); ++j) {
+      const std::size_t leaf = j % 6;
+      static constexpr std::array<SweepableKey, 6> kind{{
+          {"", Demanding::higher, false, true, "a stronger motor (0: no limit, the most capable, so an axis stays above 0)"},
+          {"", Demanding::higher, false, true, "a faster motor (0: no limit)"},
+          {"", Demanding::higher, false, true, "more spring travel (0: no limit)"},
+          {"", Demanding::lower, false, false, "a lighter rotor"},
+          {"", Demanding::lower, false, false, "less friction"},
+          {"", Demanding::higher, false, false, "a faster torque loop (a wider derivative filter)"},
+      }};
+      k[n] = kind[leaf];
+      k[n++].table_path = paths[j];
+    }
+    k[n++] = {"controller.rate_hz", Demanding::higher, false, true, "a faster controller (0: continuous, so an axis stays above 0)"};
+    k[n++] = {"controller.encoder_counts_per_rev", Demanding::higher, false, true, "a finer encoder (0: infinite)"};
+    k[n++] = {"controller.angle_noise_rad", Demanding::lower, false, false, "a quieter angle sensor"};
+    // Leg-design keys: no requirement is derived along them (a design round reports per point), so the
+    // direction only orders the report's axes.
+    k[n++] = {"robot.body_mass_kg", Demanding::higher, true, false, "leg design: the body the leg carries"};
+    k[n++] = {"robot.links[].length_m", Demanding::higher, true, false, "leg design: a segment's length"};
+    k[n++] = {"robot.links[].mass_kg", Demanding::higher, true, false, "leg design: a segment's mass"};
+    k[n++] = {"robot.min_fold_deg", Demanding::higher, true, false, "leg design: the fold margin of the posture rule"};
+    k[n++] = {"robot.ankle_knee_ratio", Demanding::higher, true, false, "leg design: the coupled posture rule's ratio"};
+    if (n != k.size()) throw std::logic_error("sweepable_keys: the table's size");
+    return k;
+  }();
+  return keys;
+}
+
+const SweepableKey* sweepable_key(std::string_view path) {
+  const std::string table = table_path_of(path);
+  for (const SweepableKey& k : sweepable_keys())
+    if (k.table_path == table) return &k;
+  return nullptr;
+}
+
+std::string check_round_param(std::string_view path) {
+  if (study::parse_sea_param(path)) return "";
+  if (sweepable_key(path) != nullptr) return "";
+  if (path.find('[') != std::string_view::npos && detail::normalize(path).second < 0)
+    return "unknown parameter " + detail::in_quotes(path) + " (a table-array index is a number: robot.links[1].length_m)";
+  return "unknown parameter " + detail::in_quotes(path);
+}
+
+study::KeyParam key_param_of(std::string_view path, const std::string& where) {
+  const SweepableKey* sweep = sweepable_key(path);
+  if (sweep == nullptr) throw InputError(where, std::string(path), "a SEA parameter or a sweepable key");
+  const ConfigKey* key = find_key(sweep->table_path);
+  if (key == nullptr || key->type != KeyType::number)
+    throw InputError(where, std::string(path), "a numeric key");
+  const int index = detail::normalize(path).second;
+  const double none = sweep->zero_is_none ? 0.0 : std::numeric_limits<double>::infinity();
+  study::KeyParam p;
+  p.path = std::string(path);
+  p.unit = std::string(key->unit);
+  p.demanding = sweep->demanding;
+  p.robot = sweep->robot;
+  // A key not written reads as its "none" (0: no limit; ∞: no filter), the value the model then runs with.
+  p.get = [key, index, none](const study::StudyConfig& c) {
+    const ConfigValue v = key->access.get(c, index);
+    if (const auto* d = std::get_if<double>(&v)) return *d;
+    if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+    return none;
+  };
+  p.set = [key, index](study::StudyConfig& c, double v) { key->access.set(c, index, ConfigValue{v}); };
+  return p;
+}
+
+}  // namespace seareq::io

@@ -1,0 +1,173 @@
+// Rounds that sweep actuator and controller keys (issue 18 item 1, issue 14 item 5): the key is read from the
+// config, applied at every point, cached by its value, refined and stated like a SEA parameter. Checked on a
+// small study against runs made directly (PointTrials at the same point, outside the pipeline), so the
+// frontier's crossing and the cache are compared with an independent computation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "seareq/core/error.hpp"
+#include "seareq/io/config.hpp"
+#include "seareq/io/config_schema.hpp"
+#include "seareq/io/results.hpp"
+#include "seareq/study/pipeline.hpp"
+
+namespace seareq::io {
+namespace {
+
+// 6 gaits of the paper's box, a parametric SEA at ankle and knee, and one round sweeping the knee's torque
+// limit (per-joint tables) against ωn at the paper's round I fixed values.
+std::string torque_study(const std::string& criterion, const std::string& torque_axis, const std::string& extra = "") {
+  return "[sampling]\nn = 6\n[frontier]\nbootstrap_resamples = 0\n"
+         "[actuator.ankle]\nmodel = \"parametric\"\n[actuator.knee]\nmodel = \"parametric\"\n" +
+         extra +
+         "[[rounds]]\nname = \"T\"\n"
+         "x = { param = \"actuator.knee.peak_torque_nm\", " + torque_axis + " }\n"
+         "y = { param = \"omega_n_hz\", min = 30.0, max = 60.0, points = 2 }\n"
+         "fixed = { xi = 0.7, ks = 100.0, rho = 5.0 }\n"
+         "criterion = " + criterion + "\n";
+}
+
+// The pooled RMSE (Eq. 11) at one point, run directly: the study's actuators with the knee's limit set.
+double pooled_rmse_at(const study::StudyResult& r, double torque_nm, double omega_n_hz) {
+  study::PointValues v = study::point_values(r.config, {omega_n_hz, 0.7, 100.0, 5.0});
+  v[4] = torque_nm;
+  const study::PointTrials trials(r.config, v);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < r.outcomes.size(); ++k) {
+    const study::SampleOutcome& o = r.outcomes[k];
+    if (o.slip.status != slip::SlipStatus::ok || o.leg.status != sim::LegStatus::ok) continue;
+    const double e = trials.run(o.id, o.params, o.slip, o.leg).rmse_m;
+    sum += e * e;
+  }
+  return std::sqrt(sum / static_cast<double>(r.ok_ids.size()));
+}
+
+TEST(RoundKeys, TheKeyIsResolvedOnceWithItsDirectionAndUnit) {
+  const study::StudyConfig c =
+      load_config_text(torque_study("{ kind = \"rmse_m\", value = 0.01 }", "min = 1.0, max = 30.0, points = 3"), "t.toml");
+  ASSERT_EQ(c.key_params.size(), 1u);
+  EXPECT_EQ(c.key_params[0].path, "actuator.knee.peak_torque_nm");
+  EXPECT_EQ(c.key_params[0].unit, "N·m");
+  EXPECT_EQ(c.key_params[0].demanding, study::Demanding::higher);  // a stronger motor is harder to build
+  EXPECT_EQ(c.rounds[0].x.param, study::RoundParam(4));
+  EXPECT_EQ(c.rounds[0].fixed.size(), 3u);  // ξ, Ks, ρ: the SEA parameters not swept
+  // The written config reads back the same round.
+  const study::StudyConfig again = load_config_text(to_toml(c), "again.toml");
+  EXPECT_EQ(to_toml(again), to_toml(c));
+  EXPECT_EQ(again.key_params.size(), 1u);
+}
+
+TEST(RoundKeys, BadKeyAxesAreRejectedWithTheKeyNamed) {
+  const auto message = [](const std::string& text) {
+    try {
+      load_config_text(text, "t.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string text = torque_study("{ kind = \"rmse_m\", value = 0.01 }", "min = 1.0, max = 30.0, points = 3");
+  const auto swap = [](std::string s, const std::string& a, const std::string& b) {
+    return s.replace(s.find(a), a.size(), b);
+  };
+  EXPECT_NE(message(swap(text, "actuator.knee.peak_torque_nm", "actuator.knee.nope")).find("rounds[0].x.param"),
+            std::string::npos);
+  EXPECT_NE(message(swap(text, "actuator.knee.peak_torque_nm", "actuator.knee.nope")).find("unknown parameter"),
+            std::string::npos);
+  // A joint table the config does not give: [actuator.all] stands for the knee here.
+  const std::string all = swap(text, "[actuator.ankle]\nmodel = \"parametric\"\n[actuator.knee]", "[actuator.all]");
+  EXPECT_NE(message(all).find("has no [actuator.knee] table"), std::string::npos) << message(all);
+  // 0 means "no limit", the most capable: an axis stays above it.
+  EXPECT_NE(message(swap(text, "min = 1.0", "min = 0.0")).find("rounds[0].x.min"), std::string::npos);
+  // Three SEA parameters are fixed when one is swept with a key.
+  EXPECT_NE(message(swap(text, "fixed = { xi = 0.7, ks = 100.0, rho = 5.0 }", "fixed = { xi = 0.7, ks = 100.0 }"))
+                .find("exactly the 3 SEA parameters not swept"),
+            std::string::npos);
+}
+
+TEST(RoundKeys, ATorqueLimitFarAboveThePeaksChangesNoRmseBitForBit) {
+  // 10⁴ N·m against ideal peaks of a few tens: the limited trial is the unlimited one.
+  const study::StudyConfig c = load_config_text(
+      torque_study("{ kind = \"rmse_m\", value = 0.5 }", "min = 5000.0, max = 10000.0, points = 2"), "t.toml");
+  const study::StudyResult r = study::run_study(c);
+  ASSERT_TRUE(r.rounds[0].ran);
+  ASSERT_FALSE(r.ok_ids.empty());
+  for (const study::GridPoint& g : r.rounds[0].grid) {
+    // The same point with no limit (the config's own value, 0: the paper's run_sea_leg path).
+    const study::PointTrials unlimited(c, study::point_values(c, {g.values[0], g.values[1], g.values[2], g.values[3]}));
+    std::size_t s = 0;
+    for (const study::SampleOutcome& o : r.outcomes) {
+      if (o.slip.status != slip::SlipStatus::ok || o.leg.status != sim::LegStatus::ok) continue;
+      EXPECT_EQ(g.per_sample_rmse_m[s++], unlimited.run(o.id, o.params, o.slip, o.leg).rmse_m)
+          << "torque " << g.values[4] << " N·m, ωn " << g.values[0] << " Hz, sample " << o.id;
+    }
+  }
+}
+
+TEST(RoundKeys, TheTorqueCrossingAgreesWithAFineScanRunDirectly) {
+  const std::string axis = "min = 2.0, max = 40.0, points = 3";
+  // The threshold halfway (geometrically) between the ωn = 60 Hz line's ends, so the line crosses.
+  const study::StudyResult probe =
+      study::run_study(load_config_text(torque_study("{ kind = \"rmse_m\", value = 0.5 }", axis), "t.toml"));
+  const double weak = pooled_rmse_at(probe, 2.0, 60.0), strong = pooled_rmse_at(probe, 40.0, 60.0);
+  ASSERT_GT(weak, 1.5 * strong) << "a 2 N·m knee must track worse than a 40 N·m one";
+  const double threshold = std::sqrt(weak * strong);
+  char criterion[96];
+  std::snprintf(criterion, sizeof criterion, "{ kind = \"rmse_m\", value = %.17g }", threshold);
+  const study::StudyConfig c =
+      load_config_text(torque_study(criterion, axis), "t.toml");
+  const study::StudyResult r = study::run_study(c);
+  const study::RoundResult& round = r.rounds[0];
+  const study::FrontierLine* line = nullptr;
+  for (const study::FrontierLine& l : round.frontier)
+    if (l.param == study::RoundParam(4) && l.fixed_value == 60.0) line = &l;
+  ASSERT_NE(line, nullptr);
+  ASSERT_TRUE(line->refined()) << study::to_string(line->status);
+  // A scan of 0.25 N·m steps over the bracket, each point run directly: the last step that fails and the
+  // first that holds enclose the refined crossing (the pooled RMSE falls as the limit rises here).
+  double fail = line->grid_failing, hold = line->grid_holding;
+  for (double t = line->grid_failing; t <= line->grid_holding; t += 0.25) {
+    if (pooled_rmse_at(r, t, 60.0) <= threshold) {
+      hold = t;
+      break;
+    }
+    fail = t;
+  }
+  EXPECT_GE(line->crossing, fail);
+  EXPECT_LE(line->crossing, hold);
+  // The statement and requirements.json read it as a requirement "≥" in the key's unit.
+  const std::string statement = requirement_statement(r);
+  EXPECT_NE(statement.find("actuator.knee.peak_torque_nm ≥ "), std::string::npos) << statement;
+  EXPECT_NE(statement.find(" N·m"), std::string::npos) << statement;
+  const nlohmann::json j = requirements_json(r);
+  ASSERT_TRUE(j["requirements"].contains("actuator.knee.peak_torque_nm")) << j["requirements"].dump();
+  EXPECT_TRUE(j["requirements"]["actuator.knee.peak_torque_nm"].contains("min"));
+  std::ostringstream csv;
+  write_round_csv(csv, round, r.config);
+  EXPECT_EQ(csv.str().rfind("omega_n_hz,xi,ks,rho,actuator.knee.peak_torque_nm,rmse_m,", 0), 0u) << csv.str();
+}
+
+TEST(RoundKeys, TheCacheNeverServesAPointRunAtAnotherKeyValue) {
+  // Round A runs ωn × ξ with no torque limit at the points round T runs with limits (ωn 30 and 60 Hz, ξ 0.7,
+  // Ks 100, ρ 5): T after A must equal T alone, bit for bit.
+  const std::string a = "[[rounds]]\nname = \"A\"\nx = { param = \"omega_n_hz\", min = 30.0, max = 60.0, points = 2 }\n"
+                        "y = { param = \"xi\", min = 0.7, max = 1.0, points = 2 }\nfixed = { ks = 100.0, rho = 5.0 }\n"
+                        "criterion = { kind = \"rmse_m\", value = 0.5 }\n";
+  const std::string t = torque_study("{ kind = \"rmse_m\", value = 0.5 }", "min = 2.0, max = 10.0, points = 2");
+  const std::string before_rounds = t.substr(0, t.find("[[rounds]]"));
+  const study::StudyResult alone = study::run_study(load_config_text(t, "t.toml"));
+  const study::StudyResult after = study::run_study(load_config_text(before_rounds + a + t.substr(t.find("[[rounds]]")), "t.toml"));
+  ASSERT_EQ(after.rounds.size(), 2u);
+  const study::RoundResult& x = alone.rounds[0];
+  const study::RoundResult& y = after.rounds[1];
+  ASSERT_EQ(x.grid.size(), y.grid.size());
+  for (std::size_t p = 0; p < x.grid.size(); ++p) EXPECT_EQ(x.grid[p].per_sample_rmse_m, y.grid[p].per_sample_rmse_m);
+  // And a limit of 2 N·m does change the RMSE (else this test could not fail).
+  EXPECT_NE(y.grid[0].per_sample_rmse_m, after.rounds[0].grid[0].per_sample_rmse_m);
+}
+
+}  // namespace
+}  // namespace seareq::io

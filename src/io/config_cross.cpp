@@ -140,7 +140,16 @@ void check_round(const StudyConfig& c, const study::RoundSpec& round, const std:
     r.error(p + ".y.param", "a robot key swept with a SEA parameter or actuator key",
             "two robot keys (a leg-design round) or none");
 
-  if (r.given(p + ".fixed")) {
+  const bool design = params_ok && is_design_key(c, round.x.param);
+  if (params_ok && !design && !r.given(p + ".fixed"))
+    r.error(p + ".fixed", "missing", "the SEA parameters not swept, with values");
+  if (design && r.given(p + ".fixed"))
+    r.error(p + ".fixed", "given in a leg-design round", "no fixed values (the SEA rounds it repeats have theirs)");
+  if (!design && r.given(p + ".repeat"))
+    r.error(p + ".repeat", "given in a round that sweeps no robot key", "repeat only in a leg-design round");
+  if (design && r.given(p + ".repeat") && usable(r, p + ".repeat") && !names.earlier.contains(round.repeat))
+    r.error(p + ".repeat", "no earlier round is named " + in_quotes(round.repeat), "the name of an earlier SEA round");
+  if (!design && r.given(p + ".fixed")) {
     std::set<study::RoundParam> swept;
     if (x_ok) swept.insert(round.x.param);
     if (y_ok) swept.insert(round.y.param);

@@ -254,8 +254,8 @@ void add_round_keys(std::vector<ConfigKey>& keys) {
   add_axis<&study::RoundSpec::x>(keys, "x");
   add_axis<&study::RoundSpec::y>(keys, "y");
   keys.push_back({.path = "rounds[].fixed", .type = KeyType::table, .unit = "",
-                  .doc = "{ <parameter> = value, <parameter> = value }: exactly the two parameters not swept",
-                  .required = true, .expected = "the two parameters not swept, with values"});
+                  .doc = "{ <parameter> = value, … }: exactly the SEA parameters not swept (none in a leg-design round)",
+                  .expected = "the SEA parameters not swept, with values", .default_doc = "required unless a leg-design round"});
   const auto fixed = [&](SeaParam p, KeyAccess access) {
     keys.push_back({.path = "rounds[].fixed." + std::string(round_axis(p).key), .type = KeyType::number_or_round,
                     .unit = round_axis(p).unit, .bounds = round_axis(p).bounds,
@@ -295,6 +295,16 @@ void add_round_keys(std::vector<ConfigKey>& keys) {
                              ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].criterion.round; }).set},
                   .expected = "the name of an earlier round"});
   add_criterion_statistic_keys(keys);
+  // Issue 14: leg-design rounds (both axes robot keys) re-run stages 2–3 at every point.
+  keys.push_back({.path = "rounds[].repeat", .type = KeyType::string, .unit = "",
+                  .doc = "leg-design rounds only: an earlier SEA round run again on every point's leg (with the rounds "
+                         "before it), whose bound round-<name>.csv reports per leg",
+                  .access = {[](const StudyConfig& c, int k) -> ConfigValue {
+                               const auto& r = c.rounds[k].repeat;
+                               return r.empty() ? ConfigValue{} : ConfigValue{r};
+                             },
+                             ref([](StudyConfig& c, int k) -> auto& { return c.rounds[k].repeat; }).set},
+                  .expected = "the name of an earlier round", .default_doc = "none"});
   const auto requirement = [&](SeaParam p, KeyAccess access) {
     keys.push_back({.path = "requirements." + std::string(round_axis(p).key), .type = KeyType::choice, .unit = "",
                     .choices = {"higher", "lower"}, .doc = "which way " + std::string(round_axis(p).key) +

@@ -91,7 +91,14 @@ study::KeyParam key_param_of(std::string_view path, const std::string& where) {
     if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
     return none;
   };
-  p.set = [key, index](study::StudyConfig& c, double v) { key->access.set(c, index, ConfigValue{v}); };
+  if (sweep->robot) {  // the chain's terms follow its links (make_chain, as the loader finishes a config)
+    p.set = [key, index](study::StudyConfig& c, double v) {
+      key->access.set(c, index, ConfigValue{v});
+      detail::finish(c);
+    };
+  } else {
+    p.set = [key, index](study::StudyConfig& c, double v) { key->access.set(c, index, ConfigValue{v}); };
+  }
   return p;
 }
 

@@ -174,6 +174,7 @@ std::string requirement_statement(const study::StudyResult& result) {
   }
   for (const study::RoundResult& r : result.rounds) {
     if (!r.ran) s += (s.empty() ? "" : "; ") + std::string("round ") + r.spec.name + " skipped: " + r.skipped_because;
+    else if (r.design) continue;  // a leg-design round reports per leg (round-<name>.csv), not a requirement
     else if (r.point.line < 0)
       s += (s.empty() ? "" : "; ") + std::string("round ") + r.spec.name +
            ": the criterion holds on no grid line up to its demanding end";
@@ -192,7 +193,7 @@ std::string study_status(const study::StudyResult& result) {
   const auto ok = result.leg_counts.find("ok");
   if (ok == result.leg_counts.end() || ok->second == 0) return "no_feasible_sample";
   for (const study::RoundResult& r : result.rounds)
-    if (!r.ran || r.point.line < 0) return "no_admissible_point";  // no grid line has a bound
+    if (!r.design && (!r.ran || r.point.line < 0)) return "no_admissible_point";  // no grid line has a bound
   return "ok";
 }
 
@@ -325,6 +326,14 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
       rounds.push_back(rj);
       continue;
     }
+    if (r.design) {  // leg design: per point, the leg's reachable fraction and the repeated round's bound
+      rj["design"] = true;
+      rj["ranges"] = {{study::key_of(result.config, r.spec.x.param), {r.x_values.front(), r.x_values.back(), r.x_values.size()}},
+                      {study::key_of(result.config, r.spec.y.param), {r.y_values.front(), r.y_values.back(), r.y_values.size()}}};
+      rj["repeat"] = r.spec.repeat.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.spec.repeat);
+      rounds.push_back(rj);
+      continue;
+    }
     rj["ranges"] = {{study::key_of(result.config, r.spec.x.param), {r.x_values.front(), r.x_values.back(), r.x_values.size()}},
                     {study::key_of(result.config, r.spec.y.param), {r.y_values.front(), r.y_values.back(), r.y_values.size()}}};
     for (const study::FixedValue& f : r.spec.fixed) rj["fixed"][study::key_of(result.config, f.param)] = f.value.value;
@@ -395,7 +404,28 @@ void write_samples_csv(std::ostream& out, const study::StudyResult& result) {
   }
 }
 
+// A leg-design round's rows: the round parameters, then per leg the gaits reached and the repeated round's bound.
+void write_design_csv(std::ostream& out, const study::RoundResult& round, const StudyConfig& config) {
+  out << "omega_n_hz,xi,ks,rho,";
+  for (const study::KeyParam& k : config.key_params) out << k.path << ',';
+  out << "n_slip_ok,n_ok,reachable_fraction";
+  for (std::string_view j : sim::kJointNames) out << ",peak_torque_" << j << "_nm";
+  for (std::string_view j : sim::kJointNames) out << ",peak_speed_" << j << "_rad_s";
+  out << ",repeat_param,repeat_bound,repeat_status\n";
+  const int columns = study::param_count(config);
+  for (std::size_t p = 0; p < round.grid.size(); ++p) {
+    const study::DesignPoint& d = round.design_points[p];
+    for (int k = 0; k < columns; ++k) out << num(round.grid[p].values[static_cast<std::size_t>(k)]) << ',';
+    out << d.n_slip_ok << ',' << d.n_ok << ',' << num(d.reachable_fraction);
+    for (int j = 0; j < 3; ++j) out << ',' << (d.n_ok > 0 ? num(d.envelopes.max.peak_torque_nm[j]) : "");
+    for (int j = 0; j < 3; ++j) out << ',' << (d.n_ok > 0 ? num(d.envelopes.max.peak_speed_rad_s[j]) : "");
+    out << ',' << d.repeat_param << ',' << (std::isnan(d.repeat_bound) ? "" : num(d.repeat_bound)) << ','
+        << d.repeat_status << '\n';
+  }
+}
+
 void write_round_csv(std::ostream& out, const study::RoundResult& round, const StudyConfig& config) {
+  if (round.design) return write_design_csv(out, round, config);
   // The four SEA columns, then one per swept key of the study (none for a study that sweeps no key).
   out << "omega_n_hz,xi,ks,rho,";
   for (const study::KeyParam& k : config.key_params) out << k.path << ',';

@@ -68,7 +68,8 @@ std::string report_html(const ResultsData& data) {
   int figure = 1;
   html.append("<section id=\"rounds\"><h2>3 Pooled RMSE per round (paper Figs. 5, 7, 8)</h2>");
   if (data.rounds.empty()) html.append("<p class=\"empty\">No round ran.</p>");
-  for (const RoundTable& r : data.rounds) html.append(heatmap_figure(data, r, figure++));
+  for (const RoundTable& r : data.rounds)
+    html.append(r.info.value("design", false) ? design_figure(r, figure++) : heatmap_figure(data, r, figure++));
   html.append("</section><section id=\"lookup-section\"><h2>4 Lookup: one bound as a function of another parameter</h2>");
   html.append(lookup_figure(data, figure++));
   html.append("</section><section id=\"frequency-section\"><h2>5 Why this ωn: bandwidth against the task's torques</h2>");

@@ -149,7 +149,9 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
       what.append(file).append("'; expected the name of a CSV file in the directory (no path)");
       throw InputError(message(req_file, what));
     }
-    round.grid = csv(file, grid_columns);
+    const bool design = r.value("design", false);  // a leg-design round: legs, not SEA points
+    const std::vector<std::string> columns = design ? std::vector<std::string>{"reachable_fraction"} : grid_columns;
+    round.grid = csv(file, columns);
     round.grid.column(round.x_key);
     round.grid.column(round.y_key);
     // A complete grid: as many rows as the product of the axes' point counts.
@@ -162,7 +164,7 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
       throw InputError(message(round.grid.file, what));
     }
     for (std::size_t row = 0; row < round.grid.rows.size(); ++row)
-      for (const std::string& c : grid_columns) round.grid.number(row, round.grid.column(c));
+      for (const std::string& c : columns) round.grid.number(row, round.grid.column(c));
     if (r.contains("frontier_file")) {
       const std::string frontier = r.at("frontier_file").get<std::string>();
       if (!confined_name(frontier)) {

@@ -114,6 +114,13 @@ std::string requirement_tables(const ResultsData& data) {
         if (!fixed.empty()) fixed.append(", ");
         fixed.append(escape(symbol(key))).append(" = ").append(label(v.get<double>()));
       }
+    if (r.value("design", false)) {  // a leg-design round: no criterion of its own
+      row.append(cell(swept)).append("<td colspan=\"5\">leg design: stages 2–3 per leg");
+      if (r.contains("repeat") && r.at("repeat").is_string())
+        row.append(", round ").append(escape(r.at("repeat").get<std::string>())).append(" repeated on each");
+      s.append(row.append("</td></tr>"));
+      continue;
+    }
     const nlohmann::json& c = r.at("criterion");
     std::string criterion = escape(c.value("kind", ""));
     if (c.contains("value")) criterion.append(" ").append(label(c.at("value").get<double>()));

@@ -91,21 +91,21 @@ StudyConfig paper_study() {
                       {SeaParam::xi, literal(0.3), literal(1.0), 5},
                       {FixedValue{SeaParam::ks, literal(100.0)}, FixedValue{SeaParam::rho, literal(5.0)}},
                       paper_reduction,
-                      /*lookup=*/false});
+                      /*lookup=*/false, /*repeat=*/""});
   // Round II (Table 4): narrowed to [ωn*, 60 Hz] × [ξ*, 1.0], against round I's 10 Hz reference.
   c.rounds.push_back({"II",
                       {SeaParam::omega_n, from("I"), literal(60.0), 5},
                       {SeaParam::xi, from("I"), literal(1.0), 5},
                       {FixedValue{SeaParam::ks, literal(100.0)}, FixedValue{SeaParam::rho, literal(5.0)}},
                       criterion(Criterion::Kind::reduction_min, 0.939, "I"),
-                      /*lookup=*/false});
+                      /*lookup=*/false, /*repeat=*/""});
   // Round III (Table 5): Ks ∈ [10, 500] N·m/rad × ρ ∈ [1, 10] 1/s at (ωn*, ξ*), no worse than round II's choice.
   c.rounds.push_back({"III",
                       {SeaParam::ks, literal(10.0), literal(500.0), 5},
                       {SeaParam::rho, literal(1.0), literal(10.0), 5},
                       {FixedValue{SeaParam::omega_n, from("II")}, FixedValue{SeaParam::xi, from("II")}},
                       criterion(Criterion::Kind::rmse_of_round, 0.0, "II"),
-                      /*lookup=*/false});
+                      /*lookup=*/false, /*repeat=*/""});
   // Round IV (beyond the paper, a lookup): ωn × Ks at the required ξ and ρ, against round II's threshold, so
   // that its frontier gives the ωn a spring stiffness needs; the ranges hold the frontier inside.
   c.rounds.push_back({"IV",
@@ -113,7 +113,7 @@ StudyConfig paper_study() {
                       {SeaParam::ks, literal(10.0), literal(500.0), 5},
                       {FixedValue{SeaParam::rho, from("III")}, FixedValue{SeaParam::xi, from("II")}},
                       criterion(Criterion::Kind::rmse_of_round, 0.0, "II"),
-                      /*lookup=*/true});
+                      /*lookup=*/true, /*repeat=*/""});
   return c;
 }
 
@@ -145,7 +145,15 @@ void validate_rounds(const StudyConfig& config) {
     std::set<RoundParam> seen{round.x.param, round.y.param};
     std::size_t sea_swept = round.x.param.is_sea() + round.y.param.is_sea();
     for (const FixedValue& f : round.fixed) seen.insert(f.param);
-    if (seen.size() != 2 + round.fixed.size() || sea_swept + round.fixed.size() != 4)
+    const bool design = is_design_round(config, round);
+    if (!round.repeat.empty()) {
+      const auto earlier_round = std::find_if(config.rounds.begin(), config.rounds.begin() + static_cast<long>(r),
+                                              [&](const RoundSpec& e) { return e.name == round.repeat; });
+      if (!design || earlier_round == config.rounds.begin() + static_cast<long>(r) ||
+          is_design_round(config, *earlier_round))
+        throw InputError(key + ".repeat", round.repeat, "in a leg-design round, an earlier round that is not one");
+    }
+    if (!design && (seen.size() != 2 + round.fixed.size() || sea_swept + round.fixed.size() != 4))
       throw InputError(key + ".fixed", round.name, "the SEA parameters not swept, each once");
     auto check_source = [&](const ValueSource& s, const std::string& what) {
       if (!s.from_round.empty() && !earlier.contains(s.from_round))

@@ -17,6 +17,7 @@
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
 #include "seareq/study/bootstrap.hpp"
+#include "seareq/study/envelope.hpp"
 
 namespace seareq::study {
 namespace {
@@ -405,6 +406,60 @@ void pool_rmse(const std::vector<double>& per_sample, const std::vector<int>& id
   point.rmse_p95_m = sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
+// A leg-design round (docs/method.md §6): per point, the config with the point's robot keys (the io setters
+// rebuild the chain), stages 2–3 on the study's own samples and, when `repeat` names a round, that round with
+// the non-design rounds before it, all through run_study on the same sampling design. Points run in order,
+// each parallel inside, so the result does not depend on the threads.
+void run_design_round(RoundResult& round, const StudyConfig& config, const StudyResult& study,
+                      const RunOptions& options) {
+  round.ran = true;
+  round.design = true;
+  round.x_values = axis_values(round.spec.x);
+  round.y_values = axis_values(round.spec.y);
+  const std::size_t ny = round.y_values.size(), points = round.x_values.size() * ny;
+  StudyConfig leg_config = config;
+  leg_config.rounds.clear();
+  if (!round.spec.repeat.empty()) {
+    for (const RoundSpec& r : config.rounds) {
+      if (is_design_round(config, r)) continue;
+      leg_config.rounds.push_back(r);
+      if (r.name == round.spec.repeat) break;
+    }
+  }
+  RunOptions inner = options;
+  inner.samples = &study.samples;
+  inner.progress = nullptr;
+  const PointValues base = point_values(config, {});
+  round.grid.resize(points);
+  round.design_points.resize(points);
+  for (std::size_t p = 0; p < points; ++p) {
+    PointValues& v = round.grid[p].values;
+    v = base;
+    v[static_cast<int>(round.spec.x.param)] = round.x_values[p / ny];
+    v[static_cast<int>(round.spec.y.param)] = round.y_values[p % ny];
+    const StudyResult on_leg = run_study(with_keys_at(leg_config, v), inner);
+    DesignPoint& d = round.design_points[p];
+    d.n_slip_ok = on_leg.slip_counts.contains("ok") ? on_leg.slip_counts.at("ok") : 0;
+    d.n_ok = static_cast<int>(on_leg.ok_ids.size());
+    d.reachable_fraction = on_leg.samples.n > 0 ? static_cast<double>(d.n_ok) / on_leg.samples.n : 0.0;
+    d.envelopes = on_leg.envelopes;
+    if (on_leg.rounds.empty()) continue;
+    const RoundResult& r = on_leg.rounds.back();
+    if (!r.ran) {
+      d.repeat_status = "skipped: " + r.skipped_because;
+    } else if (r.point.line < 0) {
+      d.repeat_status = "no_point";
+    } else {
+      const FrontierLine& line = r.frontier[static_cast<std::size_t>(r.point.line)];
+      d.repeat_param = key_of(config, line.param);
+      d.repeat_status = std::string(to_string(line.status));
+      if (line.refined()) d.repeat_bound = line.crossing;
+    }
+    if (options.progress) options.progress("round " + round.spec.name + " (leg design)", static_cast<long>(p + 1),
+                                            static_cast<long>(points));
+  }
+}
+
 StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
   validate_rounds(config);
   std::optional<tbb::global_control> threads;
@@ -416,7 +471,8 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
 
   // Stage 1: the sampling design.
   StageClock sample_clock("sample");
-  result.samples = sampling::draw_samples(config.sampling, config.box, false, options.cancel);
+  result.samples = options.samples != nullptr ? *options.samples
+                                              : sampling::draw_samples(config.sampling, config.box, false, options.cancel);
   if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
   result.timings.push_back(sample_clock.stop(result.samples.n));
 
@@ -471,14 +527,19 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     RoundResult round;
     round.spec = spec;
     round.skipped_because =
-        ok.empty() ? "no sample is ok at the ideal-leg stage" : resolve(round.spec, result.rounds, config);
+        ok.empty() && !is_design_round(config, spec) ? "no sample is ok at the ideal-leg stage"
+                                                     : resolve(round.spec, result.rounds, config);
     if (!round.skipped_because.empty()) {
       result.rounds.push_back(std::move(round));
       continue;
     }
-    if (is_design_round(config, round.spec))
-      throw InputError("rounds." + spec.name + ".x.param", key_of(config, round.spec.x.param),
-                       "a SEA parameter or an actuator or controller key (leg-design rounds are not run yet)");
+    if (is_design_round(config, round.spec)) {
+      StageClock design_clock("round " + spec.name + " (leg design)");
+      run_design_round(round, config, result, options);
+      result.timings.push_back(design_clock.stop(static_cast<long>(round.grid.size()) * n));
+      result.rounds.push_back(std::move(round));
+      continue;
+    }
     StageClock round_clock("round " + spec.name);
     round.ran = true;
     round.x_values = axis_values(round.spec.x);

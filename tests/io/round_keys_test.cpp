@@ -169,5 +169,39 @@ TEST(RoundKeys, TheCacheNeverServesAPointRunAtAnotherKeyValue) {
   EXPECT_NE(y.grid[0].per_sample_rmse_m, after.rounds[0].grid[0].per_sample_rmse_m);
 }
 
+// A leg-design round re-runs stages 2–3 and the repeated round per leg: at the paper's own lengths it gives the
+// study's own reachable fraction and round I bound, bit for bit; a different leg reaches a different set.
+TEST(RoundKeys, ALegDesignRoundAtThePapersLegReproducesTheStudy) {
+  const std::string text =
+      "[sampling]\nn = 12\n[frontier]\nbootstrap_resamples = 0\n"
+      "[[rounds]]\nname = \"I\"\nx = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 3 }\n"
+      "y = { param = \"xi\", min = 0.3, max = 1.0, points = 3 }\nfixed = { ks = 100.0, rho = 5.0 }\n"
+      "[[rounds]]\nname = \"legs\"\nx = { param = \"robot.links[2].length_m\", min = 0.15, max = 0.25, points = 2 }\n"
+      "y = { param = \"robot.links[0].length_m\", min = 0.15, max = 0.25, points = 2 }\nrepeat = \"I\"\n";
+  const study::StudyConfig c = load_config_text(text, "t.toml");
+  EXPECT_TRUE(study::is_design_round(c, c.rounds[1]));
+  const study::StudyResult r = study::run_study(c);
+  const study::RoundResult& legs = r.rounds[1];
+  ASSERT_TRUE(legs.design);
+  ASSERT_EQ(legs.design_points.size(), 4u);
+  const study::DesignPoint& paper = legs.design_points[3];  // thigh 0.25 m, foot 0.25 m: the paper's leg
+  EXPECT_EQ(legs.grid[3].values[4], 0.25);
+  EXPECT_EQ(legs.grid[3].values[5], 0.25);
+  EXPECT_EQ(paper.n_ok, static_cast<int>(r.ok_ids.size()));
+  EXPECT_EQ(paper.envelopes.max.peak_torque_nm, r.envelopes.max.peak_torque_nm);
+  const study::RoundResult& one = r.rounds[0];
+  ASSERT_GE(one.point.line, 0);
+  const study::FrontierLine& line = one.frontier[static_cast<std::size_t>(one.point.line)];
+  ASSERT_TRUE(line.refined());
+  EXPECT_EQ(paper.repeat_bound, line.crossing);
+  EXPECT_EQ(paper.repeat_param, "omega_n_hz");
+  // A 0.15 m foot under a 0.15 m thigh folds less for the same stance: more gaits are reached.
+  EXPECT_GT(legs.design_points[0].n_ok, paper.n_ok);
+  std::ostringstream csv;
+  write_round_csv(csv, legs, r.config);
+  EXPECT_NE(csv.str().find("reachable_fraction"), std::string::npos);
+  EXPECT_EQ(study_status(r), "ok");  // a design round sets no requirement and is no failure
+}
+
 }  // namespace
 }  // namespace seareq::io

@@ -50,6 +50,10 @@ namespace seareq::report {
 std::string requirement_tables(const ResultsData& data);
 std::string studied_table(const ResultsData& data);  // a note instead when data.config is empty
 std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int figure_number);
+// A leg-design round (requirements.json "design": true): <svg id="design-<round>">, one <rect class="cell"
+// data-round data-x data-y data-reachable-fraction> per leg, labelled with the fraction of gaits reached and
+// the repeated round's bound (design.cpp).
+std::string design_figure(const RoundTable& round, int figure_number);
 std::string lookup_figure(const ResultsData& data, int figure_number);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);

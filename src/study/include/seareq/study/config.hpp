@@ -119,6 +119,9 @@ struct RoundSpec {
   // Ks) and sets no final requirement: the study's requirement on a parameter comes from the latest non-lookup
   // round sweeping it. The paper study's round IV is one.
   bool lookup = false;
+  // A leg-design round (both axes robot keys): an earlier SEA round to run again on every point's leg
+  // ("" for none); the criterion and fixed values are then not used.
+  std::string repeat;
 };
 
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <functional>
 #include <map>
@@ -43,6 +44,26 @@ struct GridPoint {
   std::vector<int> failed_ids;     // samples whose SEA run failed here, ascending
 };
 
+struct JointEnvelopes {  // over all stage-3 ok samples, joints ankle, knee, hip
+  sim::JointEnvelope max{};  // the largest per-sample peak (and RMS) per joint
+  std::array<int, 3> peak_torque_sample{};  // which sample set each peak torque
+};
+
+// One point of a leg-design round (a round sweeping robot keys, docs/method.md §6): stages 2–3 run again on
+// the study's samples with the point's leg, and the round named by RoundSpec::repeat (with the rounds before it
+// it depends on) run on that leg.
+struct DesignPoint {
+  int n_slip_ok = 0;                 // gaits Shooting K found a periodic stance for
+  int n_ok = 0;                      // gaits the ideal leg tracks (stage 3 ok)
+  double reachable_fraction = 0.0;   // n_ok / samples
+  JointEnvelopes envelopes{};        // over the point's ok gaits
+  // The repeated round's requirement on this leg: the parameter its requirement point bounds, the refined
+  // crossing (NaN without one) and why not ("" when found).
+  std::string repeat_param;
+  double repeat_bound = NAN;
+  std::string repeat_status;         // "crossed", "holds_everywhere", "no_point", "skipped: …", "" when none
+};
+
 struct RoundResult {
   RoundSpec spec;                  // with every ValueSource resolved
   bool ran = false;
@@ -59,11 +80,8 @@ struct RoundResult {
   std::vector<FrontierLine> frontier;  // lines along x (one per y value), then along y (one per x value)
   RequirementPoint point;              // the least demanding point of the frontier
   std::vector<double> bootstrap_thresholds_m;  // per resample (the relative threshold recomputed)
-};
-
-struct JointEnvelopes {  // over all stage-3 ok samples, joints ankle, knee, hip
-  sim::JointEnvelope max{};  // the largest per-sample peak (and RMS) per joint
-  std::array<int, 3> peak_torque_sample{};  // which sample set each peak torque
+  bool design = false;                 // a leg-design round: design_points instead of SEA runs and frontier
+  std::vector<DesignPoint> design_points;  // x-major, as grid (grid[p].values holds the point's keys)
 };
 
 struct StageTiming {
@@ -104,6 +122,8 @@ struct RunOptions {
   // When set and raised (e.g. by a signal handler), the remaining trials are skipped and run_study throws
   // Cancelled: within one trial of the flag on every thread.
   const std::atomic<bool>* cancel = nullptr;
+  // When set: the sampling design to run instead of drawing one (a leg-design round reuses the study's).
+  const sampling::SampleSet* samples = nullptr;
 };
 
 // Thrown by run_study when RunOptions::cancel was raised.

@@ -7,11 +7,21 @@ list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
 add_library(seareq_commands OBJECT ${app_sources})
 target_include_directories(seareq_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(seareq_commands PUBLIC seareq::report CLI11::CLI11)
-target_compile_definitions(seareq_commands PRIVATE SEAREQ_VERSION="${PROJECT_VERSION}"
-                                                   SEAREQ_GIT_REVISION="${seareq_git_revision}")  # set at the top
+# Only the two files that print them see the version and revision, so a new revision recompiles two files, not
+# every command.
+set_source_files_properties(cli.cpp cmd_run.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "SEAREQ_VERSION=\"${PROJECT_VERSION}\";SEAREQ_GIT_REVISION=\"${seareq_git_revision}\"")
 seareq_warnings(seareq_commands)
+# CLI11 is header-only and is most of each command file's compile time: parse it once per build. Off under
+# ccache, which cannot cache a file compiled against a precompiled header unless told to be sloppy about it.
+if(NOT CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  target_precompile_headers(seareq_commands PRIVATE <CLI/CLI.hpp>)
+endif()
 
 add_executable(seareq main.cpp)
 target_link_libraries(seareq PRIVATE seareq_commands)
 seareq_warnings(seareq)
+if(NOT CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  target_precompile_headers(seareq REUSE_FROM seareq_commands)
+endif()
 set_target_properties(seareq PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -13,6 +13,7 @@
 #include "seareq/core/units.hpp"
 #include "seareq/io/config.hpp"
 #include "seareq/io/config_schema.hpp"
+#include "support/sanitized.hpp"
 
 namespace seareq::io {
 namespace {
@@ -271,7 +272,10 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
   std::printf("ConfigProperty seed: %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
   int accepted = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  // Each config costs ~50 ms (~170 set() calls, each re-checking every key as a loaded file is checked): 200 in
+  // release, 40 under the sanitizers.
+  const int trials = test::case_count(200, 40);
+  for (int trial = 0; trial < trials; ++trial) {
     study::StudyConfig c = study::paper_study();
     for (const ConfigKey& key : config_keys()) {
       if (key.type == KeyType::table || key.type == KeyType::table_array || rng() % 3 == 0) continue;

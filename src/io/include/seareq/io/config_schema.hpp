@@ -114,7 +114,7 @@ std::string expected_number(const Bounds& bounds);
 
 // The keys and tables directly below a table path, in table order ("robot" → g_m_s2, …, links; "rounds[]"
 // → name, x, …; "" → the top-level tables); a table array by its name without "[]".
-std::vector<std::string> children_of(std::string_view table_path);
+const std::vector<std::string>& children_of(std::string_view table_path);
 
 // The table path of a concrete key path: "rounds[1].x.min" → "rounds[].x.min" (as find_key takes it).
 std::string table_path_of(std::string_view path);

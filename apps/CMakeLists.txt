@@ -12,16 +12,8 @@ target_link_libraries(seareq_commands PUBLIC seareq::report CLI11::CLI11)
 set_source_files_properties(cli.cpp cmd_run.cpp PROPERTIES COMPILE_DEFINITIONS
                             "SEAREQ_VERSION=\"${PROJECT_VERSION}\";SEAREQ_GIT_REVISION=\"${seareq_git_revision}\"")
 seareq_warnings(seareq_commands)
-# CLI11 is header-only and is most of each command file's compile time: parse it once per build. Off under
-# ccache, which cannot cache a file compiled against a precompiled header unless told to be sloppy about it.
-if(NOT CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
-  target_precompile_headers(seareq_commands PRIVATE <CLI/CLI.hpp>)
-endif()
 
 add_executable(seareq main.cpp)
 target_link_libraries(seareq PRIVATE seareq_commands)
 seareq_warnings(seareq)
-if(NOT CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
-  target_precompile_headers(seareq REUSE_FROM seareq_commands)
-endif()
 set_target_properties(seareq PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -22,6 +22,16 @@ find_package(tomlplusplus REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(urdfdom REQUIRED CONFIG)  # io/urdf.cpp: [robot] urdf
+find_package(SQLite3 REQUIRED)  # io/journal.cpp: the resume journal of `seareq run`
+# MPI (OpenMPI from Debian): `mpirun -n K seareq run` splits every stage's trials across the ranks
+# (study/ranks.cpp). On by default when MPI is found; the binary then still runs alone without mpirun.
+# Only MPI's C API is used (from C++: the CXX component, without the deprecated C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "seareq uses MPI's C API")
+find_package(MPI COMPONENTS CXX QUIET)
+option(SEAREQ_MPI "Build with MPI (mpirun -n K seareq run|converge|check)" ${MPI_CXX_FOUND})
+if(SEAREQ_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SEAREQ_MPI is ON but no MPI was found (Debian: libopenmpi-dev openmpi-bin)")
+endif()
 
 include(cmake/SeareqLayer.cmake)
 include(cmake/SeareqPython.cmake)  # before the layers: with the module, they are built position-independent

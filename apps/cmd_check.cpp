@@ -9,6 +9,8 @@
 #include "seareq/io/check_results.hpp"
 #include "seareq/io/config.hpp"
 #include "seareq/study/check.hpp"
+#include "seareq/study/ranks.hpp"
+#include "together.hpp"
 
 namespace seareq::app {
 namespace {
@@ -38,39 +40,43 @@ void setup_check(CLI::App& root) {
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
   cmd->callback([args] {
-    if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
-    // Everything is read and validated before anything runs or is written.
-    const sim::ActuatorSet actuators = io::load_actuator_file(args->actuator_file);
-    actuators.validate();
-    const study::StudyConfig config =
-        args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+    // Everything is read and validated before anything runs or is written; under mpirun by every rank, which
+    // agree on it first, and only rank 0 prints and writes (together.hpp).
+    sim::ActuatorSet actuators;
+    study::StudyConfig config;
     std::optional<io::StudyRequirements> study;
     study::CheckOptions options;
-    options.threads = args->threads;
-    if (!args->study_dir.empty()) {
-      study = io::read_study_requirements(args->study_dir);
-      options.threshold_m = study->threshold_m;
-      options.threshold_source = study->threshold_source;
-    }
+    set_up_together([&] {
+      if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
+      actuators = io::load_actuator_file(args->actuator_file);
+      actuators.validate();
+      config = args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+      options.threads = args->threads;
+      if (!args->study_dir.empty()) {
+        study = io::read_study_requirements(args->study_dir);
+        options.threshold_m = study->threshold_m;
+        options.threshold_source = study->threshold_source;
+      }
+    });
     const study::CheckResult result = study::run_check(config, actuators, options);
-    io::write_check(result, actuators, study, args->output_dir);
+    if (study::ranks::is_root()) io::write_check(result, actuators, study, args->output_dir);
     for (int j = 0; j < 3; ++j) {
       const sim::JointActuator& a = actuators.joints[j];
       if (a.model != sim::ActuatorModel::physical) continue;
       const actuator::Equivalent eq = actuator::equivalent_parametric(a.physical);
-      std::cout << sim::kJointNames[j] << ": physical SEA, Eqs. 6-9 give omega_n "
-                << format_number(eq.params.omega_n_rad_s / (2.0 * std::numbers::pi)) << " Hz, xi "
-                << format_number(eq.params.xi) << ", Ks " << format_number(eq.params.ks_nm_per_rad) << " N*m/rad, rho "
-                << format_number(eq.params.rho_per_s) << " 1/s\n";
-      for (const std::string& w : eq.warnings) std::cerr << "seareq: warning: " << sim::kJointNames[j] << ": " << w << '\n';
+      out() << sim::kJointNames[j] << ": physical SEA, Eqs. 6-9 give omega_n "
+            << format_number(eq.params.omega_n_rad_s / (2.0 * std::numbers::pi)) << " Hz, xi "
+            << format_number(eq.params.xi) << ", Ks " << format_number(eq.params.ks_nm_per_rad) << " N*m/rad, rho "
+            << format_number(eq.params.rho_per_s) << " 1/s\n";
+      if (study::ranks::is_root())
+        for (const std::string& w : eq.warnings)
+          std::cerr << "seareq: warning: " << sim::kJointNames[j] << ": " << w << '\n';
     }
-    std::cout << "threshold: " << result.threshold_source << '\n';
-    std::cout << study::check_verdict(result) << '\n';
-    std::cout << "results: " << args->output_dir << '\n';
-    if (!result.pass) {
-      std::cout.flush();
-      std::exit(1);  // a failing actuator is a result: the files are written, the status says so
-    }
+    out() << "threshold: " << result.threshold_source << '\n';
+    out() << study::check_verdict(result) << '\n';
+    out() << "results: " << args->output_dir << '\n';
+    // A failing actuator is a result: the files are written, the status says so (on every rank).
+    if (!result.pass) throw ExitWith{1};
   });
 }
 

@@ -12,6 +12,8 @@
 #include "seareq/io/config.hpp"
 #include "seareq/io/results.hpp"
 #include "seareq/study/converge.hpp"
+#include "seareq/study/ranks.hpp"
+#include "together.hpp"
 
 namespace seareq::app {
 namespace {
@@ -62,24 +64,24 @@ nlohmann::json json_of(const study::ConvergenceResult& r) {
 }
 
 void print_table(const study::ConvergenceResult& r) {
-  std::cout << "refined bounds against N (" << r.replicates << " designs per N; spread = 1.96 sd / mean):\n";
+  out() << "refined bounds against N (" << r.replicates << " designs per N; spread = 1.96 sd / mean):\n";
   for (const study::ConvergenceRow& row : r.rows) {
     char line[200];
     std::snprintf(line, sizeof line, "  N = %4d  feasible %.3f%s\n", row.n, row.feasible_fraction,
                   row.settled ? "  settled" : "");
-    std::cout << line;
+    out() << line;
     for (const study::BoundSpread& b : row.bounds) {
       std::snprintf(line, sizeof line, "    %-11s mean %-10.5g spread %6.2f %%  bootstrap ±%-9.3g found %d/%d\n",
                     std::string(study::key_of(b.param)).c_str(), b.mean, 100.0 * b.spread95_rel,
                     b.mean_ci_half_width, b.found, r.replicates);
-      std::cout << line;
+      out() << line;
     }
   }
   if (r.chosen_n)
-    std::cout << "chosen N = " << *r.chosen_n << ": every refined bound's spread is below " << 100.0 * r.tolerance
+    out() << "chosen N = " << *r.chosen_n << ": every refined bound's spread is below " << 100.0 * r.tolerance
               << " %\n";
   else
-    std::cout << "no N settled: some refined bound still spreads by " << 100.0 * r.tolerance
+    out() << "no N settled: some refined bound still spreads by " << 100.0 * r.tolerance
               << " % or more over the designs (or is missing in one); try larger N\n";
 }
 
@@ -97,19 +99,23 @@ void setup_converge(CLI::App& root) {
   cmd->add_option("-o,--output", args->output_dir, "directory for converge.csv and converge.json (default: output.dir)");
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->callback([args] {
-    if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
-    const study::StudyConfig config =
-        args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+    study::StudyConfig config;
+    set_up_together([&] {  // under mpirun: every rank checks the input; rank 0 alone prints and writes
+      if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
+      config = args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+    });
     study::RunOptions options;
     options.threads = args->threads;
     const study::ConvergenceResult r =
         study::run_convergence(config, args->counts, args->replicates, args->tolerance, options);
     const std::filesystem::path dir = args->output_dir.empty() ? config.output_dir : args->output_dir;
-    std::filesystem::create_directories(dir);
-    io::write_file_atomically(dir / "converge.csv", csv_text(r));
-    io::write_file_atomically(dir / "converge.json", json_of(r).dump(2) + "\n");
+    if (study::ranks::is_root()) {
+      std::filesystem::create_directories(dir);
+      io::write_file_atomically(dir / "converge.csv", csv_text(r));
+      io::write_file_atomically(dir / "converge.json", json_of(r).dump(2) + "\n");
+    }
     print_table(r);
-    std::cout << "results: " << dir.string() << '\n';
+    out() << "results: " << dir.string() << '\n';
   });
 }
 

@@ -1,6 +1,7 @@
 // seareq run [CONFIG]: the whole study (docs/method.md §1), by default the paper's (embedded), into a results
 // directory, as a transaction (io/transaction.hpp): DIR ends up holding this run's complete results, or as it was.
 #include <chrono>
+#include <optional>
 #include <iostream>
 #include <unistd.h>
 
@@ -15,7 +16,9 @@
 #include "seareq/io/transaction.hpp"
 #include "seareq/report/run_files.hpp"
 #include "seareq/study/pipeline.hpp"
+#include "seareq/study/ranks.hpp"
 #include "signals.hpp"
+#include "together.hpp"
 
 namespace seareq::app {
 namespace {
@@ -46,29 +49,36 @@ void setup_run(CLI::App& root) {
       "result file written. SIGINT/SIGTERM stop the run within about a second and leave the results directory as "
       "it was (exit 130/143).");
   cmd->callback([args, output] {
-    if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
-    // Everything is validated, and the results directory claimed, before any work.
-    study::StudyConfig config =
-        args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
-    if (!args->output_dir.empty()) config.output_dir = args->output_dir;
-    io::ResultsTransaction transaction(config.output_dir, output->count() > 0 ? "-o" : "output.dir");
+    // Everything is validated, and the results directory claimed (by rank 0, which alone writes), before any
+    // work; under mpirun every rank agrees on that first (together.hpp).
+    study::StudyConfig config;
+    std::optional<io::ResultsTransaction> transaction;
+    set_up_together([&] {
+      if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
+      config = args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+      if (!args->output_dir.empty()) config.output_dir = args->output_dir;
+      if (study::ranks::is_root())
+        transaction.emplace(config.output_dir, output->count() > 0 ? "-o" : "output.dir");
+    });
     const CancelOnSignal on_signal;
     study::RunOptions options;
     options.threads = args->threads;
     options.cancel = &cancel_requested();
-    if (!args->quiet) {
+    if (!args->quiet && study::ranks::is_root()) {
       auto line = std::make_shared<ProgressLine>(std::cerr, isatty(STDERR_FILENO) != 0);
       options.progress = [line](const std::string& stage, long done, long total) { line->update(stage, done, total); };
     }
     io::RunInfo info{SEAREQ_VERSION, SEAREQ_GIT_REVISION, io::utc_now_iso8601(), "",
-                     args->threads > 0 ? args->threads : tbb::info::default_concurrency()};
+                     args->threads > 0 ? args->threads : tbb::info::default_concurrency(), study::ranks::size()};
     const auto start = std::chrono::steady_clock::now();
     study::StudyResult result = study::run_study(config, options);
-    report::write_run_files(result, info, transaction.staging(), config.output_dir, throw_if_cancelled);
-    transaction.commit();  // from here on the run is done: a signal no longer undoes it
+    if (transaction) {
+      report::write_run_files(result, info, transaction->staging(), config.output_dir, throw_if_cancelled);
+      transaction->commit();  // from here on the run is done: a signal no longer undoes it
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    io::print_summary(std::cout, result, wall, args->timings);
-    std::cout << "results: " << config.output_dir << '\n';
+    io::print_summary(out(), result, wall, args->timings);
+    out() << "results: " << config.output_dir << '\n';
     if (io::study_status(result) != "ok") throw ExitWith{kExitNoRequirement};
   });
 }

@@ -45,4 +45,12 @@ void BM_FineRoundIStudy(benchmark::State& state) {
 }
 BENCHMARK(BM_FineRoundIStudy)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(3);
 
+// Issue 16: the default study at N = 3000 (IHS 3000 × 4, ~800 reachable samples, the four default rounds).
+void BM_StudyN3000(benchmark::State& state) {
+  study::StudyConfig config = study::paper_study();
+  config.sampling.n = 3000;
+  run(state, config);
+}
+BENCHMARK(BM_StudyN3000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(1);
+
 }  // namespace

@@ -35,3 +35,16 @@ if(SEAREQ_MUJOCO_INCLUDE_DIR AND SEAREQ_MUJOCO_LIBRARY)
 else()
   message(STATUS "MuJoCo not found: the MuJoCo oracle tests (tests/mujoco) are not built")
 endif()
+
+# mpirun -n 1, 2, 3 (issue 16 item 1), oversubscribed so that any machine runs them; OpenMPI refuses root
+# (CI runs as root) unless told. ranks_test.sh says what each case checks.
+if(SEAREQ_MPI)
+  find_program(SEAREQ_MPIRUN NAMES mpirun mpiexec REQUIRED)
+  foreach(case files error dies)
+    add_test(NAME mpi.${case}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/ranks_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
+                     ${CMAKE_CURRENT_BINARY_DIR}/mpi-${case} ${case})
+    set_tests_properties(mpi.${case} PROPERTIES TIMEOUT 600
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+endif()

@@ -37,6 +37,7 @@ nlohmann::json manifest_json(const study::StudyResult& result, const RunInfo& in
           {"start_utc", info.start_utc},
           {"end_utc", info.end_utc},
           {"threads", info.threads},
+          {"ranks", info.ranks},
           {"stages", stages},
           {"counts",
            {{"samples", result.samples.n},

@@ -8,7 +8,9 @@
 
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
+#include "seareq/study/executor.hpp"
 #include "seareq/study/pipeline.hpp"
+#include "packing.hpp"
 
 namespace seareq::study {
 namespace {
@@ -19,8 +21,8 @@ double least_demanding_end(const Axis& axis, Demanding d) {
   return (axis.min.value * (axis.points - 1) + axis.max.value * 0) / (axis.points - 1);
 }
 
-// The first round's threshold over the ok gaits, as run_study computes it. Skips its trials once *cancel reads
-// true (the result is then meaningless; the caller throws Cancelled).
+// The first round's threshold over the ok gaits, as run_study computes it. Throws Cancelled once *cancel reads
+// true (on any rank).
 double first_round_threshold(const StudyConfig& config, const StudyResult& stages, const std::vector<int>& ok,
                              const std::atomic<bool>* cancel, std::string& source) {
   if (config.rounds.empty()) {
@@ -42,12 +44,15 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
   const PointTrials trials(config, v);  // the study's actuators at that corner, as the round runs them
   std::vector<double> per_sample(ok.size());
   std::vector<int> ids(ok.size());
-  tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
-    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;  // the caller throws Cancelled
-    const SampleOutcome& o = stages.outcomes[ok[s]];
-    per_sample[s] = trials.run(o.id, o.params, o.slip, o.leg).rmse_m;
-    ids[s] = o.id;
-  });
+  for (std::size_t s = 0; s < ok.size(); ++s) ids[s] = stages.outcomes[ok[s]].id;
+  const TrialExecutor executor({cancel, {}, nullptr});  // across the ranks; throws Cancelled
+  executor.run(
+      "threshold", static_cast<long>(ok.size()), kTrialChunk,
+      [&](long s) {
+        const SampleOutcome& o = stages.outcomes[ok[s]];
+        per_sample[s] = trials.run(o.id, o.params, o.slip, o.leg).rmse_m;
+      },
+      [&](long s, Packer& p) { p.put(per_sample[s]); }, [&](long s, Unpacker& u) { per_sample[s] = u.get(); });
   GridPoint reference;
   pool_rmse(per_sample, ids, reference);
   char text[160];
@@ -106,27 +111,41 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
     result.threshold_m = first_round_threshold(config, stages, ok, options.cancel, result.threshold_source);
   }
 
-  const auto cancelled = [&options] {
-    return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed);
-  };
-  if (cancelled()) throw Cancelled();
   result.gaits.resize(ok.size());
-  tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
-    if (cancelled()) return;
-    const SampleOutcome& o = stages.outcomes[ok[s]];
-    // The sensors' noise is keyed by (study seed, sample id, grid point 0): the same whatever the threads.
-    const actuator::NoiseKey noise{static_cast<std::uint64_t>(config.sampling.seed), static_cast<std::uint64_t>(o.id), 0};
-    const sim::ActuatedLegTrial trial =
-        sim::run_actuated_leg(config.leg, actuators, o.params, o.slip, o.leg, true, noise);
+  const TrialExecutor executor({options.cancel, {}, nullptr});  // across the ranks; throws Cancelled
+  executor.run(
+      "gaits", static_cast<long>(ok.size()), kTrialChunk,
+      [&](long s) {
+        const SampleOutcome& o = stages.outcomes[ok[s]];
+        // The sensors' noise is keyed by (study seed, sample id, grid point 0): the same whatever the threads.
+        const actuator::NoiseKey noise{static_cast<std::uint64_t>(config.sampling.seed),
+                                       static_cast<std::uint64_t>(o.id), 0};
+        const sim::ActuatedLegTrial trial =
+            sim::run_actuated_leg(config.leg, actuators, o.params, o.slip, o.leg, true, noise);
+        GaitCheck& g = result.gaits[s];
+        g.status = trial.status;
+        g.rmse_m = trial.rmse_m;
+        g.usage = trial.usage;
+      },
+      [&](long s, Packer& p) {
+        const GaitCheck& g = result.gaits[s];
+        p.put_int(static_cast<long>(g.status));
+        p.put(g.rmse_m);
+        pack_usage(p, g.usage);
+      },
+      [&](long s, Unpacker& u) {
+        GaitCheck& g = result.gaits[s];
+        g.status = static_cast<sim::SeaStatus>(u.get_int());
+        g.rmse_m = u.get();
+        unpack_usage(u, g.usage);
+      });
+  for (std::size_t s = 0; s < ok.size(); ++s) {
     GaitCheck& g = result.gaits[s];
+    const SampleOutcome& o = stages.outcomes[ok[s]];
     g.id = o.id;
     g.stance_time_s = o.leg.stance_time_s;
-    g.status = trial.status;
-    g.rmse_m = trial.rmse_m;
-    g.usage = trial.usage;
     judge(actuators, result.threshold_m, g);
-  });
-  if (cancelled()) throw Cancelled();
+  }
 
   // Pooled in id order, as the study pools (fixed order, whatever the threads).
   std::vector<double> per_sample;

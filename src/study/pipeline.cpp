@@ -17,25 +17,12 @@
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
 #include "seareq/study/bootstrap.hpp"
+#include "seareq/study/executor.hpp"
+#include "seareq/study/ranks.hpp"
+#include "packing.hpp"
 
 namespace seareq::study {
 namespace {
-
-// Runs body(k) for k in [0, n) on oneTBB, reporting progress in fixed chunks from the calling thread.
-template <class Body>
-void parallel_indexed(const std::string& stage, long n, const RunOptions& options, Body&& body) {
-  const long chunk = std::max<long>(1, std::min<long>(n, 2048));
-  auto cancelled = [&options] { return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed); };
-  if (cancelled()) throw Cancelled();  // also a stage with nothing to run (every point already run) stops here
-  for (long start = 0; start < n; start += chunk) {
-    const long end = std::min(n, start + chunk);
-    tbb::parallel_for(start, end, [&](long k) {
-      if (!cancelled()) body(k);
-    });
-    if (cancelled()) throw Cancelled();
-    if (options.progress) options.progress(stage, end, n);
-  }
-}
 
 double value_in_si(SeaParam p, double v) { return p == SeaParam::omega_n ? hz_to_rad_s(v) : v; }
 
@@ -110,7 +97,8 @@ class PointEvaluator {
                  const EvaluationCache& cache)
       : config_(config), outcomes_(outcomes), ok_(ok), cache_(cache) {}
 
-  LineEvaluation operator()(const std::array<double, 4>& values) const {
+  // On this rank's threads; trials grows by the SEA runs made (0 for a point from the cache).
+  LineEvaluation operator()(const std::array<double, 4>& values, long& trials_run) const {
     const std::size_t m = ok_.size();
     LineEvaluation e;
     if (const auto known = cache_.find(values); known != cache_.end()) {
@@ -129,17 +117,40 @@ class PointEvaluator {
     });
     for (std::size_t s = 0; s < m; ++s)
       if (failed[s]) e.failed_ids.push_back(outcomes_[ok_[s]].id);
-    trials_ += static_cast<long>(m);
+    trials_run += static_cast<long>(m);
     return e;
   }
-  long trials() const { return trials_; }
+
+  // The same, its samples split across the ranks by the executor (every rank calls it, as one stage).
+  LineEvaluation across_ranks(const std::array<double, 4>& values, const TrialExecutor& executor,
+                              const std::string& stage, long& trials_run) const {
+    const std::size_t m = ok_.size();
+    if (cache_.contains(values)) return (*this)(values, trials_run);
+    LineEvaluation e;
+    e.per_sample_rmse_m.assign(m, 0.0);
+    std::vector<char> failed(m, 0);
+    const PointTrials point(config_, values);
+    executor.run(
+        stage, static_cast<long>(m), kTrialChunk,
+        [&](long s) {
+          const SampleOutcome& o = outcomes_[ok_[s]];
+          const PointTrials::Outcome trial = point.run(o.id, o.params, o.slip, o.leg);
+          e.per_sample_rmse_m[s] = trial.rmse_m;
+          failed[s] = trial.status != sim::SeaStatus::ok;
+        },
+        [&](long s, Packer& p) { p.put(e.per_sample_rmse_m[s]), p.put_int(failed[s]); },
+        [&](long s, Unpacker& u) { e.per_sample_rmse_m[s] = u.get(), failed[s] = static_cast<char>(u.get_int()); });
+    for (std::size_t s = 0; s < m; ++s)
+      if (failed[s]) e.failed_ids.push_back(outcomes_[ok_[s]].id);
+    trials_run += static_cast<long>(m);
+    return e;
+  }
 
  private:
   const StudyConfig& config_;
   const std::vector<SampleOutcome>& outcomes_;
   const std::vector<int>& ok_;
   const EvaluationCache& cache_;
-  mutable std::atomic<long> trials_{0};
 };
 
 
@@ -237,15 +248,17 @@ std::vector<LineEvaluation> known_on(const EvaluationCache& cache, const RoundRe
   return out;
 }
 
-// Brackets every line on its grid points and refines its crossing by new SEA runs (lines in parallel; each
-// line's runs are sequential, so the result does not depend on the schedule).
-void find_frontier(RoundResult& round, const StudyConfig& config, const PointEvaluator& evaluate,
-                   const EvaluationCache& cache) {
+// Brackets every line on its grid points and refines its crossing by new SEA runs (lines split across the
+// ranks and threads by the executor; each line's runs are sequential, so the result does not depend on the
+// schedule). Returns the SEA trials run.
+long find_frontier(RoundResult& round, const StudyConfig& config, const PointEvaluator& evaluate,
+                   const EvaluationCache& cache, const TrialExecutor& executor) {
   const Statistic statistic = round.spec.criterion.statistic;
   const double threshold = round.requirement.threshold_m;
   round.frontier = grid_lines(round);
-  tbb::parallel_for(std::size_t{0}, round.frontier.size(), [&](std::size_t l) {
-    FrontierLine& line = round.frontier[l];
+  std::vector<long> line_trials(round.frontier.size(), 0);
+  const auto refine = [&](long l) {
+    FrontierLine& line = round.frontier[static_cast<std::size_t>(l)];
     const Demanding d = config.demanding[static_cast<int>(line.param)];
     std::vector<double> stat;
     for (const LineEvaluation& p : line.points) stat.push_back(p.statistic_m);
@@ -276,7 +289,7 @@ void find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
       for (LineEvaluation& e : inside) line.points.push_back(std::move(e));
       std::vector<LineEvaluation> runs;
       const auto statistic_at = [&](double v) {
-        LineEvaluation e = evaluate(values_on(round, line, v));
+        LineEvaluation e = evaluate(values_on(round, line, v), line_trials[static_cast<std::size_t>(l)]);
         e.value = v;
         e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
         runs.push_back(std::move(e));
@@ -290,7 +303,12 @@ void find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
       for (LineEvaluation& e : runs) line.points.push_back(std::move(e));
       sort_points(line);
     }
-  });
+  };
+  executor.run(
+      "round " + round.spec.name + " frontier", static_cast<long>(round.frontier.size()), kLineChunk, refine,
+      [&](long l, Packer& p) { pack_refined_line(p, round.frontier[l], line_trials[l]); },
+      [&](long l, Unpacker& u) { unpack_refined_line(u, round.frontier[l], line_trials[l]); });
+  return std::accumulate(line_trials.begin(), line_trials.end(), 0L);
 }
 
 // Resample b's threshold: a relative criterion's recomputed at the reference; rmse_of_round's is the earlier
@@ -318,8 +336,10 @@ void bootstrap_round(RoundResult& round, const std::vector<RoundResult>& done, c
 }
 
 // The relative criterion's reference: explicit, an earlier round's, or this round's least demanding corner.
-void set_reference(RoundResult& round, const std::vector<RoundResult>& done, const StudyConfig& config,
-                   const PointEvaluator& evaluate) {
+// Returns the SEA trials run.
+long set_reference(RoundResult& round, const std::vector<RoundResult>& done, const StudyConfig& config,
+                   const PointEvaluator& evaluate, const TrialExecutor& executor) {
+  long trials = 0;
   const Criterion& c = round.spec.criterion;
   const std::size_t ny = round.y_values.size();
   const auto least = [&](const Axis& a, const std::vector<double>& values) {
@@ -338,7 +358,8 @@ void set_reference(RoundResult& round, const std::vector<RoundResult>& done, con
       if (g.values == v) round.reference_per_sample_rmse_m = g.per_sample_rmse_m;
     if (round.reference_per_sample_rmse_m.empty() && !round.grid.empty() && !round.grid.front().per_sample_rmse_m.empty()) {
       sea_params(v).validate("rounds." + round.spec.name + ".criterion.reference");
-      round.reference_per_sample_rmse_m = evaluate(v).per_sample_rmse_m;
+      round.reference_per_sample_rmse_m =
+          evaluate.across_ranks(v, executor, "round " + round.spec.name + " reference", trials).per_sample_rmse_m;
       round.reference_evaluated = true;
     }
   } else if (const RoundResult* base = c.round.empty() ? nullptr : find_round(done, c.round)) {
@@ -349,6 +370,7 @@ void set_reference(RoundResult& round, const std::vector<RoundResult>& done, con
     round.reference_values = g.values;
     round.reference_per_sample_rmse_m = g.per_sample_rmse_m;
   }
+  return trials;
 }
 
 }  // namespace
@@ -411,23 +433,34 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
   StudyResult result;
   result.config = config;
 
-  // Stage 1: the sampling design.
+  const TrialExecutor executor({options.cancel, options.progress, options.journal});
+
+  // Stage 1: the sampling design (one task: on rank 0, or from the journal; no progress line, as ever).
   StageClock sample_clock("sample");
-  result.samples = sampling::draw_samples(config.sampling, config.box, false, options.cancel);
-  if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+  const TrialExecutor design_executor({options.cancel, {}, options.journal});
+  design_executor.run(
+      "sample", 1, 1,
+      [&](long) { result.samples = sampling::draw_samples(config.sampling, config.box, false, options.cancel); },
+      [&](long, Packer& p) { pack_samples(p, result.samples); },
+      [&](long, Unpacker& u) { unpack_samples(u, result.samples); });
+  if (ranks::any(options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed))) throw Cancelled();
   result.timings.push_back(sample_clock.stop(result.samples.n));
 
   // Stages 2 and 3: Shooting K and the ideal leg, once per sample.
   StageClock leg_clock("slip+ideal_leg");
   const int n = result.samples.n;
   result.outcomes.resize(n);
-  parallel_indexed("slip+ideal_leg", n, options, [&](long k) {
-    SampleOutcome& o = result.outcomes[k];
-    o.id = static_cast<int>(k) + 1;
-    o.params = slip_params_of(result.samples, static_cast<int>(k), config.leg);
-    o.slip = slip::shoot_k(o.params, config.shooting);
-    o.leg = sim::run_ideal_leg(config.leg, o.params, o.slip);
-  });
+  executor.run(
+      "slip+ideal_leg", n, kSampleChunk,
+      [&](long k) {
+        SampleOutcome& o = result.outcomes[k];
+        o.id = static_cast<int>(k) + 1;
+        o.params = slip_params_of(result.samples, static_cast<int>(k), config.leg);
+        o.slip = slip::shoot_k(o.params, config.shooting);
+        o.leg = sim::run_ideal_leg(config.leg, o.params, o.slip);
+      },
+      [&](long k, Packer& p) { pack_outcome(p, result.outcomes[k]); },
+      [&](long k, Unpacker& u) { unpack_outcome(u, result.outcomes[k]); });
   result.timings.push_back(leg_clock.stop(n));
 
   std::vector<int> ok;  // indices of the samples that are ok at stage 3
@@ -500,13 +533,18 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       for (std::size_t s = 0, f = 0; s < m && f < known->second.failed_ids.size(); ++s)
         if (ok_ids[s] == known->second.failed_ids[f]) failed[p * m + s] = 1, ++f;
     }
-    parallel_indexed("round " + spec.name, static_cast<long>(to_run.size() * m), options, [&](long t) {
-      const std::size_t p = to_run[static_cast<std::size_t>(t) / m], s = static_cast<std::size_t>(t) % m;
-      const SampleOutcome& o = result.outcomes[ok[s]];
-      const PointTrials::Outcome trial = point_trials[p].run(o.id, o.params, o.slip, o.leg);
-      rmse[p * m + s] = trial.rmse_m;
-      failed[p * m + s] = trial.status != sim::SeaStatus::ok;
-    });
+    const auto slot = [&](long t) { return to_run[static_cast<std::size_t>(t) / m] * m + static_cast<std::size_t>(t) % m; };
+    executor.run(
+        "round " + spec.name, static_cast<long>(to_run.size() * m), kTrialChunk,
+        [&](long t) {
+          const std::size_t p = to_run[static_cast<std::size_t>(t) / m], s = static_cast<std::size_t>(t) % m;
+          const SampleOutcome& o = result.outcomes[ok[s]];
+          const PointTrials::Outcome trial = point_trials[p].run(o.id, o.params, o.slip, o.leg);
+          rmse[p * m + s] = trial.rmse_m;
+          failed[p * m + s] = trial.status != sim::SeaStatus::ok;
+        },
+        [&](long t, Packer& p) { p.put(rmse[slot(t)]), p.put_int(failed[slot(t)]); },
+        [&](long t, Unpacker& u) { rmse[slot(t)] = u.get(), failed[slot(t)] = static_cast<char>(u.get_int()); });
     const Criterion& criterion = round.spec.criterion;
     std::vector<double> statistic(points);
     for (std::size_t p = 0; p < points; ++p) {
@@ -528,11 +566,11 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
 
     // Stage 5: the threshold, the grid corners, the frontier, its requirement point and its uncertainty.
     StageClock frontier_clock("round " + spec.name + " frontier");
-    const long trials_before = evaluate.trials();
+    long frontier_trials = 0;
     double threshold = criterion.value;
     double reference = 0.0;
     if (criterion.kind == Criterion::Kind::reduction_min) {
-      set_reference(round, result.rounds, config, evaluate);
+      frontier_trials += set_reference(round, result.rounds, config, evaluate, executor);
       reference = m == 0 ? NAN : statistic_of(criterion.statistic, round.reference_per_sample_rmse_m);
       threshold = (1.0 - criterion.value) * reference;
     }
@@ -541,7 +579,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     round.requirement = find_requirement(round.x_values, round.y_values, statistic, dx, dy, threshold);
     round.requirement.reference_rmse_m = reference;
     if (m > 0) {
-      find_frontier(round, config, evaluate, cache);
+      frontier_trials += find_frontier(round, config, evaluate, cache, executor);
       // The interpolation between the evaluated points alone (no SEA runs at the interval ends): it agrees with
       // re-simulating every resample's crossing to well within 1 % of the bound (tests/study/bootstrap_test.cpp).
       if (resamples.b > 0) bootstrap_round(round, result.rounds, config, resamples);
@@ -554,8 +592,8 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
                                              round.x_values.back(), round.spec.y.param, round.y_values.front(),
                                              round.y_values.back(), fixed, config.demanding);
     }
-    result.timings.push_back(frontier_clock.stop(evaluate.trials() - trials_before));
-    if (options.progress) options.progress("round " + spec.name + " frontier", 1, 1);
+    result.timings.push_back(frontier_clock.stop(frontier_trials));
+    if (options.progress && ranks::is_root()) options.progress("round " + spec.name + " frontier", 1, 1);
     result.rounds.push_back(std::move(round));
   }
   return result;

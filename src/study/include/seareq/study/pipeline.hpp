@@ -104,6 +104,10 @@ struct RunOptions {
   // When set and raised (e.g. by a signal handler), the remaining trials are skipped and run_study throws
   // Cancelled: within one trial of the flag on every thread.
   const std::atomic<bool>* cancel = nullptr;
+  // The resume journal (rank 0's; executor.hpp): finished chunks are stored in it, and chunks found in it are
+  // taken from it instead of being run. Under mpirun the trials are split across the ranks (ranks.hpp) and
+  // every rank returns the whole result.
+  class ChunkStore* journal = nullptr;
 };
 
 // Thrown by run_study when RunOptions::cancel was raised.

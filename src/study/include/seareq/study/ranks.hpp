@@ -1,0 +1,42 @@
+#pragma once
+// The processes of one run (MPI ranks) and the few collectives the study needs. Built with SEAREQ_MPI and
+// started by mpirun (or srun), a process is one of size() ranks; otherwise, and when the binary is started
+// directly, it is rank 0 of 1 and every collective is the identity, so the study runs exactly as without MPI.
+// MPI is initialised only when a launcher's environment says the process is one of several, so a plain run
+// never touches MPI (OpenMPI's singleton start refuses root, spawns helpers and costs a fraction of a second).
+
+#include <vector>
+
+namespace seareq::study::ranks {
+
+// Initialises MPI when launched by mpirun/srun (MPI_THREAD_FUNNELED: collectives come from the calling thread
+// only; oneTBB's workers never call MPI). Ends MPI on destruction. One per process, in main.
+class Session {
+ public:
+  Session(int& argc, char**& argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+};
+
+int rank();  // 0 … size() − 1
+int size();  // 1 without MPI
+inline bool distributed() { return size() > 1; }
+inline bool is_root() { return rank() == 0; }
+
+// True on every rank when flag is true on any rank (a cancel seen by one rank stops them all at the same chunk).
+bool any(bool flag);
+
+// The largest of every rank's value, on every rank.
+int max(int value);
+
+// Every rank's doubles, concatenated in rank order, on every rank; counts[r] is rank r's share.
+std::vector<double> allgather(const std::vector<double>& mine, std::vector<int>& counts);
+
+// Rank 0's doubles on every rank (data is resized on the others).
+void broadcast(std::vector<double>& data);
+
+// Ends every rank of the run with this status (a rank that cannot go on while the others wait in a collective).
+[[noreturn]] void abort_all(int status);
+
+}  // namespace seareq::study::ranks

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# `mpirun -n K seareq ...` (issue 16 item 1), run by ctest (tests/CMakeLists.txt) with the ranks oversubscribed
+# on any machine. Usage: ranks_test.sh SEAREQ EXAMPLES_DIR WORK_DIR CASE
+#   files    run with 1, 2 (× 2 threads) and 3 ranks, check with 3 and converge with 2 give every result file
+#            byte for byte as one process
+#   error    a config error: every rank exits 2, the message is printed once, nothing is written
+#   dies     a rank killed mid-run: the run fails, says which rank, and leaves no results directory
+set -uo pipefail
+seareq=$1 examples=$2 work=$3 case=$4
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+mpi=(mpirun --oversubscribe --bind-to none)
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+
+# Every file of two results directories, byte for byte; the manifest's times and ranks aside.
+same_files() {
+  local a=$1 b=$2 name
+  [ "$(ls "$a")" = "$(ls "$b")" ] || fail "$b holds other files than $a: $(ls "$b" | tr '\n' ' ')"
+  for f in "$a"/*; do
+    name=$(basename "$f")
+    [ "$name" = manifest.json ] && continue
+    cmp -s "$f" "$b/$name" || fail "$name differs between $a and $b"
+  done
+}
+
+case $case in
+files)
+  # The paper study (N = 300: two chunks of stages 2-3, two of round I, frontier lines, a round reference).
+  "$seareq" run --quiet --threads 1 -o out >/dev/null || fail "run alone"
+  mv out alone
+  "$seareq" check "$examples/actuators/physical-paper-point.toml" --threads 1 -o check >/dev/null
+  [ -f check/check.json ] || fail "check alone wrote no check.json"
+  mv check check-alone
+  "$seareq" converge --n 16,24 --replicates 2 --threads 1 -o conv >/dev/null || fail "converge alone"
+  mv conv conv-alone
+  for k in 1 2 3; do
+    threads=$(( k == 2 ? 2 : 1 ))
+    "${mpi[@]}" -n $k "$seareq" run --quiet --threads $threads -o out >stdout.txt 2>stderr.txt || fail "run with $k ranks: $(cat stderr.txt)"
+    [ "$(grep -c '^results: ' stdout.txt)" = 1 ] || fail "$k ranks: the summary is not printed once: $(cat stdout.txt)"
+    grep -q "\"ranks\": $k" out/manifest.json || fail "$k ranks: the manifest does not say ranks $k"
+    same_files alone out && mv out ranks-$k
+  done
+  # check with 3 ranks (81 gaits: an uneven split), converge with 2 (four small studies, one after the other).
+  "${mpi[@]}" -n 3 "$seareq" check "$examples/actuators/physical-paper-point.toml" --threads 1 -o check >stdout.txt 2>&1
+  [ "$(grep -c '^threshold: ' stdout.txt)" = 1 ] || fail "check with 3 ranks: the verdict is not printed once: $(cat stdout.txt)"
+  same_files check-alone check
+  "${mpi[@]}" -n 2 "$seareq" converge --n 16,24 --replicates 2 --threads 1 -o conv >/dev/null 2>stderr.txt || fail "converge with 2 ranks: $(cat stderr.txt)"
+  same_files conv-alone conv
+  ;;
+error)
+  printf '[sampling]\nn = 1\n' > bad.toml
+  "$seareq" run bad.toml -o out >/dev/null 2>alone.txt
+  [ $? = 2 ] || fail "alone: a bad config does not exit 2"
+  "${mpi[@]}" -n 3 "$seareq" run bad.toml -o out >stdout.txt 2>stderr.txt
+  status=$?
+  [ $status = 2 ] || fail "3 ranks: a bad config exits $status, not 2"
+  message=$(head -1 alone.txt)
+  [ -n "$message" ] || fail "alone: no message"
+  [ "$(grep -cF -- "$message" stderr.txt)" = 1 ] || fail "3 ranks: the message is not printed once: $(cat stderr.txt)"
+  [ ! -s stdout.txt ] || fail "3 ranks: a bad config printed on stdout: $(cat stdout.txt)"
+  [ ! -e out ] || fail "3 ranks: a bad config wrote $work/out"
+  ;;
+dies)
+  # Rank 1 is killed (SIGKILL) two seconds in, while the fine round I keeps both ranks busy for longer.
+  cat > rank.sh <<SCRIPT
+#!/usr/bin/env bash
+if [ "\$OMPI_COMM_WORLD_RANK" = 1 ]; then exec timeout -s KILL 2 "$seareq" run "$examples/fine-round-I.toml" --quiet --threads 1 -o out; fi
+exec "$seareq" run "$examples/fine-round-I.toml" --quiet --threads 1 -o out
+SCRIPT
+  chmod +x rank.sh
+  "${mpi[@]}" -n 2 ./rank.sh >stdout.txt 2>stderr.txt
+  status=$?
+  [ $status != 0 ] || fail "a killed rank: the run exits 0"
+  grep -qi "rank 1" stderr.txt || fail "a killed rank: no message names rank 1: $(cat stderr.txt)"
+  [ ! -e out ] || fail "a killed rank: $work/out was written"
+  # mpirun kills rank 0 too, so its staging directory (.out.seareq-staging-*) may stay behind: the next run on
+  # out removes it (io/transaction.cpp, tested in tests/apps/transaction_cli_test.cpp).
+  ;;
+*) fail "unknown case $case" ;;
+esac
+[ $failures = 0 ] && echo "ok: $case"
+exit $((failures > 0))

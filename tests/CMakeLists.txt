@@ -42,9 +42,17 @@ if(SEAREQ_MPI)
   find_program(SEAREQ_MPIRUN NAMES mpirun mpiexec REQUIRED)
   foreach(case files error dies)
     add_test(NAME mpi.${case}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi/ranks_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/ranks_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                      ${CMAKE_CURRENT_BINARY_DIR}/mpi-${case} ${case})
     set_tests_properties(mpi.${case} PROPERTIES TIMEOUT 600
                          ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endif()
+
+# seareq run --resume (issue 16 item 2): kills, signals and refusals; resume_test.sh says what each case checks.
+foreach(case kill9 signals refused)
+  add_test(NAME resume.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
+                   ${CMAKE_CURRENT_BINARY_DIR}/resume-${case} ${case})
+  set_tests_properties(resume.${case} PROPERTIES TIMEOUT 600)
+endforeach()

@@ -1,0 +1,57 @@
+#pragma once
+// The resume journal of `seareq run` (issue 16 item 2): every finished chunk of every stage's trials
+// (study/executor.hpp), packed, in one SQLite file beside the results directory, DIR.journal.sqlite. A run
+// starts a fresh journal; `--resume` reopens it, refuses it when it was written for another config (or by
+// another build of seareq), and takes its chunks instead of running them, so the resumed run writes the same
+// files as an uninterrupted one. Each chunk is one SQLite transaction (WAL, synchronous=NORMAL): a kill at any
+// moment, SIGKILL included and during a write, leaves every chunk stored whole or not at all. The journal is
+// removed once the results directory is in place.
+//
+// Why SQLite: its commit is atomic and survives a killed process without any code of ours (a hand-written
+// append-only file would need its own checksums, torn-write handling and recovery); one file, readable with
+// the sqlite3 shell (tables meta(key, value) and chunks(stage, begin, end, data), data the chunk's doubles).
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seareq/study/executor.hpp"
+
+struct sqlite3;
+
+namespace seareq::io {
+
+class Journal final : public study::ChunkStore {
+ public:
+  // DIR.journal.sqlite for the results directory DIR.
+  static std::filesystem::path path_for(const std::filesystem::path& results_dir);
+
+  // resume == false: a new journal for the run identified by key (any old one is removed). resume == true:
+  // the existing journal; InputError (key '--resume') when there is none or its key differs. EnvironmentError
+  // when SQLite cannot open or write it.
+  Journal(const std::filesystem::path& path, const std::string& key, bool resume);
+  ~Journal() override;
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+
+  std::optional<std::vector<double>> find(const std::string& stage, long begin, long end) override;
+  void put(const std::string& stage, long begin, long end, const std::vector<double>& data) override;
+
+  long chunks() const;  // stored chunks
+  const std::filesystem::path& path() const { return path_; }
+
+  // Closes and deletes the journal (the run's results are in place: nothing is left to resume).
+  void remove();
+
+ private:
+  void exec(const char* sql);
+  std::filesystem::path path_;
+  sqlite3* db_ = nullptr;
+};
+
+// The key a run's journal is written for: the config's hash (as manifest.json's config_fnv1a64) and the build.
+std::string journal_key(const std::string& config_toml, const std::string& version, const std::string& revision);
+
+}  // namespace seareq::io

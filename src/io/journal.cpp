@@ -1,0 +1,155 @@
+#include "seareq/io/journal.hpp"
+
+#include <sqlite3.h>
+
+#include <cstring>
+#include <system_error>
+
+#include "seareq/core/error.hpp"
+#include "seareq/io/config.hpp"
+
+namespace seareq::io {
+namespace fs = std::filesystem;
+namespace {
+
+std::string quoted(const fs::path& p) { return std::string(1, '\'').append(p.string()).append(1, '\''); }
+
+// A prepared statement, finalized on every path out.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
+      throw EnvironmentError(std::string("journal: ") + sqlite3_errmsg(db));
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  sqlite3_stmt* get() { return stmt_; }
+  void text(int i, const std::string& v) { check(sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT)); }
+  void integer(int i, long v) { check(sqlite3_bind_int64(stmt_, i, v)); }
+  void blob(int i, const std::vector<double>& v) {
+    check(sqlite3_bind_blob64(stmt_, i, v.data(), v.size() * sizeof(double), SQLITE_STATIC));
+  }
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw EnvironmentError(std::string("journal: ") + sqlite3_errmsg(db_));
+  }
+
+ private:
+  void check(int rc) {
+    if (rc != SQLITE_OK) throw EnvironmentError(std::string("journal: ") + sqlite3_errmsg(db_));
+  }
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+void remove_files(const fs::path& path) {
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path.string() + suffix, ec);
+}
+
+}  // namespace
+
+fs::path Journal::path_for(const fs::path& results_dir) {
+  fs::path dir = fs::absolute(results_dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  return dir.parent_path() / (dir.filename().string() + ".journal.sqlite");
+}
+
+std::string journal_key(const std::string& config_toml, const std::string& version, const std::string& revision) {
+  return "config " + fnv1a64_hex(config_toml) + ", seareq " + version + " (" + revision + ")";
+}
+
+Journal::Journal(const fs::path& path, const std::string& key, bool resume) : path_(path) {
+  std::error_code ec;
+  if (resume && !fs::exists(path, ec))
+    throw InputError("--resume", quoted(path),
+                     "the journal of a stopped run on this results directory; there is none (the run finished, or "
+                     "never started: run without --resume)");
+  if (!resume) remove_files(path);
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw EnvironmentError("cannot open the journal " + path.string() + ": " + why);
+  }
+  try {
+    sqlite3_busy_timeout(db_, 2000);
+    // WAL: a commit appends to the log and is atomic against a killed process; NORMAL syncs at checkpoints
+    // only (a power cut may lose the last chunks, never corrupt the file).
+    exec("PRAGMA journal_mode=WAL");
+    exec("PRAGMA synchronous=NORMAL");
+    exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+    exec("CREATE TABLE IF NOT EXISTS chunks(stage TEXT NOT NULL, begin INTEGER NOT NULL, end INTEGER NOT NULL, "
+         "data BLOB NOT NULL, PRIMARY KEY(stage, begin))");
+    Statement read(db_, "SELECT value FROM meta WHERE key = 'run'");
+    const bool has_key = read.step();
+    const std::string stored = has_key ? reinterpret_cast<const char*>(sqlite3_column_text(read.get(), 0)) : "";
+    if (resume && stored != key)
+      throw InputError("--resume", quoted(path),
+                       "a journal of the same study; it was written for " + (has_key ? stored : "(no run)") +
+                           ", this run is " + key + " (run without --resume to start over)");
+    if (!has_key) {
+      Statement write(db_, "INSERT INTO meta(key, value) VALUES('run', ?1)");
+      write.text(1, key);
+      write.step();
+    }
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+Journal::~Journal() { sqlite3_close(db_); }
+
+void Journal::exec(const char* sql) {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
+    const std::string why = message != nullptr ? message : sqlite3_errmsg(db_);
+    sqlite3_free(message);
+    throw EnvironmentError("journal " + path_.string() + ": " + why);
+  }
+}
+
+std::optional<std::vector<double>> Journal::find(const std::string& stage, long begin, long end) {
+  Statement s(db_, "SELECT data FROM chunks WHERE stage = ?1 AND begin = ?2 AND end = ?3");
+  s.text(1, stage);
+  s.integer(2, begin);
+  s.integer(3, end);
+  if (!s.step()) return std::nullopt;
+  const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(s.get(), 0));
+  if (bytes % sizeof(double) != 0) throw EnvironmentError("journal " + path_.string() + ": a chunk is not whole");
+  std::vector<double> data(bytes / sizeof(double));
+  if (bytes > 0) std::memcpy(data.data(), sqlite3_column_blob(s.get(), 0), bytes);
+  return data;
+}
+
+void Journal::put(const std::string& stage, long begin, long end, const std::vector<double>& data) {
+  Statement s(db_, "INSERT OR REPLACE INTO chunks(stage, begin, end, data) VALUES(?1, ?2, ?3, ?4)");
+  s.text(1, stage);
+  s.integer(2, begin);
+  s.integer(3, end);
+  s.blob(4, data);
+  s.step();  // one statement: its own transaction, committed when it returns
+}
+
+long Journal::chunks() const {
+  sqlite3_stmt* stmt = nullptr;
+  long n = 0;
+  if (sqlite3_prepare_v2(db_, "SELECT count(*) FROM chunks", -1, &stmt, nullptr) == SQLITE_OK &&
+      sqlite3_step(stmt) == SQLITE_ROW)
+    n = sqlite3_column_int64(stmt, 0);
+  sqlite3_finalize(stmt);
+  return n;
+}
+
+void Journal::remove() {
+  sqlite3_close(db_);
+  db_ = nullptr;
+  remove_files(path_);
+}
+
+}  // namespace seareq::io

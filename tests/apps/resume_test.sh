@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# `seareq run CONFIG -o DIR --resume` (issue 16 item 2), run by ctest (tests/CMakeLists.txt).
+# Usage: resume_test.sh SEAREQ EXAMPLES_DIR WORK_DIR CASE
+#   kill9    SIGKILL at random moments, each run resumed, until one finishes: the files are an uninterrupted run's
+#   signals  SIGINT and SIGTERM stop at a chunk (exit 130, 143) and say how to resume; the resume finishes the same
+#   refused  a resume with another config, or with no journal, exits 2, names the reason and writes nothing
+set -uo pipefail
+seareq=$1 examples=$2 work=$3 case=$4
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+config=$examples/fine-round-I.toml  # N = 300 with a 21 × 15 round I: ~3 s of CPU on one thread, 30 chunks
+run=("$seareq" run "$config" --quiet --threads 1 -o out)
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+
+same_files() {
+  local a=$1 b=$2 name
+  [ "$(ls "$a")" = "$(ls "$b")" ] || fail "$b holds other files than $a: $(ls "$b" | tr '\n' ' ')"
+  for f in "$a"/*; do
+    name=$(basename "$f")
+    [ "$name" = manifest.json ] && continue
+    cmp -s "$f" "$b/$name" || fail "$name differs between $a and $b"
+  done
+}
+
+# The uninterrupted run, into the same path (config.toml names it).
+reference() {
+  "${run[@]}" >/dev/null 2>&1 || fail "the uninterrupted run"
+  mv out reference
+  [ ! -e out.journal.sqlite ] || fail "a finished run left its journal"
+}
+
+# Starts a run in the background and waits until its journal holds a chunk beyond the design (its WAL has
+# grown past 100 kB) or it ends, at most 60 s.
+start_and_wait() {
+  "$@" >stdout.txt 2>stderr.txt &
+  pid=$!
+  for _ in $(seq 600); do
+    kill -0 $pid 2>/dev/null || return 0
+    [ "$(stat -c %s out.journal.sqlite-wal 2>/dev/null || echo 0)" -gt 100000 ] && return 0
+    sleep 0.1
+  done
+}
+
+case $case in
+kill9)
+  reference
+  seed=${SEAREQ_TEST_SEED:-$RANDOM}
+  echo "seed $seed (SEAREQ_TEST_SEED replays it)"
+  RANDOM=$seed
+  flag=()
+  for attempt in $(seq 12); do
+    start_and_wait "${run[@]}" "${flag[@]}"
+    sleep "0.$((RANDOM % 10))"
+    kill -9 $pid 2>/dev/null
+    wait $pid
+    status=$?
+    if [ $status = 0 ]; then break; fi
+    [ $status = 137 ] || fail "attempt $attempt: exit $status, not 137 (killed): $(cat stderr.txt)"
+    [ ! -e out ] || fail "attempt $attempt: a killed run left results in out"
+    [ -e out.journal.sqlite ] || fail "attempt $attempt: a killed run left no journal"
+    flag=(--resume)
+  done
+  echo "$attempt runs, the last one resumed"
+  [ "$attempt" -gt 1 ] || fail "the first run finished before the kill: nothing was resumed"
+  "${run[@]}" --resume >/dev/null 2>stderr.txt
+  status=$?
+  if [ -e out.journal.sqlite ]; then [ $status = 0 ] || fail "the last resume: exit $status: $(cat stderr.txt)"; fi
+  [ -d out ] || fail "no results after $attempt attempts"
+  same_files reference out
+  [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
+  ;;
+signals)
+  reference
+  for signal in INT TERM; do
+    start_and_wait "${run[@]}"
+    kill -$signal $pid
+    wait $pid
+    status=$?
+    expected=$([ $signal = INT ] && echo 130 || echo 143)
+    [ $status = $expected ] || fail "SIG$signal: exit $status, not $expected: $(cat stderr.txt)"
+    grep -q -- "--resume" stderr.txt || fail "SIG$signal: no word of --resume: $(cat stderr.txt)"
+    grep -q "stopped by SIG$signal" stderr.txt || fail "SIG$signal: not said: $(cat stderr.txt)"
+    [ ! -e out ] || fail "SIG$signal: results were written"
+    "${run[@]}" --resume >/dev/null 2>stderr.txt || fail "SIG$signal: the resume failed: $(cat stderr.txt)"
+    same_files reference out
+    rm -rf out
+  done
+  ;;
+refused)
+  "$seareq" run --quiet -o out --resume >stdout.txt 2>stderr.txt
+  status=$?
+  [ $status = 2 ] || fail "no journal: exit $status, not 2"
+  grep -q '^seareq: --resume: ' stderr.txt || fail "no journal: the message does not name --resume: $(cat stderr.txt)"
+  [ ! -e out ] || fail "no journal: results were written"
+  start_and_wait "${run[@]}"
+  kill -9 $pid
+  wait $pid
+  { cat "$config"; printf '\n[sampling]\nseed = 2\n'; } > other.toml  # another design: another study
+  "$seareq" run other.toml --quiet --threads 1 -o out --resume >stdout.txt 2>stderr.txt
+  status=$?
+  [ $status = 2 ] || fail "another config: exit $status, not 2"
+  [ "$(wc -l < stderr.txt)" = 1 ] || fail "another config: not one line: $(cat stderr.txt)"
+  grep -q "written for config" stderr.txt || fail "another config: the message does not say why: $(cat stderr.txt)"
+  [ ! -s stdout.txt ] || fail "another config: printed on stdout"
+  [ ! -e out ] || fail "another config: results were written"
+  [ -e out.journal.sqlite ] || fail "another config: the refusal removed the journal"
+  ;;
+*) fail "unknown case $case" ;;
+esac
+[ $failures = 0 ] && echo "ok: $case"
+exit $((failures > 0))

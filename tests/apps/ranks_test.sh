@@ -9,23 +9,11 @@ set -uo pipefail
 seareq=$1 examples=$2 work=$3 case=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 mpi=(mpirun --oversubscribe --bind-to none)
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-
-# Every file of two results directories, byte for byte; the manifest's times and ranks aside.
-same_files() {
-  local a=$1 b=$2 name
-  [ "$(ls "$a")" = "$(ls "$b")" ] || fail "$b holds other files than $a: $(ls "$b" | tr '\n' ' ')"
-  for f in "$a"/*; do
-    name=$(basename "$f")
-    [ "$name" = manifest.json ] && continue
-    cmp -s "$f" "$b/$name" || fail "$name differs between $a and $b"
-  done
-}
+source "$(dirname "${BASH_SOURCE[0]}")/same_files.sh"
 
 case $case in
 files)
-  # The paper study (N = 300: two chunks of stages 2-3, two of round I, frontier lines, a round reference).
+  # The paper study (N = 300: two chunks of stages 2-3, two of round I, frontier lines).
   "$seareq" run --quiet --threads 1 -o out >/dev/null || fail "run alone"
   mv out alone
   "$seareq" check "$examples/actuators/physical-paper-point.toml" --threads 1 -o check >/dev/null

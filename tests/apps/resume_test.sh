@@ -9,18 +9,7 @@ seareq=$1 examples=$2 work=$3 case=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 config=$examples/fine-round-I.toml  # N = 300 with a 21 × 15 round I: ~3 s of CPU on one thread, 30 chunks
 run=("$seareq" run "$config" --quiet --threads 1 -o out)
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-
-same_files() {
-  local a=$1 b=$2 name
-  [ "$(ls "$a")" = "$(ls "$b")" ] || fail "$b holds other files than $a: $(ls "$b" | tr '\n' ' ')"
-  for f in "$a"/*; do
-    name=$(basename "$f")
-    [ "$name" = manifest.json ] && continue
-    cmp -s "$f" "$b/$name" || fail "$name differs between $a and $b"
-  done
-}
+source "$(dirname "${BASH_SOURCE[0]}")/same_files.sh"
 
 # The uninterrupted run, into the same path (config.toml names it).
 reference() {

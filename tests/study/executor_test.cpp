@@ -131,7 +131,7 @@ TEST(TrialExecutor, AStudyMissingSomeChunksRunsOnlyThoseAndEndsTheSame) {
 
 TEST(TrialExecutor, AStopLeavesWholeChunksThatAResumeCompletes) {
   const StudyResult plain = run_study(study());
-  for (long stop_after : {1, 3, 6}) {
+  for (long stop_after : {1, 5}) {  // after the design; after round I's frontier
     std::atomic<bool> stop{false};
     MemoryStore store;
     store.stop = &stop;

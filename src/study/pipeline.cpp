@@ -257,57 +257,68 @@ long find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
   const double threshold = round.requirement.threshold_m;
   round.frontier = grid_lines(round);
   std::vector<long> line_trials(round.frontier.size(), 0);
-  const auto refine = [&](long l) {
-    FrontierLine& line = round.frontier[static_cast<std::size_t>(l)];
-    const Demanding d = config.demanding[static_cast<int>(line.param)];
+  // Every rank brackets every line on its grid points (no SEA runs); only the lines that cross are refined, and
+  // those are what the executor shares out, so that each rank gets its share of the lines that cost.
+  std::vector<Bracket> brackets;
+  std::vector<std::size_t> crossed;
+  for (std::size_t l = 0; l < round.frontier.size(); ++l) {
+    FrontierLine& line = round.frontier[l];
     std::vector<double> stat;
     for (const LineEvaluation& p : line.points) stat.push_back(p.statistic_m);
-    const Bracket b = find_bracket(stat, threshold, d);
+    const Bracket b = find_bracket(stat, threshold, config.demanding[static_cast<int>(line.param)]);
+    brackets.push_back(b);
     line.status = b.status;
     line.sign_changes = b.sign_changes;
-    if (b.status == LineStatus::holds_everywhere) {
+    if (b.status == LineStatus::holds_everywhere)
       line.crossing = line.grid_holding = line.grid_failing = line.points[b.holding].value;
-    } else if (line.refined()) {
-      line.grid_holding = line.points[b.holding].value;
-      line.grid_failing = line.points[b.failing].value;
-      // Earlier rounds' runs inside the bracket narrow it: the transition nearest the demanding end among them.
-      std::vector<LineEvaluation> inside =
-          known_on(cache, round, line, line.grid_holding, line.grid_failing, statistic);
-      std::vector<double> values{line.grid_holding, line.grid_failing}, stat_in{stat[b.holding], stat[b.failing]};
-      for (const LineEvaluation& e : inside) {
-        values.push_back(e.value);
-        stat_in.push_back(e.statistic_m);
-      }
-      std::vector<std::size_t> order(values.size());
-      std::iota(order.begin(), order.end(), std::size_t{0});
-      std::sort(order.begin(), order.end(), [&](auto i, auto j) { return values[i] < values[j]; });
-      std::vector<double> sorted_stat;
-      for (std::size_t k : order) sorted_stat.push_back(stat_in[k]);
-      const Bracket narrow = find_bracket(sorted_stat, threshold, d);
-      const std::size_t h = order[static_cast<std::size_t>(narrow.holding)];
-      const std::size_t f = order[static_cast<std::size_t>(narrow.failing)];
-      for (LineEvaluation& e : inside) line.points.push_back(std::move(e));
-      std::vector<LineEvaluation> runs;
-      const auto statistic_at = [&](double v) {
-        LineEvaluation e = evaluate(values_on(round, line, v), line_trials[static_cast<std::size_t>(l)]);
-        e.value = v;
-        e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
-        runs.push_back(std::move(e));
-        return runs.back().statistic_m;
-      };
-      const Crossing c =
-          refine_crossing(statistic_at, values[h], stat_in[h], values[f], stat_in[f], threshold, config.frontier);
-      line.crossing = c.value;
-      line.converged = c.converged;
-      line.refine_evaluations = c.evaluations;
-      for (LineEvaluation& e : runs) line.points.push_back(std::move(e));
-      sort_points(line);
+    if (line.refined()) crossed.push_back(l);
+  }
+  const auto refine = [&](long index) {
+    const std::size_t l = crossed[static_cast<std::size_t>(index)];
+    FrontierLine& line = round.frontier[l];
+    const Demanding d = config.demanding[static_cast<int>(line.param)];
+    const Bracket& b = brackets[l];
+    std::vector<double> stat;
+    for (const LineEvaluation& p : line.points) stat.push_back(p.statistic_m);
+    line.grid_holding = line.points[b.holding].value;
+    line.grid_failing = line.points[b.failing].value;
+    // Earlier rounds' runs inside the bracket narrow it: the transition nearest the demanding end among them.
+    std::vector<LineEvaluation> inside =
+        known_on(cache, round, line, line.grid_holding, line.grid_failing, statistic);
+    std::vector<double> values{line.grid_holding, line.grid_failing}, stat_in{stat[b.holding], stat[b.failing]};
+    for (const LineEvaluation& e : inside) {
+      values.push_back(e.value);
+      stat_in.push_back(e.statistic_m);
     }
+    std::vector<std::size_t> order(values.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](auto i, auto j) { return values[i] < values[j]; });
+    std::vector<double> sorted_stat;
+    for (std::size_t k : order) sorted_stat.push_back(stat_in[k]);
+    const Bracket narrow = find_bracket(sorted_stat, threshold, d);
+    const std::size_t h = order[static_cast<std::size_t>(narrow.holding)];
+    const std::size_t f = order[static_cast<std::size_t>(narrow.failing)];
+    for (LineEvaluation& e : inside) line.points.push_back(std::move(e));
+    std::vector<LineEvaluation> runs;
+    const auto statistic_at = [&](double v) {
+      LineEvaluation e = evaluate(values_on(round, line, v), line_trials[l]);
+      e.value = v;
+      e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
+      runs.push_back(std::move(e));
+      return runs.back().statistic_m;
+    };
+    const Crossing c =
+        refine_crossing(statistic_at, values[h], stat_in[h], values[f], stat_in[f], threshold, config.frontier);
+    line.crossing = c.value;
+    line.converged = c.converged;
+    line.refine_evaluations = c.evaluations;
+    for (LineEvaluation& e : runs) line.points.push_back(std::move(e));
+    sort_points(line);
   };
   executor.run(
-      "round " + round.spec.name + " frontier", static_cast<long>(round.frontier.size()), kLineChunk, refine,
-      [&](long l, Packer& p) { pack_refined_line(p, round.frontier[l], line_trials[l]); },
-      [&](long l, Unpacker& u) { unpack_refined_line(u, round.frontier[l], line_trials[l]); });
+      "round " + round.spec.name + " frontier", static_cast<long>(crossed.size()), kLineChunk, refine,
+      [&](long c, Packer& p) { pack_refined_line(p, round.frontier[crossed[c]], line_trials[crossed[c]]); },
+      [&](long c, Unpacker& u) { unpack_refined_line(u, round.frontier[crossed[c]], line_trials[crossed[c]]); });
   return std::accumulate(line_trials.begin(), line_trials.end(), 0L);
 }
 

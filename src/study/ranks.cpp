@@ -13,9 +13,10 @@ namespace {
 
 int g_rank = 0;
 int g_size = 1;
-bool g_mpi = false;  // MPI_Init_thread was called by this process
 
 #ifdef SEAREQ_HAVE_MPI
+bool g_mpi = false;  // MPI_Init_thread was called by this process
+
 // Launchers that start several processes: OpenMPI's mpirun, PMIx (OpenMPI 4+, Slurm), PMI-1/2 (MPICH, srun).
 bool launched_by_mpi() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"})

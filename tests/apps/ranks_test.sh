@@ -5,11 +5,14 @@
 #            byte for byte as one process
 #   error    a config error: every rank exits 2, the message is printed once, nothing is written
 #   dies     a rank killed mid-run: the run fails, says which rank, and leaves no results directory
+#   resume   the ranks of a 2-rank run killed (SIGKILL) mid-run; --resume with 3 ranks ends with the files of
+#            one uninterrupted process (the journal is rank 0's, the others get its chunks)
 set -uo pipefail
 seareq=$1 examples=$2 work=$3 case=$4
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 mpi=(mpirun --oversubscribe --bind-to none)
-source "$(dirname "${BASH_SOURCE[0]}")/same_files.sh"
+source "$here/same_files.sh"
 
 case $case in
 files)
@@ -63,6 +66,27 @@ SCRIPT
   [ ! -e out ] || fail "a killed rank: $work/out was written"
   # mpirun kills rank 0 too, so its staging directory (.out.seareq-staging-*) may stay behind: the next run on
   # out removes it (io/transaction.cpp, tested in tests/apps/transaction_cli_test.cpp).
+  ;;
+resume)
+  config=$examples/fine-round-I.toml
+  "$seareq" run "$config" --quiet --threads 1 -o out >/dev/null || fail "run alone"
+  mv out alone
+  "${mpi[@]}" -n 2 "$seareq" run "$config" --quiet --threads 1 -o out >/dev/null 2>stderr.txt &
+  pid=$!
+  for _ in $(seq 600); do  # until the journal holds more than the design, at most 60 s
+    [ "$(stat -c %s out.journal.sqlite-wal 2>/dev/null || echo 0)" -gt 100000 ] && break
+    sleep 0.1
+  done
+  ranks=$(pgrep -P $pid)
+  [ -n "$ranks" ] || fail "no rank processes under mpirun $pid"
+  kill -9 $ranks  # as a node failure would
+  wait $pid
+  [ ! -e out ] || fail "a killed run wrote out"
+  [ -e out.journal.sqlite ] || fail "a killed run left no journal"
+  "${mpi[@]}" -n 3 "$seareq" run "$config" --quiet --threads 1 -o out --resume >/dev/null 2>stderr.txt ||
+    fail "the resume with 3 ranks: $(cat stderr.txt)"
+  same_files alone out
+  [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
   ;;
 *) fail "unknown case $case" ;;
 esac

@@ -6,10 +6,11 @@
 #   refused  a resume with another config, or with no journal, exits 2, names the reason and writes nothing
 set -uo pipefail
 seareq=$1 examples=$2 work=$3 case=$4
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 config=$examples/fine-round-I.toml  # N = 300 with a 21 × 15 round I: ~3 s of CPU on one thread, 30 chunks
 run=("$seareq" run "$config" --quiet --threads 1 -o out)
-source "$(dirname "${BASH_SOURCE[0]}")/same_files.sh"
+source "$here/same_files.sh"
 
 # The uninterrupted run, into the same path (config.toml names it).
 reference() {

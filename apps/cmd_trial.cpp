@@ -59,10 +59,10 @@ sim::LegSetup leg_setup(const TrialArgs& a, const study::StudyConfig& config, co
   sim::LegSetup setup = config.leg;
   if (!a.config_file.empty()) {
     // A config's robot with some flags changed: its links and controller, the flags' mass, gravity, posture.
-    const leg::ChainModel<3>& c = config.leg.chain;
+    const leg::LegChain& c = config.leg.chain;  // two or three links
     const double mass = cmd.count("--mass") > 0 ? a.mass_kg : c.body_mass_kg;
     const double g = cmd.count("--g") > 0 ? a.gravity_m_s2 : c.gravity_m_s2;
-    setup.chain = leg::make_chain<3>(c.links, mass, g);
+    setup.chain = leg::make_leg_chain(c.links, mass, g);
     std::visit(
         [&](auto& rule) {  // the config's posture rule, with the flags' knee branch and fold margin
           if (cmd.count("--knee") > 0)

@@ -34,8 +34,18 @@ void check_chain(const StudyConfig& c, const KeyReport& r) {
   }
 }
 
-// Second posture rule (issue 14): its ratio means nothing to the pantograph.
+// Second posture rule (issue 14): its ratio means nothing to the pantograph. A two-segment leg has no
+// redundancy, so no posture rule (robot.knee and robot.min_fold_deg still apply: its knee branch and fold margin).
 void check_posture(const StudyConfig& c, const KeyReport& r) {
+  if (c.leg.chain.links.size() == 2) {
+    for (const char* key : {"robot.posture", "robot.ankle_knee_ratio"}) {
+      if (r.given(key)) {
+        r.error(key, "given for a two-segment leg", "no posture rule with two links (a two-segment leg has no "
+                                                    "redundancy; robot.knee picks its knee branch)");
+      }
+    }
+    return;
+  }
   if (r.given("robot.ankle_knee_ratio") && !std::holds_alternative<leg::CoupledAnkle>(c.leg.posture))
     r.error("robot.ankle_knee_ratio", "not used by posture = \"pantograph\"", "posture = \"coupled\", or no ratio");
 }

@@ -72,6 +72,7 @@ void set_posture(StudyConfig& c, int, const ConfigValue& v) {
   else if (!std::holds_alternative<leg::CoupledAnkle>(c.leg.posture)) c.leg.posture = leg::CoupledAnkle{knee, fold, 1.0};
 }
 ConfigValue get_ankle_knee_ratio(const StudyConfig& c, int) {
+  if (c.leg.chain.links.size() == 2) return std::monostate{};  // two segments: no posture rule
   if (const auto* r = std::get_if<leg::CoupledAnkle>(&c.leg.posture)) return r->ankle_knee_ratio;
   return std::monostate{};
 }
@@ -90,6 +91,10 @@ std::string check_not_empty(std::string_view s) { return s.empty() ? "an empty s
 void set_mass_model(StudyConfig& c, int, const ConfigValue& v) {
   from_value(v, c.mass_model);
   for (leg::Link& link : c.leg.chain.links) link = leg::make_link(link.length_m, link.mass_kg, c.mass_model);
+}
+// A new number of links (2 or 3): links beyond the old count start as the paper's (0.25 m, 0.5 kg).
+void set_link_count(StudyConfig& c, int, const ConfigValue& v) {
+  c.leg.chain.links.resize(static_cast<std::size_t>(std::get<std::int64_t>(v)), leg::make_link(0.25, 0.5, c.mass_model));
 }
 void set_link_length(StudyConfig& c, int k, const ConfigValue& v) {
   leg::Link& link = c.leg.chain.links[k];
@@ -150,7 +155,10 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
      .access = {[](const StudyConfig& c, int) { return to_value(c.mass_model); }, set_mass_model}},
     {.path = "robot.posture", .type = KeyType::choice, .unit = "", .choices = {"pantograph", "coupled"},
      .doc = "the posture rule: pantograph, foot parallel to thigh; coupled, ankle angle = −ankle_knee_ratio × knee angle",
-     .access = {[](const StudyConfig& c, int) -> ConfigValue { return std::int64_t(c.leg.posture.index()); },
+     .access = {[](const StudyConfig& c, int) -> ConfigValue {
+                  if (c.leg.chain.links.size() == 2) return std::monostate{};  // two segments: no posture rule
+                  return std::int64_t(c.leg.posture.index());
+                },
                 set_posture}},
     // ---- Second posture rule (issue 14) ----
     {.path = "robot.ankle_knee_ratio", .type = KeyType::number, .unit = "", .bounds = in_closed(-2.0, 2.0),
@@ -163,7 +171,8 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
      .bounds_at = ratio_bounds, .default_doc = "1 (with posture = \"coupled\")"},
     // ---- end of the second posture rule ----
     {.path = "robot.knee", .type = KeyType::choice, .unit = "", .choices = {"forward", "backward"},
-     .doc = "knee branch: forward puts the ankle behind and the knee ahead of the paw–hip line",
+     .doc = "knee branch: forward puts the ankle behind and the knee ahead of the paw–hip line (two segments: "
+            "the knee ahead; backward mirrors it)",
      .access = ref([](StudyConfig& c, int) -> auto& { return knee_of(c); })},
     {.path = "robot.min_fold_deg", .type = KeyType::number, .unit = "deg", .bounds = in_open(0.0, 180.0),
      .doc = "smallest interior angle allowed at ankle and knee",
@@ -174,25 +183,29 @@ void add_robot_keys(std::vector<ConfigKey>& keys) {
             "mass_model); a written config spells the imported links out and names the file in a comment",
      .access = {no_value, [](StudyConfig& c, int, const ConfigValue& v) { c.urdf.path = std::get<std::string>(v); }},
      .expected = "the path of a URDF file", .check_string = check_not_empty, .default_doc = "none"},
-    {.path = "robot.urdf_joints", .type = KeyType::string_list, .unit = "", .bounds = in_closed(3.0, 3.0),
-     .doc = "with urdf: the leg's revolute joints from the body down (hip, knee, ankle)",
+    {.path = "robot.urdf_joints", .type = KeyType::string_list, .unit = "", .bounds = in_closed(2.0, 3.0),
+     .doc = "with urdf: the leg's revolute joints from the body down (hip, knee, ankle; or hip, knee for a "
+            "two-segment leg)",
      .access = {no_value,
                 [](StudyConfig& c, int, const ConfigValue& v) {
                   c.urdf.joints = std::get<std::vector<std::string>>(v);
                 }},
-     .expected = "3 joint names from the body down, e.g. [\"hip\", \"knee\", \"ankle\"]", .default_doc = "none"},
+     .expected = "2 or 3 joint names from the body down, e.g. [\"hip\", \"knee\", \"ankle\"]",
+     .default_doc = "none"},
     {.path = "robot.urdf_tip", .type = KeyType::string, .unit = "",
      .doc = "with urdf: the link whose origin is the contact point (the paw)",
      .access = {no_value, [](StudyConfig& c, int, const ConfigValue& v) { c.urdf.tip = std::get<std::string>(v); }},
      .expected = "the name of a URDF link", .check_string = check_not_empty, .default_doc = "none"},
     // ---- end of URDF import ----
-    {.path = "robot.links", .type = KeyType::table_array, .unit = "", .bounds = in_closed(3.0, 3.0),
-     .doc = "exactly three [[robot.links]] tables, foot, shin, thigh (from the ground up); absent: the paper's",
+    // Two-segment legs (issue 14): two tables are a shank and a thigh, joints knee and hip, no posture rule.
+    {.path = "robot.links", .type = KeyType::table_array, .unit = "", .bounds = in_closed(2.0, 3.0),
+     .doc = "three [[robot.links]] tables, foot, shin, thigh (from the ground up), or two, shank and thigh (a "
+            "two-segment leg: joints knee and hip, no posture rule); absent: the paper's three",
      .access = {[](const StudyConfig& c, int) -> ConfigValue {
                   return static_cast<std::int64_t>(c.leg.chain.links.size());
                 },
-                [](StudyConfig&, int, const ConfigValue&) {}},
-     .expected = "exactly 3 [[robot.links]] tables, foot, shin, thigh"},
+                set_link_count},
+     .expected = "2 or 3 [[robot.links]] tables: foot, shin, thigh, or shank, thigh"},
     {.path = "robot.links[].length_m", .type = KeyType::number, .unit = "m", .bounds = in_closed(1e-3, 5.0),
      .doc = "lower joint to upper joint; 1 mm to 5 m", .access = {ref([](StudyConfig& c, int k) -> auto& {
        return c.leg.chain.links[k].length_m;

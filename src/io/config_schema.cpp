@@ -267,8 +267,7 @@ std::optional<Problem> accept(const ConfigKey& key, const std::optional<Bounds>&
 }
 
 void finish(study::StudyConfig& config) {
-  auto& chain = config.leg.chain;
-  chain = leg::make_chain<3>(chain.links, chain.body_mass_kg, chain.gravity_m_s2);
+  config.leg.chain = leg::rebuilt(config.leg.chain);
 }
 
 void finish_and_validate(study::StudyConfig& config, const std::function<void(const std::string& path,

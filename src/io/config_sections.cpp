@@ -21,8 +21,8 @@ Units are in the key names (`_m`, `_kg`, `_deg`, `_hz`, `_per_s` …). Ranges: `
 Every number has a range that keeps one trial bounded in time and memory; the description says why.)",
        ""},
       {"robot", "[robot] — the leg (docs/method.md §4, paper Table 2)", "",
-       R"(**A leg from a URDF** (`urdf`, `urdf_joints`, `urdf_tip`): the three revolute joints named, from the body
-down, and the tip link become the stance chain pinned at the tip; segment lengths are the joint origins
+       R"(**A leg from a URDF** (`urdf`, `urdf_joints`, `urdf_tip`): the revolute joints named, from the body down
+(three, or two for a two-segment leg), and the tip link become the stance chain pinned at the tip; segment lengths are the joint origins
 projected on the leg's plane, each segment's mass, 2-D COM and inertia about the plane's normal come from the
 `<inertial>`s, with links hanging from fixed joints lumped into the moving link above them. The body is not
 read from the URDF: `body_mass_kg` is the config's. `urdf` is relative to the config file; `[[robot.links]]`
@@ -30,9 +30,13 @@ and `mass_model` are then not given. `seareq config FILE` prints the chain built
 writes spells the imported links out as `[[robot.links]]` (every number in its shortest round-trip form) and
 names the URDF and its FNV-1a hash in a comment, so it reproduces the run without the file, even if the file
 is edited later. examples/paper-leg.toml imports the paper's leg this way.)"},
-      {"robot.links[]", "[[robot.links]] — foot, shin, thigh",
-       R"(Exactly three tables, from the ground up. Absent: three paper links. Setting `mass_model`, `length_m`
-or `mass_kg` derives `com_offset_m` and `inertia_kg_m2` from the mass model unless they are given.)",
+      {"robot.links[]", "[[robot.links]] — foot, shin, thigh (or shank, thigh)",
+       R"(Three tables (foot, shin, thigh) or two (shank, thigh), from the ground up. Absent: three paper links.
+Setting `mass_model`, `length_m` or `mass_kg` derives `com_offset_m` and `inertia_kg_m2` from the mass model
+unless they are given. **Two links** are a two-segment leg (most quadrupeds): joints knee and hip, the knee the
+only SEA, no redundancy and so no posture rule (`posture` and `ankle_knee_ratio` are then errors); `knee` picks
+the knee's side of the paw→hip line and `min_fold_deg` its fold margin (docs/method.md §4). Result files keep
+their ankle columns, empty for such a leg, and leave the ankle out of the JSON files.)",
        ""},
       {"controller", "[controller] — impedance control (paper Eq. 3) and its sampling", "",
        R"(`rate_hz = 0` (the default) runs the controller in continuous time on the true state, as the paper does;

@@ -101,13 +101,8 @@ void import_urdf_links(study::StudyConfig& c, const std::filesystem::path& base_
     r.error("robot.urdf", what, expected);
     return;
   }
-  if (leg.links.size() != c.leg.chain.links.size()) {
-    r.error("robot.urdf_joints", std::to_string(leg.links.size()) + " joints",
-            std::to_string(c.leg.chain.links.size()) + " joints");
-    return;
-  }
   if (!links_accepted(leg, r)) return;
-  for (std::size_t k = 0; k < leg.links.size(); ++k) c.leg.chain.links[k] = leg.links[k];
+  c.leg.chain.links = leg.links;  // two or three segments, as urdf_joints names (its bounds)
   c.urdf.resolved_path = std::filesystem::absolute(file).lexically_normal().string();
   c.urdf.fnv1a64 = fnv1a64_hex(text);
 }

@@ -119,13 +119,20 @@ void write_joints_csv(std::ostream& out, const study::StudyResult& result, int s
   for (std::string_view joint : sim::kJointNames) out << ",speed_" << joint << "_rad_s,torque_" << joint << "_nm";
   out << '\n';
   const std::size_t step = static_cast<std::size_t>(std::max(1, stride));
+  const int links = result.config.leg.chain.link_count();
   for (const study::SampleOutcome& o : result.outcomes) {
     if (o.leg.status != sim::LegStatus::ok) continue;
     const std::vector<sim::LegSample>& tr = o.leg.trajectory;
     for (std::size_t n = 0; n < tr.size(); ++n) {
       if (n % step != 0 && n + 1 != tr.size()) continue;
       out << o.id << ',' << num(tr[n].t_s);
-      for (int k = 0; k < 3; ++k) out << ',' << num(tr[n].joint_rate_rad_s[k]) << ',' << num(tr[n].torque_nm[k]);
+      for (int k = 0; k < 3; ++k) {
+        if (!sim::has_joint(links, k)) {  // a two-link leg's ankle: empty cells
+          out << ",,";
+          continue;
+        }
+        out << ',' << num(tr[n].joint_rate_rad_s[k]) << ',' << num(tr[n].torque_nm[k]);
+      }
       out << '\n';
     }
   }

@@ -243,8 +243,9 @@ std::optional<nlohmann::json> actuator_envelopes_json(const study::StudyResult& 
   const std::optional<study::RequirementEnvelope> e = study::requirement_envelope(result);
   if (!e) return std::nullopt;
   nlohmann::json out = {{"at", values_json(e->at)}, {"round", e->round}, {"gaits", e->completed}};
+  const int links = result.config.leg.chain.link_count();
   for (int k = 0; k < 3; ++k) {
-    if (e->models[k] == sim::ActuatorModel::ideal) continue;
+    if (e->models[k] == sim::ActuatorModel::ideal || !sim::has_joint(links, k)) continue;  // two links: no ankle
     const sim::JointUsage& u = e->envelope.max[k];
     const actuator::ActuatorLimits& l = e->limits[k];
     out[std::string(sim::kJointNames[k])] = {
@@ -354,6 +355,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
   j["rounds"] = rounds;
   nlohmann::json env;
   for (int k = 0; k < 3; ++k) {
+    if (!sim::has_joint(result.config.leg.chain.link_count(), k)) continue;  // a two-link leg has no ankle
     const auto& e = result.envelopes.max;
     nlohmann::json joint = {{"peak_torque_nm", e.peak_torque_nm[k]},
                             {"peak_torque_sample", result.envelopes.peak_torque_sample[k]},
@@ -375,6 +377,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
 }
 
 void write_samples_csv(std::ostream& out, const study::StudyResult& result) {
+  const int links = result.config.leg.chain.link_count();
   out << "id,l0_m,u_m_s,v_m_s,theta0_deg,slip_status,k_opt_n_per_m,stance_time_s,r_min_m,vaulting,leg_status,"
          "peak_torque_ankle_nm,peak_torque_knee_nm,peak_torque_hip_nm\n";
   for (const study::SampleOutcome& o : result.outcomes) {
@@ -385,7 +388,9 @@ void write_samples_csv(std::ostream& out, const study::StudyResult& result) {
         << (slip_ok ? num(o.slip.k_opt_n_per_m) : "") << ',' << (slip_ok ? num(o.slip.stance_time_s) : "") << ','
         << (slip_ok ? num(o.slip.r_min_m) : "") << ',' << (slip_ok ? (o.slip.vaulting ? "true" : "false") : "") << ','
         << (slip_ok ? std::string(sim::to_string(o.leg.status)) : "not_run");
-    for (int k = 0; k < 3; ++k) out << ',' << (leg_ok ? num(o.leg.envelope.peak_torque_nm[k]) : "");
+    // A joint the leg does not have (a two-link leg's ankle): an empty cell, as for a gait the leg did not run.
+    for (int k = 0; k < 3; ++k)
+      out << ',' << (leg_ok && sim::has_joint(links, k) ? num(o.leg.envelope.peak_torque_nm[k]) : "");
     out << '\n';
   }
 }

@@ -22,10 +22,11 @@ void require(bool ok, const std::string& key, double value, const char* allowed)
   if (!ok) throw InputError(key, format_number(value), allowed);
 }
 
-nlohmann::json per_joint(const sim::PerJoint& v, bool with_hip = true) {
+// The joints the leg has (a two-link leg has no ankle).
+nlohmann::json per_joint(const sim::PerJoint& v, int links, bool with_hip = true) {
   nlohmann::json j;
   for (int i = 0; i < 3; ++i) {
-    if (i == 2 && !with_hip) continue;
+    if ((i == 2 && !with_hip) || !sim::has_joint(links, i)) continue;
     j[std::string(sim::kJointNames[i])] = v[i];
   }
   return j;
@@ -49,22 +50,22 @@ nlohmann::json slip_json(const slip::SlipRecord& r) {
   return j;
 }
 
-nlohmann::json leg_json(const sim::IdealLegTrial& t) {
+nlohmann::json leg_json(const sim::IdealLegTrial& t, int links) {
   nlohmann::json j;
   j["status"] = std::string(sim::to_string(t.status));
   j["r_reach_min"] = t.r_reach_min_m;
   if (t.status == sim::LegStatus::ok) {
     j["stance_time"] = t.stance_time_s;
-    j["peak_torque_nm"] = per_joint(t.envelope.peak_torque_nm);
-    j["rms_torque_nm"] = per_joint(t.envelope.rms_torque_nm);
-    j["peak_speed_rad_s"] = per_joint(t.envelope.peak_speed_rad_s, false);
-    j["peak_power_w"] = per_joint(t.envelope.peak_power_w);
+    j["peak_torque_nm"] = per_joint(t.envelope.peak_torque_nm, links);
+    j["rms_torque_nm"] = per_joint(t.envelope.rms_torque_nm, links);
+    j["peak_speed_rad_s"] = per_joint(t.envelope.peak_speed_rad_s, links, false);
+    j["peak_power_w"] = per_joint(t.envelope.peak_power_w, links);
   }
   return j;
 }
 
 // sea_trial is null when the ideal leg was not ok (the SEA leg then does not run).
-nlohmann::json sea_json(const sim::SeaLegTrial* t, const actuator::SeaParams& params) {
+nlohmann::json sea_json(const sim::SeaLegTrial* t, const actuator::SeaParams& params, int links) {
   nlohmann::json j;
   j["bandwidth_hz"] = actuator::torque_bandwidth_hz(params);
   if (t == nullptr) {
@@ -74,7 +75,8 @@ nlohmann::json sea_json(const sim::SeaLegTrial* t, const actuator::SeaParams& pa
   j["status"] = std::string(sim::to_string(t->status));
   j["rmse_m"] = t->rmse_m;
   if (t->status != sim::SeaStatus::ok) j["t_failed"] = t->t_failed_s;
-  j["peak_torque_nm"] = {{"ankle", t->peak_torque_ankle_nm}, {"knee", t->peak_torque_knee_nm}};
+  j["peak_torque_nm"] = {{"knee", t->peak_torque_knee_nm}};
+  if (sim::has_joint(links, 0)) j["peak_torque_nm"]["ankle"] = t->peak_torque_ankle_nm;
   return j;
 }
 
@@ -137,6 +139,7 @@ void validate_touchdown(double l0_m, double u_m_s, double v_m_s, double theta0_d
 TrialRun run_trial(const sim::LegSetup& setup, const slip::ShootingOptions& shooting, const slip::SlipParams& params,
                    const std::optional<sim::SeaConfig>& sea) {
   TrialRun run;
+  run.links = setup.chain.link_count();
   run.slip = slip::shoot_k(params, shooting);
   // Without a gait the ideal leg returns at once, with the posture rule's reach (as in samples.csv).
   run.ideal = sim::run_ideal_leg(setup, params, run.slip);
@@ -152,11 +155,11 @@ nlohmann::json trial_json(const TrialRun& run) {
   nlohmann::json out;
   out["slip"] = slip_json(run.slip);
   if (run.slip.status == slip::SlipStatus::ok) {
-    out["leg"] = leg_json(run.ideal);
+    out["leg"] = leg_json(run.ideal, run.links);
   } else {  // no gait to perform: the later stages are there, marked as not run (as in samples.csv)
     out["leg"] = {{"status", "not_run"}, {"r_reach_min", run.ideal.r_reach_min_m}};
   }
-  if (run.sea_params) out["sea"] = sea_json(run.sea ? &*run.sea : nullptr, *run.sea_params);
+  if (run.sea_params) out["sea"] = sea_json(run.sea ? &*run.sea : nullptr, *run.sea_params, run.links);
   return out;
 }
 
@@ -172,13 +175,17 @@ void write_trajectory_csv(std::ostream& out, const TrialRun& run) {
   for (std::size_t i = 0; i < ideal.trajectory.size(); ++i) {
     const sim::LegSample& s = ideal.trajectory[i];
     out << format_number(s.t_s) << ',' << format_number(s.hip_x_m) << ',' << format_number(s.hip_y_m);
-    for (double v : s.phi_rad) out << ',' << format_number(v);
-    for (double v : s.joint_rate_rad_s) out << ',' << format_number(v);
-    for (double v : s.torque_nm) out << ',' << format_number(v);
+    // A joint (or, for phi, the foot) the leg does not have: an empty cell.
+    const auto cells = [&](const std::array<double, 3>& values) {
+      for (int k = 0; k < 3; ++k) out << ',' << (sim::has_joint(run.links, k) ? format_number(values[k]) : "");
+    };
+    cells(s.phi_rad);
+    cells(s.joint_rate_rad_s);
+    cells(s.torque_nm);
     if (with_sea && i < sea->trajectory.size()) {
       const sim::SeaLegSample& e = sea->trajectory[i];
       out << ',' << format_number(e.hip_x_m) << ',' << format_number(e.hip_y_m) << ','
-          << format_number(e.tau_ankle_nm) << ',' << format_number(e.tau_knee_nm);
+          << (sim::has_joint(run.links, 0) ? format_number(e.tau_ankle_nm) : "") << ',' << format_number(e.tau_knee_nm);
     }
     out << '\n';
   }

@@ -68,12 +68,16 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
     const CsvTable& sp = *data.spectrum;
     for (std::size_t r = 0; r < sp.rows.size(); ++r) {
       f_log_valid.push_back(std::log10(sp.number(r, sp.column("frequency_hz"))));
-      for (const char* joint : {"knee", "ankle"})
+      for (const char* joint : {"knee", "ankle"}) {
+        // A two-link leg has no ankle (requirements.json's joint_envelopes leave it out): no spectrum drawn.
+        if (data.requirements.contains("joint_envelopes") && !data.requirements.at("joint_envelopes").contains(joint))
+          continue;
         for (int q = 0; q < 2; ++q) {
           const double a = sp.number(r, sp.column(std::string(joint).append(q ? "_p95_nm" : "_median_nm")));
           bands[joint][static_cast<std::size_t>(q)].push_back(a);
           a_max = std::max(a_max, a);
         }
+      }
     }
   }
   const double f_spectrum_max_hz = f_log_valid.empty() ? 0.0 : std::pow(10.0, f_log_valid.back());
@@ -143,8 +147,10 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
   if (has_bandwidth) body.append(legend_entry(lx, 80, "bandwidth", bw));
   body.append(legend_entry(lx, 300, "spectrum knee median", "knee, median"));
   body.append(legend_entry(lx, 320, "spectrum knee p95", "knee, 95th pct."));
-  body.append(legend_entry(lx, 340, "spectrum ankle median", "ankle, median"));
-  body.append(legend_entry(lx, 360, "spectrum ankle p95", "ankle, 95th pct."));
+  if (!data.spectrum || bands.contains("ankle")) {
+    body.append(legend_entry(lx, 340, "spectrum ankle median", "ankle, median"));
+    body.append(legend_entry(lx, 360, "spectrum ankle p95", "ankle, 95th pct."));
+  }
 
   out.append(svg_element("frequency", "plot", width, height, body, "SEA torque bandwidth against the task's torque spectrum"));
   std::string caption = "<figcaption><b>Fig. ";

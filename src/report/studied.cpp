@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "seareq/core/units.hpp"
 #include "seareq/io/config.hpp"
@@ -13,7 +14,7 @@
 namespace seareq::report {
 namespace {
 
-std::string list(const std::array<leg::Link, 3>& links, double leg::Link::*field, int digits = 4) {
+std::string list(const std::vector<leg::Link>& links, double leg::Link::*field, int digits = 4) {
   std::string s;
   for (const leg::Link& l : links) s.append(s.empty() ? "" : ", ").append(label(l.*field, digits));
   return s;
@@ -89,28 +90,34 @@ std::string studied_table(const ResultsData& data) {
                     "gaits and the criteria cannot be shown; <code>seareq run</code> writes it.</p></section>");
   }
   const study::StudyConfig& c = *data.config;
-  const leg::ChainModel<3>& chain = c.leg.chain;
-  const leg::Reach reach = leg::reach(c.leg.posture, chain);
+  const leg::LegChain& chain = c.leg.chain;
+  const bool two = chain.link_count() == 2;  // a two-segment leg: knee and hip, no posture rule
+  const leg::Reach reach = sim::leg_reach(c.leg);
   s.append("<table id=\"studied-table\" class=\"data\"><caption>Table 5. What was studied (the run's config.toml; "
            "docs/method.md explains every entry).</caption><thead><tr><th>Part</th><th>Item</th><th>Value</th></tr>"
            "</thead><tbody>");
-  const std::string links = std::string("foot, shin, thigh: L = ") + list(chain.links, &leg::Link::length_m) + " m; m = " +
+  const std::string links = std::string(two ? "shank, thigh: L = " : "foot, shin, thigh: L = ") + list(chain.links, &leg::Link::length_m) + " m; m = " +
                             list(chain.links, &leg::Link::mass_kg) + " kg; COM " +
                             list(chain.links, &leg::Link::com_offset_m) + " m above the lower joint; I = " +
                             list(chain.links, &leg::Link::inertia_com_kg_m2) + " kg·m² about the COM";
-  s.append(row("robot", "robot.links", "links (paw pivot passive; ankle, knee SEAs; hip ideal)", escape(links)));
+  s.append(row("robot", "robot.links",
+               two ? "links (paw pivot passive; knee SEA; hip ideal)" : "links (paw pivot passive; ankle, knee SEAs; hip ideal)",
+               escape(links)));
   s.append(row("robot", "robot.body_mass_kg", "body mass (point mass at the hip; also the SLIP mass)",
                label(chain.body_mass_kg) + " kg; g = " + label(chain.gravity_m_s2) + " m/s²"));
   s.append(row("robot", "robot.mass_model", "mass model",
                c.mass_model == leg::MassModel::distal_point ? "distal_point (link mass at its upper joint)"
                                                            : "uniform_rod (COM mid-link, I = mL²/12)"));
   s.append(row("robot", "robot.posture", "posture rule",
-               (std::holds_alternative<leg::Pantograph>(c.leg.posture)
+               (two ? std::string("none (two segments: no redundancy)")
+                : std::holds_alternative<leg::Pantograph>(c.leg.posture)
                     ? std::string("pantograph (foot parallel to thigh)")
                     : "coupled (ankle angle = −" + label(std::get<leg::CoupledAnkle>(c.leg.posture).ankle_knee_ratio) +
                           " × knee angle)") +
                    ", knee " + (leg::knee_of(c.leg.posture) == leg::KneeBranch::forward ? "forward" : "backward")));
-  s.append(row("robot", "robot.min_fold_deg", "fold margin (smallest interior angle at ankle and knee)",
+  s.append(row("robot", "robot.min_fold_deg",
+               two ? "fold margin (smallest interior angle at the knee)"
+                   : "fold margin (smallest interior angle at ankle and knee)",
                label(rad_to_deg(leg::min_fold_rad_of(c.leg.posture))) + "°: reachable leg length " + label(reach.r_min_m) +
                    " m ≤ r &lt; " + label(reach.r_max_m) + " m"));
   s.append(row("controller", "controller", "impedance control (Eq. 3): posture PD",

@@ -70,6 +70,7 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
   std::string body;
   int k = 0;
   for (const char* joint : {"ankle", "knee", "hip"}) {
+    if (!env.contains(joint)) continue;  // a joint the leg does not have (a two-link leg's ankle): no panel
     const std::size_t cs = j.column(std::string("speed_").append(joint).append("_rad_s"));
     const std::size_t ct = j.column(std::string("torque_").append(joint).append("_nm"));
     double s_max = 0.0, t_max = 0.0;

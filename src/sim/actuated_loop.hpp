@@ -1,7 +1,8 @@
 #pragma once
 // The closed-loop leg with a per-joint actuator as an ODE (private to sim/; actuated_trial.hpp describes the
 // state). Shares closed_loop.hpp's chain and controller evaluation and computes the leg's acceleration the same
-// way, so that the paper's actuators reproduce LegSystem<Rule, true> bit for bit.
+// way, so that the paper's actuators reproduce LegSystem<N, Rule, true> bit for bit. Joint j here is the
+// leg's own (0 = the lowest); its slot in ActuatorSet and the per-joint results is joint_slot(N, j).
 
 #include <array>
 
@@ -10,11 +11,18 @@
 
 namespace seareq::sim::detail {
 
-inline constexpr std::size_t kActuatedStateSize = 6 + 3 * 3;
+// φ, φ̇ and 3 slots per joint (ankle, knee, hip; or knee, hip).
+template <int N>
+inline constexpr std::size_t kActuatedStateSize = 2 * N + 3 * N;
 
-template <std::size_t S>
-std::array<double, 3> joint_angles(const std::array<double, S>& x) {
-  return {x[1] - x[0], x[2] - x[1], -x[2]};  // ankle, knee, hip (the body does not rotate)
+// The relative joint angles, from the lowest joint to the hip: φ_{j+1} − φ_j, and −φ_N at the hip (the body
+// does not rotate).
+template <int N, std::size_t S>
+std::array<double, N> joint_angles(const std::array<double, S>& x) {
+  std::array<double, N> theta;
+  for (int j = 0; j + 1 < N; ++j) theta[j] = x[j + 1] - x[j];
+  theta[N - 1] = -x[N - 1];
+  return theta;
 }
 
 // One joint's coefficients, computed once per trial.
@@ -34,13 +42,15 @@ inline JointCoefficients joint_coefficients(const JointActuator& a) {
   return c;
 }
 
-inline constexpr std::size_t slot(int joint) { return 6 + 3 * static_cast<std::size_t>(joint); }
+// Where joint j's (0 = the lowest) actuator state starts.
+template <int N>
+constexpr std::size_t slot(int joint) { return 2 * N + 3 * static_cast<std::size_t>(joint); }
 
 // The torque joint j delivers (N·m): ideal → the command; SEAs → their spring torque.
-template <std::size_t S>
+template <int N, std::size_t S>
 double delivered_torque(const JointCoefficients& c, const std::array<double, S>& x, int j, double tau_d,
                         double theta_l) {
-  const std::size_t k = slot(j);
+  const std::size_t k = slot<N>(j);
   switch (c.model) {
     case ActuatorModel::parametric: return actuator::sea_output_torque(c.sea, {x[k], x[k + 1]}, theta_l);
     case ActuatorModel::physical:
@@ -50,49 +60,50 @@ double delivered_torque(const JointCoefficients& c, const std::array<double, S>&
   return tau_d;
 }
 
-template <class Rule>
+template <int N, class Rule>
 struct ActuatedSystem {
-  static constexpr std::size_t kSize = kActuatedStateSize;
+  static constexpr std::size_t kSize = kActuatedStateSize<N>;
   using State = std::array<double, kSize>;
+  using Torques = leg::Vec<N>;
 
-  const leg::ChainModel<3>& chain;
+  const leg::ChainModel<N>& chain;
   const Rule& rule;
   control::SpringTask task;
   control::ImpedanceGains gains;
-  std::array<JointCoefficients, 3> joints;
+  std::array<JointCoefficients, N> joints;  // from the lowest joint to the hip
   bool* singular_flag = nullptr;
   LastHipPosition<kSize>* last_hip = nullptr;
   // A sampled controller's held command (zero-order hold): the actuators follow it instead of the controller's
   // continuous output, which then serves only the dynamics' identity below.
-  const control::JointTorques* held = nullptr;
+  const Torques* held = nullptr;
 
-  const control::JointTorques& command(const Evaluation& e) const {
+  const Torques& command(const Evaluation<N>& e) const {
     return held != nullptr ? *held : e.control.joint_torque_nm;
   }
 
   Eigen::Vector2d hip_position_at(const State& x) const {
     if (last_hip != nullptr && last_hip->valid && last_hip->x == x) return last_hip->hip_m;
-    return leg::hip_position(chain, angles(x));
+    return leg::hip_position(chain, angles<N>(x));
   }
 
-  void evaluate(const State& x, Evaluation& e) const {
-    const leg::Vec<3> phi = angles(x), phidot = rates(x);
+  void evaluate(const State& x, Evaluation<N>& e) const {
+    const leg::Vec<N> phi = angles<N>(x), phidot = rates<N>(x);
     leg::compute_chain_terms(chain, phi, phidot, e.chain);
     control::impedance_control(rule, task, gains, e.chain, phi, phidot, e.control);
-    const auto theta = joint_angles(x);
-    const control::JointTorques& tau_d = command(e);
-    for (int j = 0; j < 3; ++j) e.delivered_nm[j] = delivered_torque(joints[j], x, j, tau_d[j], theta[j]);
+    const auto theta = joint_angles<N>(x);
+    const Torques& tau_d = command(e);
+    for (int j = 0; j < N; ++j) e.delivered_nm[j] = delivered_torque<N>(joints[j], x, j, tau_d[j], theta[j]);
     // As LegSystem: φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des), with the same operations in the same order. It is
     // M φ̈ = Q(τ) − h − G for any delivered τ, so it holds for a held command too.
-    const leg::Vec<3> dq = leg::generalized_forces_from_joint_torques<3>(e.delivered_nm - e.control.joint_torque_nm);
+    const leg::Vec<N> dq = leg::generalized_forces_from_joint_torques<N>(e.delivered_nm - e.control.joint_torque_nm);
     e.phi_ddot = e.control.phi_ddot_des + e.chain.mass.inverse() * dq;
   }
 
   // The actuator states' derivatives for the commands of evaluation e.
-  void actuator_derivative(const State& x, const Evaluation& e, State& dxdt) const {
-    const auto theta = joint_angles(x);
-    for (int j = 0; j < 3; ++j) {
-      const std::size_t k = slot(j);
+  void actuator_derivative(const State& x, const Evaluation<N>& e, State& dxdt) const {
+    const auto theta = joint_angles<N>(x);
+    for (int j = 0; j < N; ++j) {
+      const std::size_t k = slot<N>(j);
       const JointCoefficients& c = joints[j];
       const double tau_d = command(e)[j];
       if (c.model == ActuatorModel::parametric) {
@@ -115,7 +126,7 @@ struct ActuatedSystem {
   }
 
   void operator()(const State& x, State& dxdt, double /*t*/) const {
-    Evaluation e;
+    Evaluation<N> e;
     evaluate(x, e);
     if (last_hip != nullptr) *last_hip = {x, e.chain.hip_position, true};
     if (e.control.singular) {
@@ -123,9 +134,9 @@ struct ActuatedSystem {
       dxdt.fill(0.0);
       return;
     }
-    for (int i = 0; i < 3; ++i) {
-      dxdt[i] = x[3 + i];
-      dxdt[3 + i] = e.phi_ddot[i];
+    for (int i = 0; i < N; ++i) {
+      dxdt[i] = x[N + i];
+      dxdt[N + i] = e.phi_ddot[i];
     }
     actuator_derivative(x, e, dxdt);
   }

@@ -71,7 +71,8 @@ namespace {
 using detail::ActuatedSystem;
 using detail::Evaluation;
 using detail::JointCoefficients;
-using State = std::array<double, detail::kActuatedStateSize>;
+template <int N>
+using State = std::array<double, detail::kActuatedStateSize<N>>;
 
 // What joint j's actuator does at state x (for the usage of detailed runs).
 struct JointReading {
@@ -80,15 +81,16 @@ struct JointReading {
   double spring_torque_nm;  // what the joint receives
 };
 
-template <class Rule>
-JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int j) {
-  Evaluation e;
+// j is the leg's own joint (0 = the lowest).
+template <int N, class Rule>
+JointReading read_joint(const ActuatedSystem<N, Rule>& system, const State<N>& x, int j) {
+  Evaluation<N> e;
   system.evaluate(x, e);
   const JointCoefficients& c = system.joints[j];
-  const double tau_d = e.control.joint_torque_nm[j], theta_l = detail::joint_angles(x)[j];
-  const double rate_l = leg::relative_joint_rates<3>(detail::rates(x))[j];
+  const double tau_d = e.control.joint_torque_nm[j], theta_l = detail::joint_angles<N>(x)[j];
+  const double rate_l = leg::relative_joint_rates<N>(detail::rates<N>(x))[j];
   const double tau_s = e.delivered_nm[j];
-  const std::size_t k = detail::slot(j);
+  const std::size_t k = detail::slot<N>(j);
   if (c.model == ActuatorModel::parametric) {
     const actuator::SeaState s{x[k], x[k + 1]};
     const actuator::LimitedTorque command = actuator::sea_limited_command(c.sea, c.limits, s, tau_d, theta_l);
@@ -106,15 +108,15 @@ JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int 
     }
     // Unfiltered: τm contains dτd/dt, a directional derivative of the controller along the flow (central
     // difference; h is small against the stance's time scales and large against rounding).
-    State dxdt{};
+    State<N> dxdt{};
     system(x, dxdt, 0.0);
     constexpr double h = 1e-7;
-    State ahead = x, behind = x;
-    for (int i = 0; i < 6; ++i) {
+    State<N> ahead = x, behind = x;
+    for (int i = 0; i < 2 * N; ++i) {
       ahead[i] += h * dxdt[i];
       behind[i] -= h * dxdt[i];
     }
-    Evaluation ea, eb;
+    Evaluation<N> ea, eb;
     system.evaluate(ahead, ea);
     system.evaluate(behind, eb);
     const double tau_d_rate = (ea.control.joint_torque_nm[j] - eb.control.joint_torque_nm[j]) / (2.0 * h);
@@ -127,9 +129,10 @@ JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int 
 
 // Detailed runs: each joint's usage over the covered span (peaks refined as JointEnvelope's, bound times counted
 // at the output instants; a failed run's held instants count with the last covered one's reading).
-template <class Rule>
-void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<detail::kActuatedStateSize>& history,
-                  const std::vector<double>& instants, double stance_time_s, ActuatedLegTrial& out) {
+template <int N, class Rule>
+void record_usage(const ActuatedSystem<N, Rule>& system,
+                  const ode::DenseHistory<detail::kActuatedStateSize<N>>& history, const std::vector<double>& instants,
+                  double stance_time_s, ActuatedLegTrial& out) {
   const double t_end = history.end_time();
   std::vector<double> t;
   for (double time : instants) {
@@ -138,11 +141,11 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
   }
   const double share_s = stance_time_s / static_cast<double>(std::max<std::size_t>(instants.size() - 1, 1));
   std::vector<double> torque(t.size()), speed(t.size()), deflection(t.size()), spring(t.size());
-  for (int j = 0; j < 3; ++j) {
+  for (int j = 0; j < N; ++j) {
     if (system.joints[j].model == ActuatorModel::ideal) continue;  // the study's envelope has those
-    JointUsage& u = out.usage[j];
+    JointUsage& u = out.usage[joint_slot(N, j)];
     for (std::size_t i = 0; i < t.size(); ++i) {
-      const JointReading r = read_joint(system, history.state_at(t[i]), j);
+      const JointReading r = read_joint<N>(system, history.state_at(t[i]), j);
       torque[i] = std::fabs(r.motor_torque_nm);
       speed[i] = std::fabs(r.motor_speed_rad_s);
       deflection[i] = std::fabs(r.deflection_rad);
@@ -156,7 +159,7 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
     }
     auto refined = [&](const std::vector<double>& sampled, auto quantity) {
       return ode::refined_maximum(t, sampled, [&](double time) {
-        return std::fabs(quantity(read_joint(system, history.state_at(time), j)));
+        return std::fabs(quantity(read_joint<N>(system, history.state_at(time), j)));
       });
     };
     u.peak_motor_torque_nm = refined(torque, [](const JointReading& r) { return r.motor_torque_nm; });
@@ -169,33 +172,37 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
 
 // The sampled impedance controller of ControllerSampling: sensors, velocity estimate, Eq. 3 at the measured
 // state, the delay line. Inert (and never asked for a command) when the controller is continuous.
-template <class Rule>
+// The noise draw of joint j is keyed by its slot (kJointNames), so a two-link leg's knee draws the three-link
+// leg's knee noise.
+template <int N, class Rule>
 class SampledController {
  public:
-  State state;  // the leg's state at the current sample instant (where the next period's integration starts)
+  using Torques = leg::Vec<N>;
+  State<N> state;  // the leg's state at the current sample instant (where the next period's integration starts)
 
-  SampledController(const LegSetup& setup, const Rule& rule, const ActuatedSystem<Rule>& system,
-                    const ControllerSampling& sampling, const actuator::NoiseKey& key, const LegSample& first,
-                    const State& x0)
-      : state(x0), setup_(setup), rule_(rule), system_(system), sampling_(sampling), key_(key) {
+  SampledController(const leg::ChainModel<N>& model, const Rule& rule,
+                    const ActuatedSystem<N, Rule>& system, const ControllerSampling& sampling,
+                    const actuator::NoiseKey& key, const LegSample& first, const State<N>& x0)
+      : state(x0), model_(model), rule_(rule), system_(system), sampling_(sampling), key_(key) {
     if (!sampling.sampled()) return;
     period_s_ = 1.0 / sampling.rate_hz;
     gain_ = actuator::velocity_filter_gain(sampling.sensors.velocity_filter_hz, period_s_);
-    for (int j = 0; j < 3; ++j) touchdown_[j] = first.torque_nm[j];
-    const leg::Vec<3> omega = leg::relative_joint_rates<3>(detail::rates(x0));
-    for (int j = 0; j < 3; ++j) rate_estimate_[j] = omega[j];
+    for (int j = 0; j < N; ++j) touchdown_[j] = first.torque_nm[joint_slot(N, j)];
+    const leg::Vec<N> omega = leg::relative_joint_rates<N>(detail::rates<N>(x0));
+    for (int j = 0; j < N; ++j) rate_estimate_[j] = omega[j];
   }
 
   // The command held over sample period k (from t_k = k/rate): measures at `state`, then reads the delay line.
-  control::JointTorques command(long k, bool& singular) {
+  Torques command(long k, bool& singular) {
     const actuator::SensorSpec& sensors = sampling_.sensors;
-    const auto theta = detail::joint_angles(state);
-    std::array<double, 3> measured{};
-    for (int j = 0; j < 3; ++j) {
+    const auto theta = detail::joint_angles<N>(state);
+    std::array<double, N> measured{};
+    for (int j = 0; j < N; ++j) {
       measured[j] = actuator::quantize_angle(theta[j], sensors.encoder_counts_per_rev);
       if (sensors.angle_noise_rad > 0.0) {
         measured[j] += sensors.angle_noise_rad *
-                       actuator::counter_gaussian(key_, static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(j));
+                       actuator::counter_gaussian(key_, static_cast<std::uint64_t>(k),
+                                                  static_cast<std::uint64_t>(joint_slot(N, j)));
       }
       if (k > 0) {  // backward difference through the filter; at k = 0 the touchdown rates
         const double raw = (measured[j] - previous_[j]) / period_s_;
@@ -203,17 +210,17 @@ class SampledController {
       }
     }
     previous_ = measured;
-    // Absolute link angles from the relative joint angles (θ = (φ2 − φ1, φ3 − φ2, −φ3)).
-    leg::Vec<3> phi, phidot;
-    phi[2] = -measured[2];
-    phi[1] = phi[2] - measured[1];
-    phi[0] = phi[1] - measured[0];
-    phidot[2] = -rate_estimate_[2];
-    phidot[1] = phidot[2] - rate_estimate_[1];
-    phidot[0] = phidot[1] - rate_estimate_[0];
-    leg::ChainTerms<3> chain;
-    leg::compute_chain_terms(setup_.chain, phi, phidot, chain);
-    control::ControlOutput out;
+    // Absolute link angles from the relative joint angles (θ = (φ2 − φ1, φ3 − φ2, −φ3)), from the hip down.
+    leg::Vec<N> phi, phidot;
+    phi[N - 1] = -measured[N - 1];
+    phidot[N - 1] = -rate_estimate_[N - 1];
+    for (int i = N - 2; i >= 0; --i) {
+      phi[i] = phi[i + 1] - measured[i];
+      phidot[i] = phidot[i + 1] - rate_estimate_[i];
+    }
+    leg::ChainTerms<N> chain;
+    leg::compute_chain_terms(model_, phi, phidot, chain);
+    control::ControlOutput<N> out;
     control::impedance_control(rule_, system_.task, system_.gains, chain, phi, phidot, out);
     if (out.singular) singular = true;
     const int line = sampling_.delay_samples + 1;
@@ -223,46 +230,48 @@ class SampledController {
   }
 
  private:
-  const LegSetup& setup_;
+  const leg::ChainModel<N>& model_;
   const Rule& rule_;
-  const ActuatedSystem<Rule>& system_;
+  const ActuatedSystem<N, Rule>& system_;
   const ControllerSampling& sampling_;
   actuator::NoiseKey key_;
   double period_s_ = 0.0, gain_ = 1.0;
-  control::JointTorques touchdown_ = control::JointTorques::Zero();
-  std::array<double, 3> previous_{}, rate_estimate_{};
-  std::array<control::JointTorques, ControllerSampling::kMaxDelaySamples + 1> ring_{};
+  Torques touchdown_ = Torques::Zero();
+  std::array<double, N> previous_{}, rate_estimate_{};
+  std::array<Torques, ControllerSampling::kMaxDelaySamples + 1> ring_{};
 };
 
-template <class Rule>
-ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, const ActuatorSet& actuators,
-                                    const slip::SlipParams& p, const slip::SlipRecord& record,
-                                    const IdealLegTrial& ideal, bool detailed, const actuator::NoiseKey& noise) {
+template <int N, class Rule>
+ActuatedLegTrial integrate_actuated(const LegSetup& setup, const leg::ChainModel<N>& model, const Rule& rule,
+                                    const ActuatorSet& actuators, const slip::SlipParams& p,
+                                    const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed,
+                                    const actuator::NoiseKey& noise) {
+  constexpr std::size_t kSize = detail::kActuatedStateSize<N>;
   ActuatedLegTrial out;
-  const leg::Reach reach = rule.reach(setup.chain);
+  const leg::Reach reach = rule.reach(model);
   bool singular = false;
-  detail::LastHipPosition<detail::kActuatedStateSize> last_hip;
-  std::array<JointCoefficients, 3> joints;
-  for (int j = 0; j < 3; ++j) joints[j] = detail::joint_coefficients(actuators.joints[j]);
-  control::JointTorques held = control::JointTorques::Zero();  // a sampled controller's command
-  const ActuatedSystem<Rule> system{setup.chain, rule,  {record.k_opt_n_per_m, p.l0_m, setup.chain.body_mass_kg,
-                                    setup.chain.gravity_m_s2}, setup.gains, joints, &singular, &last_hip,
-                                    actuators.controller.sampled() ? &held : nullptr};
+  detail::LastHipPosition<kSize> last_hip;
+  std::array<JointCoefficients, N> joints;
+  for (int j = 0; j < N; ++j) joints[j] = detail::joint_coefficients(actuators.joints[joint_slot(N, j)]);
+  leg::Vec<N> held = leg::Vec<N>::Zero();  // a sampled controller's command
+  const ActuatedSystem<N, Rule> system{model, rule,  {record.k_opt_n_per_m, p.l0_m, setup.chain.body_mass_kg,
+                                       setup.chain.gravity_m_s2}, setup.gains, joints, &singular, &last_hip,
+                                       actuators.controller.sampled() ? &held : nullptr};
 
   // The same touchdown as the ideal run; each actuator starts from the torque the controller asks for there.
   const LegSample& first = ideal.trajectory.front();
-  State x0{};
-  for (int i = 0; i < 6; ++i) x0[i] = ideal.touchdown_state[i];
-  const auto theta0 = detail::joint_angles(x0);
-  for (int j = 0; j < 3; ++j) {
-    const std::size_t k = detail::slot(j);
+  State<N> x0{};
+  for (int i = 0; i < 2 * N; ++i) x0[i] = ideal.touchdown_state[i];
+  const auto theta0 = detail::joint_angles<N>(x0);
+  for (int j = 0; j < N; ++j) {
+    const std::size_t k = detail::slot<N>(j);
+    const double tau0 = first.torque_nm[joint_slot(N, j)];
     if (joints[j].model == ActuatorModel::parametric) {
-      const auto s = actuator::sea_initial_state(joints[j].sea, actuators.initial, first.torque_nm[j], theta0[j]);
+      const auto s = actuator::sea_initial_state(joints[j].sea, actuators.initial, tau0, theta0[j]);
       x0[k] = s.x1;
       x0[k + 1] = s.x2;
     } else if (joints[j].model == ActuatorModel::physical) {
-      const auto s =
-          actuator::physical_initial_state(joints[j].physical, actuators.initial, first.torque_nm[j], theta0[j]);
+      const auto s = actuator::physical_initial_state(joints[j].physical, actuators.initial, tau0, theta0[j]);
       x0[k] = s.theta_m;
       x0[k + 1] = s.v;
       x0[k + 2] = s.z;
@@ -275,9 +284,9 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
   ode::Tolerances tolerances = setup.sea_tolerances;
   const double period_s = sampling.sampled() ? 1.0 / sampling.rate_hz : 0.0;
   if (sampling.sampled()) tolerances.initial_step_s = tolerances.max_step_s = std::min(tolerances.max_step_s, period_s);
-  ode::DenseRun<detail::kActuatedStateSize> run(tolerances);
+  ode::DenseRun<kSize> run(tolerances);
   run.start(x0, 0.0);
-  ode::DenseHistory<detail::kActuatedStateSize> history;  // detailed runs only
+  ode::DenseHistory<kSize> history;  // detailed runs only
   const std::size_t n = ideal.trajectory.size();
   if (detailed) {
     out.trajectory.reserve(n);
@@ -285,19 +294,20 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
   }
   std::size_t next = 0;
   double sum_sq = 0.0;
-  Evaluation e;
+  Evaluation<N> e;
   // The RMSE always from the hip height alone, as the study's runs compute it, so detailed runs score the same.
-  auto take = [&](double t, const State& x) {
-    const double dy = leg::hip_height(setup.chain, detail::angles(x)) - ideal.trajectory[next].hip_y_m;
+  auto take = [&](double t, const State<N>& x) {
+    const double dy = leg::hip_height(model, detail::angles<N>(x)) - ideal.trajectory[next].hip_y_m;
     sum_sq += dy * dy;
     if (detailed) {
       system.evaluate(x, e);
-      out.trajectory.push_back({t, e.chain.hip_position[0], e.chain.hip_position[1], e.delivered_nm[0],
-                                e.delivered_nm[1]});
+      const double ankle = N == 3 ? e.delivered_nm[0] : 0.0;  // a two-link leg has no ankle
+      out.trajectory.push_back({t, e.chain.hip_position[0], e.chain.hip_position[1], ankle,
+                                e.delivered_nm[N - 2]});
     }
     ++next;
   };
-  auto in_workspace = [&](const State& x) {
+  auto in_workspace = [&](const State<N>& x) {
     const Eigen::Vector2d hip = system.hip_position_at(x);
     const double r = hip.norm();
     return hip[1] > 0.0 && r >= reach.r_min_m && r < reach.r_max_m;
@@ -305,7 +315,7 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
 
   out.status = SeaStatus::ok;
   ode::StepStatus status = ode::StepStatus::ok;
-  SampledController controller(setup, rule, system, sampling, noise, first, x0);
+  SampledController<N, Rule> controller(model, rule, system, sampling, noise, first, x0);
   for (long k = 0; next < n && out.status == SeaStatus::ok; ++k) {
     double period_end = std::numeric_limits<double>::infinity();
     if (sampling.sampled()) {
@@ -333,14 +343,14 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
     // As run_sea_leg: a failed leg is scored holding its last good position.
     const bool step_ended = status != ode::StepStatus::step_size_underflow;
     out.t_failed_s = step_ended ? run.previous_time() : run.current_time();
-    const State x = step_ended ? run.previous_state() : run.current_state();
+    const State<N> x = step_ended ? run.previous_state() : run.current_state();
     while (next < n) take(ideal.trajectory[next].t_s, x);
   }
   out.rmse_m = std::sqrt(sum_sq / static_cast<double>(n));
   if (detailed && history.size() > 0) {
     std::vector<double> instants(n);
     for (std::size_t i = 0; i < n; ++i) instants[i] = ideal.trajectory[i].t_s;
-    record_usage(system, history, instants, ideal.stance_time_s, out);
+    record_usage<N>(system, history, instants, ideal.stance_time_s, out);
   }
   return out;
 }
@@ -351,11 +361,9 @@ ActuatedLegTrial run_actuated_leg(const LegSetup& setup, const ActuatorSet& actu
                                   const slip::SlipRecord& record, const IdealLegTrial& ideal, bool detailed,
                                   const actuator::NoiseKey& noise) {
   if (ideal.status != LegStatus::ok || ideal.trajectory.empty()) return ActuatedLegTrial{};
-  return std::visit(
-      [&](const auto& rule) {
-        return integrate_actuated(setup, rule, actuators, params, record, ideal, detailed, noise);
-      },
-      setup.posture);
+  return detail::visit_leg(setup, [&](const auto& model, const auto& rule) {
+    return integrate_actuated(setup, model, rule, actuators, params, record, ideal, detailed, noise);
+  });
 }
 
 }  // namespace seareq::sim

@@ -1,33 +1,52 @@
 #pragma once
-// The closed-loop leg as an ODE (private to sim/): state φ (3), φ̇ (3) and, with SEAs, (x1, x2) of the ankle
-// and of the knee. One derivative evaluation computes the chain terms once and visits no virtual function.
+// The closed-loop leg as an ODE (private to sim/): state φ (N), φ̇ (N) and, with SEAs, (x1, x2) of each SEA
+// joint (every joint but the hip: ankle and knee, or the knee alone). One derivative evaluation computes the
+// chain terms once and visits no virtual function; N is a template parameter (2 or 3), chosen once per trial.
 
 #include <array>
+#include <variant>
 
 #include <Eigen/LU>
 
+#include "seareq/leg/two_link.hpp"
 #include "seareq/sim/leg_trial.hpp"
 
 namespace seareq::sim::detail {
 
-inline constexpr std::size_t kIdealStateSize = 6;
-inline constexpr std::size_t kSeaStateSize = 10;
+template <int N>
+inline constexpr std::size_t kIdealStateSize = 2 * N;
+template <int N>
+inline constexpr std::size_t kSeaStateSize = 2 * N + 2 * (N - 1);
 
-template <std::size_t S>
-leg::Vec<3> angles(const std::array<double, S>& x) { return {x[0], x[1], x[2]}; }
-template <std::size_t S>
-leg::Vec<3> rates(const std::array<double, S>& x) { return {x[3], x[4], x[5]}; }
+template <int N, std::size_t S>
+leg::Vec<N> angles(const std::array<double, S>& x) { return Eigen::Map<const leg::Vec<N>>(x.data()); }
+template <int N, std::size_t S>
+leg::Vec<N> rates(const std::array<double, S>& x) { return Eigen::Map<const leg::Vec<N>>(x.data() + N); }
 
-// Relative load angles of the SEA joints: ankle φ2 − φ1, knee φ3 − φ2.
-template <std::size_t S>
-std::array<double, 2> load_angles(const std::array<double, S>& x) { return {x[1] - x[0], x[2] - x[1]}; }
+// Relative load angles of the SEA joints (every joint but the hip): ankle φ2 − φ1, knee φ3 − φ2; or knee φ2 − φ1.
+template <int N, std::size_t S>
+std::array<double, N - 1> load_angles(const std::array<double, S>& x) {
+  std::array<double, N - 1> theta;
+  for (int j = 0; j + 1 < N; ++j) theta[j] = x[j + 1] - x[j];
+  return theta;
+}
+
+// Calls f(chain, rule) with the leg's concrete chain model and rule: once per trial, so that everything below
+// it is fixed-size code for that leg. A two-link leg's rule is its knee branch (leg::TwoLinkKnee).
+template <class F>
+decltype(auto) visit_leg(const LegSetup& setup, F&& f) {
+  if (const leg::ChainModel<2>* two = setup.chain.two()) return f(*two, leg::two_link_knee(setup.posture));
+  const leg::ChainModel<3>& three = *setup.chain.three();
+  return std::visit([&](const auto& rule) -> decltype(auto) { return f(three, rule); }, setup.posture);
+}
 
 // Everything one evaluation produces, for the derivative and for the recorded histories.
+template <int N>
 struct Evaluation {
-  leg::ChainTerms<3> chain;
-  control::ControlOutput control;
-  control::JointTorques delivered_nm;  // what the actuators deliver (ankle, knee, hip)
-  leg::Vec<3> phi_ddot;
+  leg::ChainTerms<N> chain;
+  control::ControlOutput<N> control;
+  leg::Vec<N> delivered_nm;  // what the actuators deliver (ankle, knee, hip; or knee, hip)
+  leg::Vec<N> phi_ddot;
 };
 
 // The hip position of the last derivative evaluation. Dormand–Prince is first-same-as-last: the last evaluation
@@ -39,17 +58,16 @@ struct LastHipPosition {
   bool valid = false;
 };
 
-template <class Rule, bool kWithSea>
+template <int N, class Rule, bool kWithSea>
 struct LegSystem {
-  static constexpr std::size_t kSize = kWithSea ? kSeaStateSize : kIdealStateSize;
+  static constexpr std::size_t kSize = kWithSea ? kSeaStateSize<N> : kIdealStateSize<N>;
   using State = std::array<double, kSize>;
 
-  const leg::ChainModel<3>& chain;
+  const leg::ChainModel<N>& chain;
   const Rule& rule;
   control::SpringTask task;
   control::ImpedanceGains gains;
-  actuator::SeaCoefficients ankle{};
-  actuator::SeaCoefficients knee{};
+  std::array<actuator::SeaCoefficients, N - 1> sea{};  // the SEA joints from the ground up
   bool* singular_flag = nullptr;  // set when any evaluation meets a singular Jacobian
   bool ideal_knee_and_ankle = false;  // SeaConfig::ideal_actuators
   LastHipPosition<kSize>* last_hip = nullptr;  // filled by every derivative evaluation when set
@@ -57,24 +75,26 @@ struct LegSystem {
   // p_hip at x: from the last evaluation when it was at x, else from the kinematics.
   Eigen::Vector2d hip_position_at(const State& x) const {
     if (last_hip != nullptr && last_hip->valid && last_hip->x == x) return last_hip->hip_m;
-    return leg::hip_position(chain, angles(x));
+    return leg::hip_position(chain, angles<N>(x));
   }
 
-  void evaluate(const State& x, Evaluation& e) const {
-    const leg::Vec<3> phi = angles(x), phidot = rates(x);
+  void evaluate(const State& x, Evaluation<N>& e) const {
+    const leg::Vec<N> phi = angles<N>(x), phidot = rates<N>(x);
     leg::compute_chain_terms(chain, phi, phidot, e.chain);
     control::impedance_control(rule, task, gains, e.chain, phi, phidot, e.control);
     if constexpr (kWithSea) {
-      const auto theta = load_angles(x);
-      e.delivered_nm = {actuator::sea_output_torque(ankle, {x[6], x[7]}, theta[0]),
-                        actuator::sea_output_torque(knee, {x[8], x[9]}, theta[1]),
-                        e.control.joint_torque_nm[2]};
+      const auto theta = load_angles<N>(x);
+      for (int j = 0; j + 1 < N; ++j) {
+        const std::size_t k = 2 * N + 2 * j;
+        e.delivered_nm[j] = actuator::sea_output_torque(sea[j], {x[k], x[k + 1]}, theta[j]);
+      }
+      e.delivered_nm[N - 1] = e.control.joint_torque_nm[N - 1];
       if (ideal_knee_and_ankle) e.delivered_nm = e.control.joint_torque_nm;
       // M φ̈ = Q(τ) − h − G and M φ̈_des = Q(τ_des) − h − G, so φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des).
-      const leg::Vec<3> dq =
-          leg::generalized_forces_from_joint_torques<3>(e.delivered_nm - e.control.joint_torque_nm);
-      // M is a symmetric positive definite 3×3: Eigen's closed-form (cofactor) inverse costs less than a
-      // factorisation, at the same accuracy relative to M's condition number.
+      const leg::Vec<N> dq =
+          leg::generalized_forces_from_joint_torques<N>(e.delivered_nm - e.control.joint_torque_nm);
+      // M is a small symmetric positive definite matrix: Eigen's closed-form (cofactor) inverse costs less
+      // than a factorisation, at the same accuracy relative to M's condition number.
       e.phi_ddot = e.control.phi_ddot_des + e.chain.mass.inverse() * dq;
     } else {
       e.delivered_nm = e.control.joint_torque_nm;
@@ -83,7 +103,7 @@ struct LegSystem {
   }
 
   void operator()(const State& x, State& dxdt, double /*t*/) const {
-    Evaluation e;
+    Evaluation<N> e;
     evaluate(x, e);
     if (last_hip != nullptr) *last_hip = {x, e.chain.hip_position, true};
     if (e.control.singular) {
@@ -91,18 +111,18 @@ struct LegSystem {
       dxdt.fill(0.0);
       return;
     }
-    for (int i = 0; i < 3; ++i) {
-      dxdt[i] = x[3 + i];
-      dxdt[3 + i] = e.phi_ddot[i];
+    for (int i = 0; i < N; ++i) {
+      dxdt[i] = x[N + i];
+      dxdt[N + i] = e.phi_ddot[i];
     }
     if constexpr (kWithSea) {
-      const auto theta = load_angles(x);
-      const auto da = actuator::sea_derivative(ankle, {x[6], x[7]}, e.control.joint_torque_nm[0], theta[0]);
-      const auto dk = actuator::sea_derivative(knee, {x[8], x[9]}, e.control.joint_torque_nm[1], theta[1]);
-      dxdt[6] = da.x1;
-      dxdt[7] = da.x2;
-      dxdt[8] = dk.x1;
-      dxdt[9] = dk.x2;
+      const auto theta = load_angles<N>(x);
+      for (int j = 0; j + 1 < N; ++j) {
+        const std::size_t k = 2 * N + 2 * j;
+        const auto d = actuator::sea_derivative(sea[j], {x[k], x[k + 1]}, e.control.joint_torque_nm[j], theta[j]);
+        dxdt[k] = d.x1;
+        dxdt[k + 1] = d.x2;
+      }
     }
   }
 };

@@ -96,7 +96,7 @@ TEST(ConfigGetSet, ReadsAndWritesByKeyPath) {
 
   set(c, "robot.links[0].mass_kg", 0.6);
   EXPECT_EQ(c.leg.chain.links[0].mass_kg, 0.6);
-  EXPECT_EQ(c.leg.chain.total_mass_kg, 3.0 + 0.6 + 0.5 + 0.5);  // the chain is rebuilt
+  EXPECT_EQ(c.leg.chain.total_mass_kg(), 3.0 + 0.6 + 0.5 + 0.5);  // the chain is rebuilt
   set(c, "sampling.method", std::string("lhs"));
   EXPECT_EQ(c.sampling.method, sampling::SamplingMethod::lhs);
   set(c, "robot.min_fold_deg", std::int64_t{12});  // a number key takes an integer
@@ -308,7 +308,7 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
     }
     EXPECT_EQ(back.leg.posture.index(), c.leg.posture.index());
     EXPECT_EQ(leg::min_fold_rad_of(back.leg.posture), leg::min_fold_rad_of(c.leg.posture));
-    EXPECT_EQ(back.leg.chain.coupling, c.leg.chain.coupling);
+    EXPECT_EQ(back.leg.chain.three()->coupling, c.leg.chain.three()->coupling);
     EXPECT_EQ(back.output_dir, c.output_dir);
   }
   EXPECT_GT(accepted, 200 * 20);  // most draws are valid: the test explores the space, not the defaults

@@ -26,8 +26,8 @@ TEST(Config, EmptyFileIsThePaperStudy) {
   const study::StudyConfig c = load_config_text("", "empty.toml");
   EXPECT_EQ(to_toml(c), to_toml(study::paper_study()));
   const auto paper = leg::paper_leg();
-  EXPECT_EQ(c.leg.chain.coupling, paper.coupling);
-  EXPECT_EQ(c.leg.chain.gravity_coefficient, paper.gravity_coefficient);
+  EXPECT_EQ(c.leg.chain.three()->coupling, paper.coupling);
+  EXPECT_EQ(c.leg.chain.three()->gravity_coefficient, paper.gravity_coefficient);
   EXPECT_EQ(c.sampling.n, 300);
   EXPECT_EQ(c.sampling.seed, 1);
   ASSERT_EQ(c.rounds.size(), 4u);
@@ -39,7 +39,7 @@ TEST(Config, DefaultsRoundTrip) {
   const std::string text = to_toml(study::paper_study());
   const study::StudyConfig c = load_config_text(text, "defaults.toml");
   EXPECT_EQ(to_toml(c), text);
-  EXPECT_EQ(c.leg.chain.coupling, leg::paper_leg().coupling);
+  EXPECT_EQ(c.leg.chain.three()->coupling, leg::paper_leg().coupling);
   EXPECT_EQ(std::get<leg::Pantograph>(c.leg.posture).min_fold_rad, deg_to_rad(10.0));
 }
 
@@ -153,8 +153,8 @@ dir = "out/x \"y\""
   const std::string written = to_toml(c);
   const study::StudyConfig back = load_config_text(written, "written.toml");
   EXPECT_EQ(to_toml(back), written);
-  EXPECT_EQ(back.leg.chain.coupling, c.leg.chain.coupling);
-  EXPECT_EQ(back.leg.chain.inertia_kg_m2, c.leg.chain.inertia_kg_m2);
+  EXPECT_EQ(back.leg.chain.three()->coupling, c.leg.chain.three()->coupling);
+  EXPECT_EQ(back.leg.chain.three()->inertia_kg_m2, c.leg.chain.three()->inertia_kg_m2);
   EXPECT_EQ(std::get<leg::Pantograph>(back.leg.posture).min_fold_rad,
             std::get<leg::Pantograph>(c.leg.posture).min_fold_rad);
 }

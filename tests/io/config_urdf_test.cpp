@@ -30,7 +30,11 @@ std::string error_of(const std::string& text, const std::filesystem::path& base 
 const std::string kUrdfRobot =
     "[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", \"knee\", \"ankle\"]\nurdf_tip = \"foot_tip\"\n";
 
-void expect_same_chain(const leg::ChainModel<3>& a, const leg::ChainModel<3>& b) {
+void expect_same_chain(const leg::LegChain& chain_a, const leg::LegChain& chain_b) {
+  ASSERT_NE(chain_a.three(), nullptr);
+  ASSERT_NE(chain_b.three(), nullptr);
+  const leg::ChainModel<3>& a = *chain_a.three();
+  const leg::ChainModel<3>& b = *chain_b.three();
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(a.links[k].length_m, b.links[k].length_m) << k;
     EXPECT_EQ(a.links[k].mass_kg, b.links[k].mass_kg) << k;
@@ -129,7 +133,7 @@ com_lateral_m = -0.25
   EXPECT_EQ(c.leg.chain.links[2].com_lateral_m, -0.25);
   EXPECT_EQ(c.leg.chain.links[1].com_lateral_m, 0.0);
   // The sine coupling B_13 = m_3 (a_31 b_33 − b_31 a_33) + … is what an off-line COM adds (leg/chain.hpp).
-  EXPECT_NE(c.leg.chain.coupling_sin(0, 2), 0.0);
+  EXPECT_NE(c.leg.chain.three()->coupling_sin(0, 2), 0.0);
   const study::StudyConfig again = load_config_text(to_toml(c), "again.toml");
   expect_same_chain(again.leg.chain, c.leg.chain);
   EXPECT_EQ(to_toml(again), to_toml(c));
@@ -157,19 +161,20 @@ TEST(ConfigUrdf, ErrorsNameTheKeyAndTheUrdfElement) {
             "t.toml:2:12: key 'robot.urdf_tip': given without robot.urdf; expected robot.urdf = \"<file>\" as well, "
             "or neither");
   EXPECT_EQ(error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_tip = \"foot_tip\"\n"),
-            "t.toml:1:1: key 'robot.urdf_joints': missing (robot.urdf is given); expected 3 joint names from the body "
-            "down, e.g. [\"hip\", \"knee\", \"ankle\"]");
+            "t.toml:1:1: key 'robot.urdf_joints': missing (robot.urdf is given); expected 2 or 3 joint names from the "
+            "body down, e.g. [\"hip\", \"knee\", \"ankle\"]");
   EXPECT_EQ(error_of(kUrdfRobot + "mass_model = \"uniform_rod\"\n"),
             "t.toml:5:14: key 'robot.mass_model': given with robot.urdf; expected either robot.urdf or "
             "[[robot.links]] and mass_model (the URDF gives every link's mass, COM and inertia)");
   EXPECT_NE(error_of(kUrdfRobot + "[[robot.links]]\nlength_m = 0.2\n").find("key 'robot.links': given with robot.urdf"),
             std::string::npos);
-  EXPECT_EQ(error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", \"knee\"]\nurdf_tip = \"foot_tip\"\n"),
-            "t.toml:3:15: key 'robot.urdf_joints': 2 names; expected 3 joint names from the body down, e.g. "
+  EXPECT_EQ(error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", \"knee\", \"ankle\", \"toe\"]\n"
+                     "urdf_tip = \"foot_tip\"\n"),
+            "t.toml:3:15: key 'robot.urdf_joints': 4 names; expected 2 or 3 joint names from the body down, e.g. "
             "[\"hip\", \"knee\", \"ankle\"]");
   EXPECT_EQ(error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", 1, \"ankle\"]\nurdf_tip = \"foot_tip\"\n"),
-            "t.toml:3:15: key 'robot.urdf_joints': an array is not an array of strings; expected 3 joint names "
-            "from the body down, e.g. [\"hip\", \"knee\", \"ankle\"]");
+            "t.toml:3:15: key 'robot.urdf_joints': an array is not an array of strings; expected 2 or 3 joint "
+            "names from the body down, e.g. [\"hip\", \"knee\", \"ankle\"]");
   const std::string missing = error_of(kUrdfRobot, "/nonexistent");
   EXPECT_EQ(missing, "t.toml:2:8: key 'robot.urdf': cannot read \"/nonexistent/paper-leg.urdf\"; expected a readable "
                      "URDF file of at most 16 MiB, its path relative to the config file");
@@ -179,6 +184,36 @@ TEST(ConfigUrdf, ErrorsNameTheKeyAndTheUrdfElement) {
   EXPECT_NE(unknown_joint.find("paper-leg.urdf: <joint name=\"knie\">: not found; expected a joint of the URDF"),
             std::string::npos)
       << unknown_joint;
+}
+
+// Two-segment legs (issue 14): two urdf_joints import a shank and a thigh, the same chain as two
+// [[robot.links]] tables with the imported numbers; a posture rule is then an error.
+TEST(ConfigUrdf, TwoJointsImportATwoSegmentLeg) {
+  const std::string robot = "[robot]\nurdf = \"legs/mini-cheetah.urdf\"\nurdf_joints = [\"hip\", \"knee\"]\n"
+                            "urdf_tip = \"foot\"\nbody_mass_kg = 3.3\n";
+  const study::StudyConfig c = load_config_text(robot, "t.toml", kExamples);
+  ASSERT_NE(c.leg.chain.two(), nullptr);
+  EXPECT_EQ(c.leg.chain.link_count(), 2);
+  EXPECT_NEAR(c.leg.chain.links[0].length_m, 0.175, 1e-15);  // MiniCheetah.h _kneeLinkLength
+  EXPECT_NEAR(c.leg.chain.links[1].length_m, 0.209, 1e-15);  // _hipLinkLength
+  // The written config spells the two links out and reads back to the same chain without the URDF.
+  const study::StudyConfig again = load_config_text(to_toml(c), "written.toml", "/nonexistent");
+  ASSERT_NE(again.leg.chain.two(), nullptr);
+  EXPECT_EQ(again.leg.chain.two()->coupling, c.leg.chain.two()->coupling);
+  EXPECT_EQ(again.leg.chain.two()->gravity_coefficient, c.leg.chain.two()->gravity_coefficient);
+  EXPECT_EQ(error_of(robot + "posture = \"pantograph\"\n"),
+            "t.toml:6:11: key 'robot.posture': given for a two-segment leg; expected no posture rule with two "
+            "links (a two-segment leg has no redundancy; robot.knee picks its knee branch)");
+}
+
+TEST(ConfigUrdf, TwoTomlLinksAreATwoSegmentLeg) {
+  const study::StudyConfig c = load_config_text(
+      "[robot]\nknee = \"backward\"\n[[robot.links]]\nlength_m = 0.2\nmass_kg = 0.1\n[[robot.links]]\n"
+      "length_m = 0.22\nmass_kg = 0.6\n", "t.toml");
+  ASSERT_NE(c.leg.chain.two(), nullptr);
+  EXPECT_EQ(c.leg.chain.two()->links[1].length_m, 0.22);
+  EXPECT_EQ(c.leg.chain.total_mass_kg(), 3.0 + 0.1 + 0.6);
+  EXPECT_NE(error_of("[[robot.links]]\nlength_m = 0.2\n").find("key 'robot.links': 1 entries"), std::string::npos);
 }
 
 TEST(ConfigUrdf, KeyPathSetRefusesTheUrdfKeys) {

@@ -120,6 +120,13 @@ TEST(ChainMujocoTest, PaperLegMassMatrixAndBiasForces) {
   compare_at_random_states(paper_leg(MassModel::uniform_rod), 2, 200);
 }
 
+TEST(ChainMujocoTest, TwoSegmentLegMassMatrixAndBiasForces) {
+  for (MassModel model : {MassModel::distal_point, MassModel::uniform_rod}) {
+    const Link link = make_link(0.25, 0.5, model);
+    compare_at_random_states(make_chain<2>({link, link}, 3.0, 9.81), 3, 200);
+  }
+}
+
 TEST(ChainMujocoTest, RandomChainsWithComsOffTheSegments) {
   for (std::uint64_t seed = 10; seed < 20; ++seed) {
     std::mt19937_64 rng(seed);
@@ -193,6 +200,13 @@ TEST(ChainMujocoTest, FreeFallTrajectoryMatchesMujocoRk4) {
   EXPECT_LT(coarse.angle_rad / fine.angle_rad, 20.0);
   EXPECT_GT(coarse.rate_rad_s / fine.rate_rad_s, 12.0);
   EXPECT_LT(coarse.rate_rad_s / fine.rate_rad_s, 20.0);
+  // A two-segment leg (shank and thigh as uniform rods, two of the paper's links) folding from a bent pose with
+  // the thigh turning (measured: 1.4e-11 rad, 2.8e-10 rad/s; at 0.05 ms the difference reaches the Dormand–Prince
+  // reference's own floor, ~2e-12 rad, so no convergence ratio is asserted here).
+  const Link rod = make_link(0.25, 0.5, MassModel::uniform_rod);
+  const Deviation two = free_fall_deviation(make_chain<2>({rod, rod}, 3.0, 9.81), Vec<2>(1.2, 0.9), Vec<2>(0.0, 1.0), 1e-4);
+  EXPECT_LT(two.angle_rad, 1e-10);
+  EXPECT_LT(two.rate_rad_s, 1e-8);
   // Random chains with COMs off their segments, one of them spinning (measured: ≤ 2e-12 rad, 1e-10 rad/s).
   std::mt19937_64 rng(30);
   for (const Deviation& d : {free_fall_deviation(random_chain<3>(rng), Vec<3>(0.3, -1.0, 2.0), Vec<3>(1.0, -2.0, 3.0), 1e-4),

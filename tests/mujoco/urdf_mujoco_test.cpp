@@ -48,7 +48,9 @@ std::vector<LegCase> legs() {
   return {{data + "/../../examples/paper-leg.urdf", {"hip", "knee", "ankle"}, "foot_tip", 3.0},
           {data + "/urdf/two_segment.urdf", {"hip", "knee"}, "foot", 3.3},
           {data + "/urdf/three_segment.urdf", {"hip_pitch", "knee", "ankle"}, "foot_contact", 5.0},
-          {data + "/../../examples/legs/mini-cheetah.urdf", {"hip", "knee"}, "foot", 3.3, true}};
+          {data + "/../../examples/legs/mini-cheetah.urdf", {"hip", "knee"}, "foot", 3.3, true},
+          {data + "/../../examples/legs/cassie-left-leg.urdf",
+           {"hip_flexion_left", "knee_joint_left", "ankle_joint_left"}, "left_toe", 24.1}};
 }
 
 // Every <inertial> rewritten in its principal axes (Eigen's eigensolver, to ~1e-16): MuJoCo 2.2.2 diagonalises
@@ -233,6 +235,9 @@ TEST(UrdfMujocoTest, PaperLeg) { compare<3>(legs()[0], 1); }
 TEST(UrdfMujocoTest, TwoSegmentLegWithRotorAndFoot) { compare<2>(legs()[1], 2); }
 TEST(UrdfMujocoTest, ThreeSegmentLegWithTurnedFramesAndFixedLinks) { compare<3>(legs()[2], 3); }
 TEST(UrdfMujocoTest, MiniCheetahLeg) { compare<2>(legs()[3], 4); }
+// Every leg shipped in examples/legs/ (the paper's is examples/paper-leg.urdf, above): Cassie's three-segment leg
+// with a foot segment, its joints turned by the hip's abduction and rotation frames, full inertia tensors.
+TEST(UrdfMujocoTest, CassieLeftLeg) { compare<3>(legs()[4], 5); }
 
 }  // namespace
 }  // namespace seareq::io

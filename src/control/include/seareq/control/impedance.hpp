@@ -7,6 +7,8 @@
 //     a_xy   = k (l0 − r) r̂ / m_body − g ŷ,      c̈_des = −kp c − kd ċ
 //     φ̈_des = J⁻¹ (a − J̇ φ̇),   Q = M φ̈_des + h + G,   (τa, τk, τh) from Q = (−τa, τa − τk, τk − τh)
 //
+// A two-link leg has no posture coordinate: X = (x_hip, y_hip), and (τk, τh) from Q = (−τk, τk − τh).
+//
 // With ideal actuators the hip then follows the SLIP stance exactly, whatever the link masses.
 
 #include <cmath>
@@ -16,6 +18,7 @@
 
 #include "seareq/leg/chain.hpp"
 #include "seareq/leg/posture.hpp"
+#include "seareq/leg/two_link.hpp"
 
 namespace seareq::control {
 
@@ -36,25 +39,27 @@ struct SpringTask {
 // |det J| below this (m², J's first two rows are in m/rad) counts as a singular task Jacobian.
 inline constexpr double kSingularJacobianDeterminant = 1e-10;
 
-// Joint torques in the chain's order (ankle, knee, hip), N·m; each acts on the link above it (positive
-// counter-clockwise) and its reaction on the link below.
+// Joint torques in the chain's order (ankle, knee, hip; knee, hip for a two-link leg), N·m; each acts on the
+// link above it (positive counter-clockwise) and its reaction on the link below.
 using JointTorques = Eigen::Vector3d;
 
+template <int N = 3>
 struct ControlOutput {
   bool singular = false;          // J could not be inverted; the other members are then zero
-  Eigen::Vector3d phi_ddot_des;   // rad/s²
-  Eigen::Vector3d generalized_force;  // Q, N·m, absolute-angle coordinates
-  JointTorques joint_torque_nm;   // (τa, τk, τh)
+  leg::Vec<N> phi_ddot_des;       // rad/s²
+  leg::Vec<N> generalized_force;  // Q, N·m, absolute-angle coordinates
+  leg::Vec<N> joint_torque_nm;    // (τa, τk, τh), or (τk, τh)
 };
 
-// The controller at one state. chain must hold compute_chain_terms at (phi, phidot). No allocation.
-template <class Rule>
+// The controller at one state. chain must hold compute_chain_terms at (phi, phidot). No allocation. Rule is a
+// three-link posture rule with N = 3, leg::TwoLinkKnee with N = 2 (no posture coordinate: X = (x_hip, y_hip)).
+template <class Rule, int N>
 void impedance_control(const Rule& rule, const SpringTask& task, const ImpedanceGains& gains,
-                       const leg::ChainTerms<3>& chain, const leg::Vec<3>& phi, const leg::Vec<3>& phidot,
-                       ControlOutput& out) {
-  leg::TaskTerms tt;
+                       const leg::ChainTerms<N>& chain, const leg::Vec<N>& phi, const leg::Vec<N>& phidot,
+                       ControlOutput<N>& out) {
+  leg::TaskTerms<N> tt;
   leg::compute_task_terms(rule, chain, phi, phidot, tt);
-  Eigen::Matrix3d j_inv;
+  Eigen::Matrix<double, N, N> j_inv;
   double det = 0.0;
   bool invertible = false;
   tt.jacobian.computeInverseAndDetWithCheck(j_inv, det, invertible, kSingularJacobianDeterminant);
@@ -67,14 +72,14 @@ void impedance_control(const Rule& rule, const SpringTask& task, const Impedance
   }
   const Eigen::Vector2d r = chain.hip_position;
   const double length = r.norm();
-  Eigen::Vector3d a;
-  a.head<2>() = (task.k_n_per_m * (task.l0_m - length) / (task.body_mass_kg * length)) * r;
+  leg::Vec<N> a;
+  a.template head<2>() = (task.k_n_per_m * (task.l0_m - length) / (task.body_mass_kg * length)) * r;
   a[1] -= task.gravity_m_s2;
-  a[2] = -gains.kp_per_s2 * tt.position[2] - gains.kd_per_s * tt.velocity[2];
+  if constexpr (N == 3) a[2] = -gains.kp_per_s2 * tt.position[2] - gains.kd_per_s * tt.velocity[2];
   out.singular = false;
   out.phi_ddot_des = j_inv * (a - tt.jdot_phidot);
   out.generalized_force = chain.mass * out.phi_ddot_des + chain.velocity + chain.gravity;
-  out.joint_torque_nm = leg::joint_torques_from_generalized_forces<3>(out.generalized_force);
+  out.joint_torque_nm = leg::joint_torques_from_generalized_forces<N>(out.generalized_force);
 }
 
 }  // namespace seareq::control

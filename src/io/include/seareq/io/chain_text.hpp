@@ -6,13 +6,13 @@
 #include <string>
 
 #include "seareq/io/urdf.hpp"
-#include "seareq/leg/chain.hpp"
+#include "seareq/leg/leg_chain.hpp"
 
 namespace seareq::io {
 
 // One line per link from the ground up — length, mass, COM (along, across) in the link frame, inertia about
 // the COM — then the body, gravity and the total mass; with `urdf`, each link also names the URDF joint that
 // moves it and the links lumped into it. Numbers as the result files write them (shortest round trip).
-std::string describe_chain(const leg::ChainModel<3>& chain, const UrdfLeg* urdf = nullptr);
+std::string describe_chain(const leg::LegChain& chain, const UrdfLeg* urdf = nullptr);
 
 }  // namespace seareq::io

@@ -36,6 +36,7 @@ struct TrialRun {
   sim::IdealLegTrial ideal;
   std::optional<actuator::SeaParams> sea_params;  // the SEA asked for, if any
   std::optional<sim::SeaLegTrial> sea;           // run (detailed) only when the ideal leg is ok
+  int links = 3;  // the leg's links: a two-link leg has no ankle, which the JSON leaves out and the CSV leaves empty
 };
 
 // Shooting K, the ideal leg and, with `sea`, the SEA leg (knee and ankle both `sea`), each only when the stage
@@ -48,7 +49,8 @@ TrialRun run_trial(const sim::LegSetup& setup, const slip::ShootingOptions& shoo
 nlohmann::json trial_json(const TrialRun& run);
 
 // One header line naming each column with its unit, then one row per output instant of the ideal leg (none when
-// it did not run). The SEA columns are present when the SEA leg ran.
+// it did not run). The SEA columns are present when the SEA leg ran. A two-link leg's foot and ankle cells
+// (phi_foot_rad, rate_ankle_rad_s, tau_ankle_nm, sea_tau_ankle_nm) are empty; its shank is phi_shin_rad.
 void write_trajectory_csv(std::ostream& out, const TrialRun& run);
 
 }  // namespace seareq::io

@@ -149,19 +149,21 @@ inline std::optional<Vec<3>> inverse_kinematics(const PostureRule& rule, const C
   return std::visit([&](const auto& r) { return r.inverse_kinematics(model, hip); }, rule);
 }
 
-// The task-space terms for X = (x_hip, y_hip, c).
+// The task-space terms: X = (x_hip, y_hip, c) for a three-link leg with a posture rule, X = (x_hip, y_hip) for
+// a two-link leg (two_link.hpp), which has no redundancy to resolve.
+template <int N = 3>
 struct TaskTerms {
-  Eigen::Vector3d position;     // X: hip m, m and c rad
-  Eigen::Vector3d velocity;     // Ẋ = J φ̇
-  Eigen::Matrix3d jacobian;     // J = ∂X/∂φ, rows x_hip, y_hip, c
-  Eigen::Vector3d jdot_phidot;  // J̇ φ̇, so that Ẍ = J φ̈ + J̇ φ̇
+  Vec<N> position;                     // X: hip m, m (and c rad)
+  Vec<N> velocity;                     // Ẋ = J φ̇
+  Eigen::Matrix<double, N, N> jacobian;  // J = ∂X/∂φ, rows x_hip, y_hip (, c)
+  Vec<N> jdot_phidot;                  // J̇ φ̇, so that Ẍ = J φ̈ + J̇ φ̇
 };
 
 // Stacks the hip terms already in `chain` (from compute_chain_terms at the same φ, φ̇) with the rule's
 // constraint. Rule is any posture rule struct (not the variant). No allocation.
 template <class Rule>
 void compute_task_terms(const Rule& rule, const ChainTerms<3>& chain, const Vec<3>& phi, const Vec<3>& phidot,
-                        TaskTerms& out) {
+                        TaskTerms<3>& out) {
   const Eigen::RowVector3d dc = rule.constraint_jacobian(phi);
   out.jacobian.template topRows<2>() = chain.hip_jacobian;
   out.jacobian.row(2) = dc;

@@ -1,7 +1,13 @@
 #pragma once
-// Stages 3 and 4 of the pipeline (docs/method.md §4–5): the three-link leg performing one SLIP stance under the
+// Stages 3 and 4 of the pipeline (docs/method.md §4–5): the leg performing one SLIP stance under the
 // impedance controller, first with ideal actuators, then with the knee and ankle torques passing through the
 // parametric SEA of Eq. 10 (the hip stays ideal). Failures are statuses, never exceptions or NaNs.
+//
+// The leg has three links (foot, shin, thigh; joints ankle, knee, hip) or two (shank, thigh; joints knee, hip;
+// the knee the only SEA). Each entry point dispatches once on the chain's size and the posture rule and runs
+// fixed-size code for that leg. Per-joint results keep the three-link slots (kJointNames: ankle, knee, hip):
+// a two-link leg fills the knee and hip slots and leaves the ankle's at 0 (the writers leave a joint the leg
+// does not have out, see has_joint), and its link angles fill phi_rad[1] (shank) and [2] (thigh).
 
 #include <array>
 #include <string_view>
@@ -10,6 +16,7 @@
 #include "seareq/actuator/sea.hpp"
 #include "seareq/control/impedance.hpp"
 #include "seareq/leg/chain.hpp"
+#include "seareq/leg/leg_chain.hpp"
 #include "seareq/leg/posture.hpp"
 #include "seareq/ode/dense.hpp"
 #include "seareq/slip/shooting.hpp"
@@ -18,8 +25,8 @@ namespace seareq::sim {
 
 // Everything about the robot and its controller a trial needs; immutable and shared by threads.
 struct LegSetup {
-  leg::ChainModel<3> chain = leg::paper_leg();
-  leg::PostureRule posture = leg::Pantograph{};
+  leg::LegChain chain{};                     // two or three links; the paper's leg by default
+  leg::PostureRule posture = leg::Pantograph{};  // with two links only its knee branch and fold margin count
   control::ImpedanceGains gains{};
   // The ideal leg (stage 3) and the SEA leg (stage 4), chosen by the accuracy study of bench/README.md. The ideal
   // trajectory is every SEA run's reference, so it is integrated tightly; the SEA run's steps are set by the
@@ -44,11 +51,17 @@ std::string_view to_string(LegStatus status);
 inline constexpr std::array<std::string_view, 3> kJointNames{"ankle", "knee", "hip"};
 using PerJoint = std::array<double, 3>;
 
+// The slot of kJointNames (and of every per-joint array) that joint j (0 = the lowest) of a leg with `links`
+// links fills: a two-link leg's knee and hip are slots 1 and 2. Link k fills phi_rad[joint_slot(links, k)].
+constexpr int joint_slot(int links, int j) { return j + 3 - links; }
+// Whether a leg with `links` links has the joint in slot `slot` (a two-link leg has no ankle).
+constexpr bool has_joint(int links, int slot) { return slot >= 3 - links; }
+
 // The state of the leg at one output instant.
 struct LegSample {
   double t_s;
   double hip_x_m, hip_y_m;
-  std::array<double, 3> phi_rad;   // absolute link angles (foot, shin, thigh) from +x
+  std::array<double, 3> phi_rad;   // absolute link angles (foot, shin, thigh) from +x; two links: (0, shank, thigh)
   PerJoint joint_rate_rad_s;       // relative joint rates: φ̇2−φ̇1, φ̇3−φ̇2, −φ̇3 (the body does not rotate)
   PerJoint torque_nm;              // the torque each joint delivers
   PerJoint power_w;                // torque × relative joint rate
@@ -70,10 +83,14 @@ struct IdealLegTrial {
   double r_reach_min_m = 0.0;  // the posture rule's shortest reachable leg
   double r_reach_max_m = 0.0;
   JointEnvelope envelope{};
-  std::array<double, 6> touchdown_state{};  // (φ, φ̇) at t = 0: IK of the touchdown, rates from J⁻¹ (u, v, 0)
+  // (φ, φ̇) at t = 0: IK of the touchdown, rates from J⁻¹ (u, v, 0); a two-link leg's 4 values first, then 0, 0.
+  std::array<double, 6> touchdown_state{};
   std::vector<LegSample> trajectory;
   int steps = 0;
 };
+
+// The paw→hip distances the leg reaches: its posture rule's (three links) or its knee's fold margin's (two).
+leg::Reach leg_reach(const LegSetup& setup);
 
 // Runs the ideal leg for the SLIP sample (stage 2's record must be ok) until lift-off (|p_hip| = l0 rising).
 IdealLegTrial run_ideal_leg(const LegSetup& setup, const slip::SlipParams& params, const slip::SlipRecord& record);
@@ -89,7 +106,7 @@ enum class SeaStatus {
 std::string_view to_string(SeaStatus status);
 
 struct SeaConfig {
-  actuator::SeaParams ankle;
+  actuator::SeaParams ankle;  // unused by a two-link leg
   actuator::SeaParams knee;
   actuator::SeaInitial initial = actuator::SeaInitial::steady;
   // Diagnostic: run the SEA machinery with ideal knee and ankle (delivered = commanded), integrated at the
@@ -100,7 +117,7 @@ struct SeaConfig {
 struct SeaLegSample {
   double t_s;
   double hip_x_m, hip_y_m;
-  double tau_ankle_nm, tau_knee_nm;  // what the SEAs deliver
+  double tau_ankle_nm, tau_knee_nm;  // what the SEAs deliver (a two-link leg's ankle: 0)
 };
 
 // Stage 4's result for one sample at one SEA point.

@@ -166,8 +166,8 @@ BAD = [
     ("sampling.n", {"a": 1}, "[sampling]\nn = { a = 1 }\n"),
     ("sampling.n", [1, 2], "[sampling]\nn = [1, 2]\n"),
     ("slip.box", 3, "[slip]\nbox = 3\n"),
-    ("robot.links", [{"length_m": 0.1, "mass_kg": 0.5}] * 2,
-     "[[robot.links]]\nlength_m = 0.1\nmass_kg = 0.5\n[[robot.links]]\nlength_m = 0.1\nmass_kg = 0.5\n"),
+    ("robot.links", [{"length_m": 0.1, "mass_kg": 0.5}] * 4,  # two or three links make a leg (issue 14)
+     "[[robot.links]]\nlength_m = 0.1\nmass_kg = 0.5\n" * 4),
     ("integration.initial_step_s", 0.05, "[integration]\ninitial_step_s = 0.05\n"),
 ]
 

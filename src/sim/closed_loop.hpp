@@ -19,9 +19,15 @@ template <int N>
 inline constexpr std::size_t kSeaStateSize = 2 * N + 2 * (N - 1);
 
 template <int N, std::size_t S>
-leg::Vec<N> angles(const std::array<double, S>& x) { return Eigen::Map<const leg::Vec<N>>(x.data()); }
+leg::Vec<N> angles(const std::array<double, S>& x) {
+  if constexpr (N == 3) return {x[0], x[1], x[2]};
+  else return {x[0], x[1]};
+}
 template <int N, std::size_t S>
-leg::Vec<N> rates(const std::array<double, S>& x) { return Eigen::Map<const leg::Vec<N>>(x.data() + N); }
+leg::Vec<N> rates(const std::array<double, S>& x) {
+  if constexpr (N == 3) return {x[3], x[4], x[5]};
+  else return {x[2], x[3]};
+}
 
 // Relative load angles of the SEA joints (every joint but the hip): ankle φ2 − φ1, knee φ3 − φ2; or knee φ2 − φ1.
 template <int N, std::size_t S>
@@ -84,11 +90,12 @@ struct LegSystem {
     control::impedance_control(rule, task, gains, e.chain, phi, phidot, e.control);
     if constexpr (kWithSea) {
       const auto theta = load_angles<N>(x);
-      for (int j = 0; j + 1 < N; ++j) {
-        const std::size_t k = 2 * N + 2 * j;
-        e.delivered_nm[j] = actuator::sea_output_torque(sea[j], {x[k], x[k + 1]}, theta[j]);
+      if constexpr (N == 3) {
+        e.delivered_nm = {actuator::sea_output_torque(sea[0], {x[6], x[7]}, theta[0]),
+                          actuator::sea_output_torque(sea[1], {x[8], x[9]}, theta[1]), e.control.joint_torque_nm[2]};
+      } else {
+        e.delivered_nm = {actuator::sea_output_torque(sea[0], {x[4], x[5]}, theta[0]), e.control.joint_torque_nm[1]};
       }
-      e.delivered_nm[N - 1] = e.control.joint_torque_nm[N - 1];
       if (ideal_knee_and_ankle) e.delivered_nm = e.control.joint_torque_nm;
       // M φ̈ = Q(τ) − h − G and M φ̈_des = Q(τ_des) − h − G, so φ̈ = φ̈_des + M⁻¹ Q(τ − τ_des).
       const leg::Vec<N> dq =

@@ -26,7 +26,11 @@ int main(int argc, char** argv) {
       return exit_status_of_current_exception(true);
     }
   } catch (...) {
-    // Every rank of an mpirun ends here with the same status; rank 0 alone prints (together.hpp).
+    // An error every rank reached together ends each with the same status, rank 0 alone printing (together.hpp);
+    // one thrown on a single rank after set-up (a journal write, out of memory) would leave the others waiting
+    // in a collective, so it ends them all.
+    if (seareq::study::ranks::distributed() && !every_rank_agrees_on_current_exception())
+      end_every_rank_for_current_exception();
     return exit_status_of_current_exception(true);
   }
   return kExitOk;

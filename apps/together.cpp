@@ -82,6 +82,41 @@ void set_up_together(const std::function<void()>& set_up) {
   throw ExitWith{error ? status : worst};
 }
 
+bool every_rank_agrees_on_current_exception() {
+  try {
+    throw;
+  } catch (const ExitWith&) {
+    return true;
+  } catch (const CLI::Error&) {
+    return true;
+  } catch (const study::Cancelled&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+void end_every_rank_for_current_exception() {
+  namespace ranks = study::ranks;
+  g_reporting_rank = ranks::rank();  // this rank alone knows the message
+  std::ostringstream named;
+  const int status = [&] {
+    if (!ranks::distributed()) return exit_status_of_current_exception(true);
+    const int s = exit_status_of_current_exception(false);
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      named << "rank " << ranks::rank() << " of " << ranks::size() << ": " << e.what();
+    } catch (...) {
+      named << "rank " << ranks::rank() << " of " << ranks::size() << ": unknown exception";
+    }
+    return s;
+  }();
+  if (!named.str().empty()) report(true, named.str() + " (every rank stopped; nothing was written)", status);
+  std::cerr.flush();
+  ranks::abort_all(status);
+}
+
 std::ostream& out() {
   static std::ostream discard(nullptr);  // no buffer: every write fails silently
   return study::ranks::is_root() ? std::cout : discard;

@@ -19,6 +19,15 @@ bool reports_errors();
 // print is true and this process reports errors.
 int exit_status_of_current_exception(bool print);
 
+// Whether the exception being handled (inside a catch block) ends every rank at the same point: a command-line
+// error (every rank parses the same argv), what set_up_together agreed, a stop (agreed at a chunk's end). Anything
+// else was thrown on this rank alone, after set-up, while the others may wait in a collective.
+bool every_rank_agrees_on_current_exception();
+
+// For an exception thrown on this rank alone: prints its message from this rank (named, when there are several)
+// and ends every rank with its exit status, instead of leaving the others blocked in a collective.
+[[noreturn]] void end_every_rank_for_current_exception();
+
 // std::cout on rank 0; a stream that drops everything on the others.
 std::ostream& out();
 

@@ -40,7 +40,7 @@ endif()
 # (CI runs as root) unless told. ranks_test.sh says what each case checks.
 if(SEAREQ_MPI)
   find_program(SEAREQ_MPIRUN NAMES mpirun mpiexec REQUIRED)
-  foreach(case files error dies resume)
+  foreach(case files error dies resume alone)
     add_test(NAME mpi.${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/ranks_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                      ${CMAKE_CURRENT_BINARY_DIR}/mpi-${case} ${case})

@@ -7,6 +7,8 @@
 #   dies     a rank killed mid-run: the run fails, says which rank, and leaves no results directory
 #   resume   the ranks of a 2-rank run killed (SIGKILL) mid-run; --resume with 3 ranks ends with the files of
 #            one uninterrupted process (the journal is rank 0's, the others get its chunks)
+#   alone    rank 0 alone fails mid-run (its journal outgrows a file-size limit) while rank 1 waits for the next
+#            chunk: the run ends promptly, with rank 0's message and a non-zero status, and writes nothing
 set -uo pipefail
 seareq=$1 examples=$2 work=$3 case=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -87,6 +89,21 @@ resume)
     fail "the resume with 3 ranks: $(cat stderr.txt)"
   same_files alone out
   [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
+  ;;
+alone)
+  cat > rank.sh <<SCRIPT
+#!/usr/bin/env bash
+if [ "\$OMPI_COMM_WORLD_RANK" = 0 ]; then ulimit -f 256; fi  # 256 KiB: the journal's first chunks fit, later ones not
+exec "$seareq" run "$examples/fine-round-I.toml" --quiet --threads 1 -o out
+SCRIPT
+  chmod +x rank.sh
+  timeout 120 "${mpi[@]}" -n 2 ./rank.sh >stdout.txt 2>stderr.txt
+  status=$?
+  [ $status != 124 ] || fail "a failure on rank 0 alone: the other rank hangs (killed after 120 s)"
+  [ $status != 0 ] || fail "a failure on rank 0 alone: the run exits 0"
+  grep -q "^seareq: rank 0 of 2: cannot write the journal" stderr.txt ||
+    fail "a failure on rank 0 alone: no message names rank 0 and the journal: $(cat stderr.txt)"
+  [ ! -e out ] || fail "a failure on rank 0 alone: $work/out was written"
   ;;
 *) fail "unknown case $case" ;;
 esac

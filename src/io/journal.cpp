@@ -110,7 +110,7 @@ void Journal::exec(const char* sql) {
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
     const std::string why = message != nullptr ? message : sqlite3_errmsg(db_);
     sqlite3_free(message);
-    throw EnvironmentError("journal " + path_.string() + ": " + why);
+    throw EnvironmentError("cannot write the journal " + path_.string() + ": " + why);
   }
 }
 
@@ -133,7 +133,11 @@ void Journal::put(const std::string& stage, long begin, long end, const std::vec
   s.integer(2, begin);
   s.integer(3, end);
   s.blob(4, data);
-  s.step();  // one statement: its own transaction, committed when it returns
+  try {
+    s.step();  // one statement: its own transaction, committed when it returns
+  } catch (const EnvironmentError&) {  // as any write that fails (disk full, read-only, I/O error)
+    throw EnvironmentError("cannot write the journal " + path_.string() + ": " + sqlite3_errmsg(db_));
+  }
 }
 
 long Journal::chunks() const {

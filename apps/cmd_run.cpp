@@ -92,6 +92,8 @@ void setup_run(CLI::App& root) {
     study::StudyResult result;
     try {
       result = study::run_study(config, options);
+      if (transaction)
+        report::write_run_files(result, info, transaction->staging(), config.output_dir, throw_if_cancelled);
     } catch (const study::Cancelled&) {
       if (journal && reports_errors())
         std::cerr << "seareq: the finished trials are kept in " << journal->path().string()
@@ -99,7 +101,6 @@ void setup_run(CLI::App& root) {
       throw;
     }
     if (transaction) {
-      report::write_run_files(result, info, transaction->staging(), config.output_dir, throw_if_cancelled);
       transaction->commit();  // from here on the run is done: a signal no longer undoes it
       journal->remove();
     }

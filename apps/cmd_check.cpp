@@ -8,6 +8,7 @@
 #include "seareq/io/actuator_file.hpp"
 #include "seareq/io/check_results.hpp"
 #include "seareq/io/config.hpp"
+#include "seareq/report/check_page.hpp"
 #include "seareq/study/check.hpp"
 
 namespace seareq::app {
@@ -26,13 +27,13 @@ void setup_check(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "check",
       "Check an actuator against the study's task: run every ok gait with it and judge each against the study's "
-      "criterion (docs/check.md); writes check.json and check.csv and prints a one-line verdict. Exit status: "
+      "criterion (docs/check.md); writes check.json, check.csv and the page check.html and prints a one-line verdict. Exit status: "
       "0 the actuator passes, 1 it does not (a result: the files are written), 2 bad input (nothing written)");
   cmd->add_option("actuator", args->actuator_file,
                   "actuator file (TOML): [ankle], [knee] (and [hip]) or [all]; model = parametric|physical|ideal")
       ->required();
   cmd->add_option("config", args->config_file, "study config (TOML, docs/config.md); default: the paper study");
-  cmd->add_option("-o,--output", args->output_dir, "directory for check.json and check.csv")->capture_default_str();
+  cmd->add_option("-o,--output", args->output_dir, "directory for check.json, check.csv and check.html")->capture_default_str();
   cmd->add_option("--study", args->study_dir,
                   "results of a finished `seareq run`: its last round's threshold and the margins to its requirements");
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores); results do not depend on it")
@@ -51,9 +52,11 @@ void setup_check(CLI::App& root) {
       study = io::read_study_requirements(args->study_dir);
       options.threshold_m = study->threshold_m;
       options.threshold_source = study->threshold_source;
+      options.statistic = study->statistic;
     }
     const study::CheckResult result = study::run_check(config, actuators, options);
     io::write_check(result, actuators, study, args->output_dir);
+    report::write_check_page(result, actuators, study, {args->actuator_file, args->config_file}, args->output_dir);
     for (int j = 0; j < 3; ++j) {
       const sim::JointActuator& a = actuators.joints[j];
       if (a.model != sim::ActuatorModel::physical) continue;

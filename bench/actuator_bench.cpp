@@ -67,6 +67,22 @@ void BM_ActuatedLeg_Parametric1kHz(benchmark::State& state) {
 }
 BENCHMARK(BM_ActuatedLeg_Parametric1kHz)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The physical SEA of physical_paper_point with its torque loop sampled (zero-order hold, restarts at every
+// loop instant) at state.range(0) Hz, perfect sensors (/…/0) or a 16384-count deflection sensor and 0.02 N·m
+// torque noise (/…/1); the controller continuous.
+void BM_ActuatedLeg_PhysicalSampledLoop(benchmark::State& state) {
+  sim::ActuatorSet set = physical_paper_point(actuator::kNoFilter, 0.0);
+  for (int j = 0; j < 2; ++j) {
+    set.joints[j].physical.torque_loop_rate_hz = static_cast<double>(state.range(0));
+    if (state.range(1) == 1) {
+      set.joints[j].physical.deflection_counts_per_rev = 16384.0;
+      set.joints[j].physical.torque_noise_nm = 0.02;
+    }
+  }
+  run_trial(state, set);
+}
+BENCHMARK(BM_ActuatedLeg_PhysicalSampledLoop)->Args({1000, 0})->Args({4000, 0})->Args({4000, 1})->Unit(benchmark::kMicrosecond);
+
 // `seareq check examples/actuators/paper-point.toml` without the file writing: stages 1–3 of the paper's
 // study, the first round's reference (81 trials) and the 81 detailed checked trials. /0: all cores, /1: one.
 void BM_CheckPaperPoint(benchmark::State& state) {

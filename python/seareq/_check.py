@@ -35,8 +35,8 @@ def _actuator_toml(tables):
 class Check:
     """The result of seareq.check: check.json and check.csv as `seareq check` writes them, and what they say.
 
-    passed            True when the actuator does the task: the pooled RMSE (Eq. 11) over the gaits meets the
-                      threshold and no gait failed its run or exceeded its spring's travel (`seareq check` exit 0)
+    passed            True when the actuator does the task: the criterion's statistic (the pooled RMSE, Eq. 11,
+                      by default) meets the threshold and no gait failed its run or exceeded its spring's travel (`seareq check` exit 0)
     verdict           the one line `seareq check` prints
     threshold_m       the RMSE threshold [m]; threshold_source says where it came from
     pooled_rmse_m     the pooled RMSE over the checked gaits [m] (Eq. 11)
@@ -56,7 +56,7 @@ class Check:
 
     @property
     def passed(self):
-        """True when the actuator does the study's task (the pooled criterion, no failed run, travel kept)."""
+        """True when the actuator does the study's task (its criterion's statistic, no failed run, travel kept)."""
         return bool(self._json["pass"])
 
     @property
@@ -92,10 +92,11 @@ class Check:
         return json.loads(self._result.json_text)
 
     def write(self, dir):
-        """Writes check.json and check.csv into `dir` (created if needed), the bytes `seareq check -o dir`
-        writes. Returns dir."""
+        """Writes check.json, check.csv and check.html into `dir` (created if needed), the bytes
+        `seareq check -o dir` writes (check.html names the actuator as it was given here). Returns dir."""
         os.makedirs(dir, exist_ok=True)
-        for name, text in (("check.json", self._result.json_text), ("check.csv", self._result.csv_text)):
+        for name, text in (("check.json", self._result.json_text), ("check.csv", self._result.csv_text),
+                           ("check.html", self._result.html_text)):
             with open(os.path.join(dir, name), "w", encoding="utf-8", newline="") as f:
                 f.write(text)
         return dir

@@ -1,6 +1,6 @@
 // seareq.check: does this actuator do the study's task (study::run_check, what `seareq check` runs). A thin
 // layer over the actuator layer's public functions, exactly as apps/cmd_check.cpp calls them; the result
-// files are io::write_check's own bytes (written into a private temporary directory and read back), so what
+// files are io::write_check's and report::write_check_page's own bytes (written into a private temporary directory and read back), so what
 // Python holds and writes is what the command line writes, whatever that writer grows to contain.
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +14,7 @@
 #include "seareq/core/error.hpp"
 #include "seareq/io/actuator_file.hpp"
 #include "seareq/io/check_results.hpp"
+#include "seareq/report/check_page.hpp"
 #include "seareq/study/check.hpp"
 
 namespace py = pybind11;
@@ -25,6 +26,7 @@ namespace {
 struct CheckRun {
   std::string json_text;  // check.json, byte for byte
   std::string csv_text;   // check.csv, byte for byte
+  std::string html_text;  // check.html, byte for byte
 };
 
 std::string read_all(const fs::path& path) {
@@ -77,6 +79,7 @@ std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const s
     }
     options.threshold_m = requirements->threshold_m;
     options.threshold_source = requirements->threshold_source;
+    options.statistic = requirements->statistic;
   }
   auto out = std::make_unique<CheckRun>();
   Channel channel;
@@ -87,8 +90,10 @@ std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const s
         const study::CheckResult result = study::run_check(config ? *config : study::paper_study(), actuators, watched);
         const TemporaryDirectory dir;
         io::write_check(result, actuators, requirements, dir.path());
+        report::write_check_page(result, actuators, requirements, {is_text ? "(text)" : actuator, ""}, dir.path());
         out->json_text = read_all(dir.path() / "check.json");
         out->csv_text = read_all(dir.path() / "check.csv");
+        out->html_text = read_all(dir.path() / "check.html");
       },
       channel, py::none());
   return out;
@@ -100,6 +105,7 @@ void bind_check(py::module_& m) {
   py::class_<CheckRun> c(m, "CheckResult", "The C++ result of a check; seareq.Check is the interface to use.");
   c.def_readonly("json_text", &CheckRun::json_text, "check.json as `seareq check` writes it.");
   c.def_readonly("csv_text", &CheckRun::csv_text, "check.csv as `seareq check` writes it.");
+  c.def_readonly("html_text", &CheckRun::html_text, "check.html as `seareq check` writes it.");
   m.def("check", &run, py::arg("actuator"), py::arg("is_text"), py::arg("config"), py::arg("study"),
         py::arg("threads"));
 }

@@ -1,6 +1,7 @@
 #include "seareq/actuator/physical_dynamics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "check.hpp"
@@ -18,10 +19,22 @@ void PhysicalActuator::validate(std::string_view context) const {
     throw InputError(std::string(context) + ".derivative_filter_hz", format_number(derivative_filter_hz),
                      "a corner frequency > 0 Hz, or inf for an unfiltered derivative");
   }
-  if (limits.limits_torque() && std::isinf(derivative_filter_hz)) {
+  const auto non_negative = [&](const char* key, double value, const char* allowed) {
+    if (!(std::isfinite(value) && value >= 0.0))
+      throw InputError(std::string(context) + "." + key, format_number(value), allowed);
+  };
+  non_negative("torque_loop_rate_hz", torque_loop_rate_hz, "a rate >= 0 Hz (0: continuous)");
+  non_negative("deflection_counts_per_rev", deflection_counts_per_rev, "a count >= 0 (0: infinite resolution)");
+  non_negative("torque_noise_nm", torque_noise_nm, "a standard deviation >= 0 N*m");
+  if (!sampled() && (deflection_counts_per_rev > 0.0 || torque_noise_nm > 0.0)) {
+    throw InputError(std::string(context) + ".torque_loop_rate_hz", format_number(torque_loop_rate_hz),
+                     "a rate > 0 when deflection_counts_per_rev or torque_noise_nm is given (the sensor is read at "
+                     "the torque loop's sample instants)");
+  }
+  if (limits.limits_torque() && std::isinf(derivative_filter_hz) && !sampled()) {
     throw InputError(std::string(context) + ".derivative_filter_hz", "inf",
-                     "a finite corner frequency when peak_torque_nm is given (the unfiltered loop's motor torque "
-                     "contains the derivative of the commanded torque, so it cannot be limited)");
+                     "a finite corner frequency when peak_torque_nm is given to a continuous loop (the unfiltered "
+                     "loop's motor torque contains the derivative of the commanded torque, so it cannot be limited)");
   }
 }
 
@@ -40,7 +53,7 @@ PhysicalCoefficients physical_coefficients(const PhysicalActuator& a) {
   const PhysicalSea& s = a.sea;
   const double omega_f = std::isinf(a.derivative_filter_hz) ? 0.0 : 2.0 * std::numbers::pi * a.derivative_filter_hz;
   return {1.0 / s.jm_kg_m2, s.jm_kg_m2, s.bm_nms_per_rad, s.ks_nm_per_rad, s.ka * s.kp, s.ka * s.kd, omega_f,
-          a.limits};
+          a.limits, a.torque_loop_rate_hz, a.deflection_counts_per_rev, a.torque_noise_nm};
 }
 
 PhysicalState physical_initial_state(const PhysicalCoefficients& c, SeaInitial initial, double tau_d0_nm,
@@ -50,6 +63,7 @@ PhysicalState physical_initial_state(const PhysicalCoefficients& c, SeaInitial i
   if (c.limits.limits_torque()) tau_s = std::clamp(tau_s, -c.limits.peak_torque_nm, c.limits.peak_torque_nm);
   const double e = tau_d - tau_s;
   const double theta_m = theta_l0_rad + tau_s / c.ks;
+  if (c.loop_rate_hz > 0.0) return {theta_m, 0.0, 0.0};  // the loop's memory is in the sampled loop (sim/)
   if (c.omega_f > 0.0) return {theta_m, 0.0, e};
   return {theta_m, -c.kakd * e, 0.0};  // q = Jm·0 − Ka Kd e
 }
@@ -61,6 +75,11 @@ Equivalent equivalent_parametric(const PhysicalActuator& a) {
     out.warnings.push_back("derivative_filter_hz = " + format_number(a.derivative_filter_hz) +
                            " is below 10*omega_n (" + format_number(out.params.omega_n_rad_s / (2.0 * std::numbers::pi)) +
                            " Hz): the filter changes the torque loop, which Eq. 10 does not model");
+  }
+  if (a.sampled() && a.torque_loop_rate_hz < kDefaultApproximationRatio * out.params.omega_n_rad_s / (2.0 * std::numbers::pi)) {
+    out.warnings.push_back("torque_loop_rate_hz = " + format_number(a.torque_loop_rate_hz) +
+                           " is below 10*omega_n (" + format_number(out.params.omega_n_rad_s / (2.0 * std::numbers::pi)) +
+                           " Hz): the sampling changes the torque loop, which Eq. 10 does not model");
   }
   return out;
 }

@@ -31,8 +31,9 @@ nlohmann::json limits_json(const actuator::ActuatorLimits& l) {
           {"max_deflection_rad", l.max_deflection_rad}};
 }
 
-// The actuator's point against each requirement of the study: margin ≥ 1 meets it.
-nlohmann::json margins_json(const sim::ActuatorSet& actuators, const nlohmann::json& requirements) {
+}  // namespace
+
+nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::json& requirements) {
   nlohmann::json out = nlohmann::json::object();
   for (int j = 0; j < 3; ++j) {
     const auto point = parametric_point(actuators.joints[j]);
@@ -59,6 +60,8 @@ nlohmann::json margins_json(const sim::ActuatorSet& actuators, const nlohmann::j
   }
   return out;
 }
+
+namespace {
 
 constexpr int kUsageCount = 7;
 const char* kUsageColumns[kUsageCount] = {"peak_motor_torque_nm", "peak_motor_speed_rad_s", "peak_deflection_rad",
@@ -92,6 +95,9 @@ StudyRequirements read_study_requirements(const std::filesystem::path& dir) {
   out.threshold_m = (*last)["criterion"]["threshold_m"].get<double>();
   out.threshold_source = "study " + dir.string() + ", round " + (*last).value("name", std::string("?")) + " (" +
                          (*last)["criterion"].value("kind", std::string("?")) + ")";
+  const std::string statistic = (*last)["criterion"].value("statistic", std::string("pooled"));
+  for (study::Statistic s : {study::Statistic::pooled, study::Statistic::p95, study::Statistic::max})
+    if (statistic == study::to_string(s)) out.statistic = s;
   out.requirements = j.value("requirements", nlohmann::json::object());
   return out;
 }
@@ -112,6 +118,9 @@ nlohmann::json actuators_json(const sim::ActuatorSet& actuators) {
       // JSON has no infinity: an unfiltered derivative is null.
       aj["parameters"]["derivative_filter_hz"] =
           std::isinf(a.physical.derivative_filter_hz) ? nlohmann::json(nullptr) : nlohmann::json(a.physical.derivative_filter_hz);
+      aj["parameters"]["torque_loop_rate_hz"] = a.physical.torque_loop_rate_hz;
+      aj["parameters"]["deflection_counts_per_rev"] = a.physical.deflection_counts_per_rev;
+      aj["parameters"]["torque_noise_nm"] = a.physical.torque_noise_nm;
       aj["limits"] = limits_json(a.physical.limits);
       const actuator::Equivalent eq = actuator::equivalent_parametric(a.physical);
       aj["equivalent"] = point_json(eq.params);
@@ -130,11 +139,13 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
   j["threshold_m"] = result.threshold_m;
   j["threshold_source"] = result.threshold_source;
   j["pooled_rmse_m"] = result.pooled_rmse_m;
+  j["statistic"] = std::string(study::to_string(result.statistic));
+  j["statistic_m"] = result.statistic_m;
   j["pass"] = result.pass;
   j["verdict"] = study::check_verdict(result);
   j["gaits"] = {{"checked", result.n_gaits}, {"pass", result.n_pass}, {"fail", result.n_gaits - result.n_pass}};
   j["reasons"] = result.reason_counts;
-  if (study) j["margins"] = margins_json(actuators, study->requirements);
+  if (study) j["margins"] = check_margins(actuators, study->requirements);
   nlohmann::json rows = nlohmann::json::array();
   for (const study::GaitCheck& g : result.gaits) {
     nlohmann::json row = {{"id", g.id},         {"status", std::string(sim::to_string(g.status))},

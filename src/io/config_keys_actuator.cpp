@@ -160,10 +160,22 @@ void add_joint_table(std::vector<ConfigKey>& keys, const std::string& table, con
       table, "derivative_filter_hz", "Hz", filter,
       "physical: corner of the first-order filter on the derivative term; absent or inf: none (Eq. 4 exactly); "
       "a torque limit needs a finite one"));
-  keys.push_back(key_of<Key<J, NumberField{&ActuatorTable::torque_loop_rate_hz, 0.0}, kNone, in_closed(0.0, 0.0),
+  // The sampled torque loop and its spring-deflection sensor (physical_dynamics.hpp).
+  keys.push_back(key_of<Key<J, NumberField{&ActuatorTable::torque_loop_rate_hz, 0.0}, kNone, in_closed(0.0, 1e5),
                             false, true>>(
-      table, "torque_loop_rate_hz", "Hz", in_closed(0.0, 0.0),
-      "physical: a sampled torque loop's rate; only 0 (continuous) for now"));
+      table, "torque_loop_rate_hz", "Hz", in_closed(0.0, 1e5),
+      "physical: the torque loop's sample rate, zero-order hold of its motor-torque command; 0: continuous; up to "
+      "100 kHz"));
+  keys.push_back(key_of<Key<J, NumberField{&ActuatorTable::deflection_counts_per_rev, 0.0}, kNone, in_closed(0.0, 1e9),
+                            false, true>>(
+      table, "deflection_counts_per_rev", "counts", in_closed(0.0, 1e9),
+      "physical: the spring-deflection sensor's resolution (θm − θl rounded to a count); 0: infinite; needs "
+      "torque_loop_rate_hz > 0"));
+  keys.push_back(key_of<Key<J, NumberField{&ActuatorTable::torque_noise_nm, 0.0}, kNone, in_closed(0.0, 100.0),
+                            false, true>>(
+      table, "torque_noise_nm", "N·m", in_closed(0.0, 100.0),
+      "physical: standard deviation of the Gaussian noise on the measured spring torque (counter-based: the same for "
+      "any threads); 0: none; needs torque_loop_rate_hz > 0"));
   keys.push_back({.path = table + ".peak_torque_nm", .type = KeyType::number, .unit = "N·m",
                   .bounds = in_closed(0.0, 1e5),
                   .doc = "limit, joint side: the peak torque τp; absent or 0: none; up to 10⁵ (beyond industrial joints)",

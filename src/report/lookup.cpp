@@ -60,6 +60,43 @@ std::vector<LookupPanel> panels(const ResultsData& data) {
   return out;
 }
 
+int key_index(const std::string& key) {
+  if (key == "omega_n_hz") return 0;
+  if (key == "xi") return 1;
+  if (key == "ks") return 2;
+  if (key == "rho") return 3;
+  return -1;
+}
+
+// The bound at `at`, linear between the panel's neighbouring refined crossings (NaN outside them).
+double bound_at(const LookupPanel& p, double at) {
+  const LookupPoint* below = nullptr;
+  for (const LookupPoint& q : p.points) {
+    if (!(q.status == "crossed" || q.status == "crossed_more_than_once") || !std::isfinite(q.bound)) continue;
+    if (q.at == at) return q.bound;
+    if (q.at < at) below = &q;
+    else if (below != nullptr) return below->bound + (q.bound - below->bound) * (at - below->at) / (q.at - below->at);
+    else return NAN;
+  }
+  return NAN;
+}
+
+// An actuator's point in a panel: x its value of the panel's other parameter, y its value of the bound's.
+struct PanelActuator {
+  const ActuatorPoint* point;
+  double at, value;
+};
+std::vector<PanelActuator> panel_actuators(const ResultsData& data, const LookupPanel& p, double x_lo, double x_hi) {
+  std::vector<PanelActuator> out;
+  const int ip = key_index(p.param), io = key_index(p.other);
+  if (ip < 0 || io < 0) return out;
+  for (const ActuatorPoint& a : data.actuators) {
+    const double at = a.values[static_cast<std::size_t>(io)], value = a.values[static_cast<std::size_t>(ip)];
+    if (std::isfinite(at) && std::isfinite(value) && at >= x_lo && at <= x_hi) out.push_back({&a, at, value});
+  }
+  return out;
+}
+
 std::string legend_line(double x, double y, const std::string& mark, const std::string& content) {
   std::string s = "<g class=\"legend-item\">";
   return s.append(mark).append(text(x + 24, y + 4, content, "start", "legend")).append("</g>");
@@ -76,6 +113,7 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
   const double panel_w = 330, frame_w = 240, frame_h = 220, top = 40;
   const double width = std::max(620.0, panel_w * static_cast<double>(ps.size()) + 20), height = top + frame_h + 130;
   std::string body;
+  bool any_actuator = false;
   std::string caption = "<figcaption><b>Fig. ";
   caption.append(std::to_string(figure_number)).append(".</b> Lookup: ");
   for (std::size_t k = 0; k < ps.size(); ++k) {
@@ -84,14 +122,16 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
                                                               data.requirements.at("requirements").at(p.param).contains("max")
                                                           ? "_max"
                                                           : "_min");
+    const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
+    const std::vector<PanelActuator> marks = panel_actuators(data, p, x_lo, x_hi);
     double lo = INFINITY, hi = -INFINITY;
     for (const LookupPoint& q : p.points)
       for (double v : {q.bound, q.lo, q.hi})
         if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    for (const PanelActuator& m : marks) lo = std::min(lo, m.value), hi = std::max(hi, m.value);
     if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
     if (hi - lo < 1e-9 * std::max(1.0, std::fabs(hi))) lo -= 0.5, hi += 0.5;
     const std::array<double, 2> y_range = nice_range(lo, hi, 5);
-    const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
     const Frame f = make_frame(80 + panel_w * static_cast<double>(k), top, frame_w, frame_h,
                                {x_lo, x_hi > x_lo ? x_hi : x_lo + 1.0}, y_range);
     std::vector<double> x_ticks;
@@ -132,6 +172,22 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
       if (std::isfinite(q.lo)) c.append("\" data-lo=\"").append(attr(q.lo)).append("\" data-hi=\"").append(attr(q.hi));
       g.append(c).append("\"/>");
     }
+    const bool is_max = bound_word.ends_with("_max");
+    std::string margins;
+    for (const PanelActuator& m : marks) {
+      const double bound = bound_at(p, m.at);
+      const double margin = !std::isfinite(bound) ? NAN : is_max ? bound / m.value : m.value / bound;
+      std::string c = "<circle class=\"actuator-point\" data-label=\"";
+      c.append(escape(m.point->label)).append("\" data-at=\"").append(attr(m.at)).append("\" data-value=\"");
+      c.append(attr(m.value)).append("\" data-bound=\"").append(attr(bound)).append("\" data-margin=\"").append(attr(margin));
+      c.append("\" cx=\"").append(attr(f.x(m.at))).append("\" cy=\"").append(attr(f.y(m.value))).append("\" r=\"5\"/>");
+      g.append(c);
+      margins.append(margins.empty() ? "" : "; ").append(escape(m.point->label)).append(": ").append(escape(symbol(p.param)));
+      margins.append(" ").append(label(m.value, 4)).append(" against ").append(escape(bound_word)).append(" ");
+      margins.append(std::isfinite(bound) ? label(bound, 4) : std::string("(no refined crossing there)"));
+      margins.append(" at its ").append(escape(symbol(p.other))).append(" = ").append(label(m.at, 4));
+      if (std::isfinite(margin)) margins.append(", margin ").append(label(margin, 3)).append(margin >= 1.0 ? " (meets it)" : " (falls short)");
+    }
     body.append(g).append("</g>");
     if (k) caption.append("; ");
     caption.append(escape(bound_word)).append(" against ").append(escape(symbol(p.other))).append(" (round ");
@@ -139,6 +195,8 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
     int nowhere = 0;
     for (const LookupPoint& q : p.points) nowhere += q.status == "holds_nowhere";
     if (nowhere > 0) caption.append(", no ").append(escape(symbol(p.param))).append(" in range suffices at ").append(std::to_string(nowhere)).append(" of its grid values");
+    if (!margins.empty()) caption.append(" — the actuator, ").append(margins);
+    any_actuator = any_actuator || !marks.empty();
   }
   // Legend under the panels.
   const double ly = top + frame_h + 78;
@@ -149,9 +207,19 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
                           "95 % bootstrap interval"));
   body.append(legend_line(80, ly + 24, "<circle class=\"lookup-edge\" cx=\"89\" cy=\"" + attr(ly + 24) + "\" r=\"4\"/>",
                           "edge of the grid: no bound within the range"));
+  if (any_actuator) {
+    body.append(legend_line(80, ly + 48, "<circle class=\"actuator-point\" cx=\"89\" cy=\"" + attr(ly + 48) + "\" r=\"5\"/>",
+                            "the actuator: its own values of both parameters"));
+  }
   caption.append(". Each point is the refined crossing of one grid line of the round's frontier file, with its 95 % "
-                 "percentile-bootstrap interval as the band; the other two parameters are the round's fixed values.</figcaption>");
-  out.append(svg_element("lookup", "plot", width, height, body, "Bounds as functions of the other swept parameter"));
+                 "percentile-bootstrap interval as the band; the other two parameters are the round's fixed values.");
+  if (any_actuator) {
+    caption.append(" The orange point is the actuator's (a physical SEA's Eq. 6–9 equivalent); its margin is its value "
+                   "over the bound interpolated at its own value of the other parameter (≥ 1 meets it), which holds "
+                   "at the round's fixed values of the remaining two, not necessarily the actuator's.");
+  }
+  caption.append("</figcaption>");
+  out.append(svg_element("lookup", "plot", width, height + (any_actuator ? 24.0 : 0.0), body, "Bounds as functions of the other swept parameter"));
   return out.append(caption).append("</figure>");
 }
 

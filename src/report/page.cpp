@@ -1,3 +1,4 @@
+#include <numbers>
 #include <sstream>
 
 #include "seareq/core/error.hpp"
@@ -5,6 +6,7 @@
 #include "seareq/report/figures.hpp"
 #include "seareq/report/report.hpp"
 #include "seareq/report/svg.hpp"
+#include "seareq/study/actuators.hpp"
 
 namespace seareq::report {
 namespace {
@@ -39,6 +41,7 @@ svg .ci95-bar { stroke: #000; stroke-width: 2; } svg .ci95-halo { stroke: #fff; 
 svg .requirement-point { fill: #fff; stroke: #000; stroke-width: 2; }
 svg .lookup { fill: none; stroke: #0072b2; stroke-width: 2.2; } svg .lookup-band { fill: #0072b2; fill-opacity: 0.22; stroke: none; }
 svg .lookup-point { fill: #0072b2; } svg .lookup-edge { fill: #fff; stroke: #555; stroke-width: 1.5; }
+svg .actuator-point { fill: #e69f00; stroke: #000; stroke-width: 1.5; }
 svg .trajectory { fill: none; stroke-width: 1.6; } svg .trajectory.ideal { stroke: #000; stroke-width: 2.2;
      stroke-dasharray: 6 4; }
 svg .error { fill: none; stroke-width: 1.6; } svg .zero { stroke: #888; stroke-width: 1; }
@@ -56,6 +59,8 @@ p.empty { color: #a00; }
 )css";
 
 }  // namespace
+
+std::string_view page_css() { return kCss; }
 
 std::string report_html(const ResultsData& data) {
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seareq report</title><style>";
@@ -84,11 +89,43 @@ std::string report_html(const ResultsData& data) {
   return html;
 }
 
-std::filesystem::path write_report(const std::filesystem::path& dir, const std::filesystem::path& shown_as) {
+std::vector<ActuatorPoint> actuator_points(const sim::ActuatorSet& actuators, const std::string& source) {
+  std::vector<ActuatorPoint> points;
+  std::vector<std::string> joints;
+  for (int j = 0; j < 3; ++j) {
+    const sim::JointActuator& a = actuators.joints[j];
+    actuator::SeaParams p{};
+    if (a.model == sim::ActuatorModel::parametric) p = a.parametric.sea;
+    else if (a.model == sim::ActuatorModel::physical) p = actuator::equivalent_parametric(a.physical).params;
+    else continue;
+    const std::array<double, 4> v{p.omega_n_rad_s / (2.0 * std::numbers::pi), p.xi, p.ks_nm_per_rad, p.rho_per_s};
+    std::size_t k = 0;
+    while (k < points.size() && points[k].values != v) ++k;
+    if (k == points.size()) {
+      points.push_back({"", v});
+      joints.emplace_back();
+    }
+    joints[k].append(joints[k].empty() ? "" : " and ").append(sim::kJointNames[j]);
+  }
+  for (std::size_t k = 0; k < points.size(); ++k) points[k].label = joints[k] + (source.empty() ? "" : " (" + source + ")");
+  return points;
+}
+
+std::filesystem::path write_report(const std::filesystem::path& dir, const std::filesystem::path& shown_as,
+                                   const std::optional<sim::ActuatorSet>& actuator, const std::string& actuator_source) {
   std::string html;
   try {
     ResultsData data = read_results_dir(dir);
     data.config = load_studied_config(dir);
+    if (actuator) {
+      data.actuators = actuator_points(*actuator, actuator_source);
+    } else if (data.config) {
+      try {  // the config's tables, when they fix the actuator (in the paper's study the rounds give its values)
+        data.actuators = actuator_points(study::fixed_actuators(data.config->actuators, data.config->controller_sampling),
+                                         "[actuator.*] of the study config");
+      } catch (const InputError&) {
+      }
+    }
     if (!shown_as.empty()) data.dir = shown_as;
     html = report_html(data);
   } catch (const nlohmann::json::exception& e) {

@@ -65,6 +65,8 @@ struct ActuatedSystem {
   // A sampled controller's held command (zero-order hold): the actuators follow it instead of the controller's
   // continuous output, which then serves only the dynamics' identity below.
   const control::JointTorques* held = nullptr;
+  // The physical SEAs' sampled torque loops' held motor-torque commands (torque_loop.hpp); null when none is.
+  const std::array<double, 3>* held_motor = nullptr;
 
   const control::JointTorques& command(const Evaluation& e) const {
     return held != nullptr ? *held : e.control.joint_torque_nm;
@@ -103,8 +105,10 @@ struct ActuatedSystem {
         dxdt[k + 1] = d.x2;
         dxdt[k + 2] = 0.0;
       } else if (c.model == ActuatorModel::physical) {
+        const actuator::PhysicalState s{x[k], x[k + 1], x[k + 2]};
         const actuator::PhysicalState d =
-            actuator::physical_derivative(c.physical, {x[k], x[k + 1], x[k + 2]}, tau_d, theta[j]);
+            c.physical.loop_rate_hz > 0.0 ? actuator::physical_derivative_held(c.physical, s, (*held_motor)[j], theta[j])
+                                          : actuator::physical_derivative(c.physical, s, tau_d, theta[j]);
         dxdt[k] = d.theta_m;
         dxdt[k + 1] = d.v;
         dxdt[k + 2] = d.z;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "actuated_loop.hpp"
+#include "torque_loop.hpp"
 #include "seareq/core/error.hpp"
 
 namespace seareq::sim {
@@ -81,7 +82,8 @@ struct JointReading {
 };
 
 template <class Rule>
-JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int j) {
+JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int j,
+                        const detail::HeldCommands* held_motor = nullptr, double t = 0.0) {
   Evaluation e;
   system.evaluate(x, e);
   const JointCoefficients& c = system.joints[j];
@@ -100,6 +102,10 @@ JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int 
     const actuator::PhysicalState s{x[k], x[k + 1], x[k + 2]};
     const double speed = actuator::physical_motor_speed(c.physical, s, tau_d, theta_l);
     const double deflection = tau_s / c.physical.ks;
+    if (c.physical.loop_rate_hz > 0.0 && held_motor != nullptr) {  // the held command, limited at the speed
+      const actuator::LimitedTorque tau_m = actuator::limit_torque(c.limits, held_motor->at(t)[j], s.v);
+      return {tau_m.tau_nm, speed, deflection, tau_m.active, tau_s};
+    }
     if (c.physical.omega_f > 0.0) {
       const actuator::LimitedTorque tau_m = actuator::physical_motor_torque(c.physical, s, tau_d, theta_l);
       return {tau_m.tau_nm, speed, deflection, tau_m.active, tau_s};
@@ -129,7 +135,8 @@ JointReading read_joint(const ActuatedSystem<Rule>& system, const State& x, int 
 // at the output instants; a failed run's held instants count with the last covered one's reading).
 template <class Rule>
 void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<detail::kActuatedStateSize>& history,
-                  const std::vector<double>& instants, double stance_time_s, ActuatedLegTrial& out) {
+                  const std::vector<double>& instants, double stance_time_s, const detail::HeldCommands* held_motor,
+                  ActuatedLegTrial& out) {
   const double t_end = history.end_time();
   std::vector<double> t;
   for (double time : instants) {
@@ -142,7 +149,7 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
     if (system.joints[j].model == ActuatorModel::ideal) continue;  // the study's envelope has those
     JointUsage& u = out.usage[j];
     for (std::size_t i = 0; i < t.size(); ++i) {
-      const JointReading r = read_joint(system, history.state_at(t[i]), j);
+      const JointReading r = read_joint(system, history.state_at(t[i]), j, held_motor, t[i]);
       torque[i] = std::fabs(r.motor_torque_nm);
       speed[i] = std::fabs(r.motor_speed_rad_s);
       deflection[i] = std::fabs(r.deflection_rad);
@@ -156,7 +163,7 @@ void record_usage(const ActuatedSystem<Rule>& system, const ode::DenseHistory<de
     }
     auto refined = [&](const std::vector<double>& sampled, auto quantity) {
       return ode::refined_maximum(t, sampled, [&](double time) {
-        return std::fabs(quantity(read_joint(system, history.state_at(time), j)));
+        return std::fabs(quantity(read_joint(system, history.state_at(time), j, held_motor, time)));
       });
     };
     u.peak_motor_torque_nm = refined(torque, [](const JointReading& r) { return r.motor_torque_nm; });
@@ -245,9 +252,11 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
   std::array<JointCoefficients, 3> joints;
   for (int j = 0; j < 3; ++j) joints[j] = detail::joint_coefficients(actuators.joints[j]);
   control::JointTorques held = control::JointTorques::Zero();  // a sampled controller's command
+  detail::SampledTorqueLoops loops(joints, noise);               // the physical SEAs' sampled torque loops
   const ActuatedSystem<Rule> system{setup.chain, rule,  {record.k_opt_n_per_m, p.l0_m, setup.chain.body_mass_kg,
                                     setup.chain.gravity_m_s2}, setup.gains, joints, &singular, &last_hip,
-                                    actuators.controller.sampled() ? &held : nullptr};
+                                    actuators.controller.sampled() ? &held : nullptr,
+                                    loops.any() ? &loops.held_nm : nullptr};
 
   // The same touchdown as the ideal run; each actuator starts from the torque the controller asks for there.
   const LegSample& first = ideal.trajectory.front();
@@ -269,15 +278,22 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
     }
   }
 
-  // A sampled controller restarts the integration at every sample instant, each period's steps at most one
-  // period long (so most periods take one step); a continuous one integrates in one piece.
+  // A sampled controller or torque loop restarts the integration at every sample instant (of either), each
+  // period's steps at most one period long (so most periods take one step); a continuous one integrates in one
+  // piece.
   const ControllerSampling& sampling = actuators.controller;
   ode::Tolerances tolerances = setup.sea_tolerances;
   const double period_s = sampling.sampled() ? 1.0 / sampling.rate_hz : 0.0;
-  if (sampling.sampled()) tolerances.initial_step_s = tolerances.max_step_s = std::min(tolerances.max_step_s, period_s);
+  const double shortest_s = std::min(sampling.sampled() ? period_s : std::numeric_limits<double>::infinity(),
+                                     loops.shortest_period_s());
+  if (std::isfinite(shortest_s)) tolerances.initial_step_s = tolerances.max_step_s = std::min(tolerances.max_step_s, shortest_s);
+  // Instants of two rates closer than this are one (k/r computed for two rates with a common multiple may differ
+  // in the last bits).
+  const double same_instant_s = 1e-9 * shortest_s;
   ode::DenseRun<detail::kActuatedStateSize> run(tolerances);
   run.start(x0, 0.0);
   ode::DenseHistory<detail::kActuatedStateSize> history;  // detailed runs only
+  detail::HeldCommands held_motor;                         // detailed runs with a sampled torque loop only
   const std::size_t n = ideal.trajectory.size();
   if (detailed) {
     out.trajectory.reserve(n);
@@ -306,13 +322,27 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
   out.status = SeaStatus::ok;
   ode::StepStatus status = ode::StepStatus::ok;
   SampledController controller(setup, rule, system, sampling, noise, first, x0);
-  for (long k = 0; next < n && out.status == SeaStatus::ok; ++k) {
-    double period_end = std::numeric_limits<double>::infinity();
-    if (sampling.sampled()) {
-      period_end = static_cast<double>(k + 1) * period_s;
-      if (k > 0) run.start(controller.state, static_cast<double>(k) * period_s);
+  State at_instant = x0;  // the state at the current sample instant, where the next period's integration starts
+  double t_instant = 0.0;
+  for (long k = 0; next < n && out.status == SeaStatus::ok;) {
+    // At a sample instant: the controller if it samples now, then the torque loops that do, reading its command.
+    if (sampling.sampled() && static_cast<double>(k) * period_s <= t_instant + same_instant_s) {
+      controller.state = at_instant;
       held = controller.command(k, singular);
+      ++k;
     }
+    if (loops.any()) {
+      const control::JointTorques* tau_d = &held;
+      if (!sampling.sampled()) {  // a continuous controller's command at this instant
+        system.evaluate(at_instant, e);
+        tau_d = &e.control.joint_torque_nm;
+      }
+      loops.sample(t_instant, same_instant_s, joints, at_instant, *tau_d, detailed ? &held_motor : nullptr);
+    }
+    const double period_end =
+        std::min(sampling.sampled() ? static_cast<double>(k) * period_s : std::numeric_limits<double>::infinity(),
+                 loops.next_instant_s());
+    if (t_instant > 0.0) run.start(at_instant, t_instant);
     while (next < n) {
       status = run.step(system);
       ++out.steps;
@@ -324,7 +354,8 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
       const double t1 = std::min(run.current_time(), period_end);
       while (next < n && ideal.trajectory[next].t_s <= t1) take(ideal.trajectory[next].t_s, run.state_at(ideal.trajectory[next].t_s));
       if (run.current_time() >= period_end) {
-        controller.state = run.state_at(period_end);
+        at_instant = run.state_at(period_end);
+        t_instant = period_end;
         break;
       }
     }
@@ -340,7 +371,7 @@ ActuatedLegTrial integrate_actuated(const LegSetup& setup, const Rule& rule, con
   if (detailed && history.size() > 0) {
     std::vector<double> instants(n);
     for (std::size_t i = 0; i < n; ++i) instants[i] = ideal.trajectory[i].t_s;
-    record_usage(system, history, instants, ideal.stance_time_s, out);
+    record_usage(system, history, instants, ideal.stance_time_s, loops.any() ? &held_motor : nullptr, out);
   }
   return out;
 }

@@ -40,6 +40,9 @@ sim::JointActuator build(const ActuatorTable& t, const std::array<double, 4>* se
     a.physical.sea = actuator::reflect_rotor(t.rotor_inertia_kg_m2, t.gear_ratio, t.rotor_damping_nms_per_rad,
                                              *t.ks_nm_per_rad, t.kp, t.kd, t.ka, name);
     a.physical.derivative_filter_hz = t.derivative_filter_hz;
+    a.physical.torque_loop_rate_hz = t.torque_loop_rate_hz;
+    a.physical.deflection_counts_per_rev = t.deflection_counts_per_rev;
+    a.physical.torque_noise_nm = t.torque_noise_nm;
     a.physical.limits = t.limits;
   }
   a.validate(name);

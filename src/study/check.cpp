@@ -8,19 +8,21 @@
 
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
+#include "seareq/study/actuators.hpp"
 #include "seareq/study/pipeline.hpp"
 
 namespace seareq::study {
 namespace {
 
-// The value of an axis at its least demanding end, as axis_values (pipeline.cpp) computes that end.
-double least_demanding_end(const Axis& axis, Demanding d) {
-  if (d == Demanding::lower) return axis.max.value;
-  return (axis.min.value * (axis.points - 1) + axis.max.value * 0) / (axis.points - 1);
+std::string values_text(const std::array<double, 4>& v) {
+  return "omega_n " + format_number(v[0]) + " Hz, xi " + format_number(v[1]) + ", Ks " + format_number(v[2]) +
+         ", rho " + format_number(v[3]);
 }
 
-// The first round's threshold over the ok gaits, as run_study computes it. Skips its trials once *cancel reads
-// true (the result is then meaningless; the caller throws Cancelled).
+// The first round's threshold over the ok gaits, by the study's own stage-5 code (pipeline.hpp: reference_point,
+// criterion_threshold): any statistic, an explicit reference or the least demanding corner, the reference point
+// run with the study's actuators ([actuator.*]) as the round runs it. Skips its trials once *cancel reads true
+// (the result is then meaningless; the caller throws Cancelled).
 double first_round_threshold(const StudyConfig& config, const StudyResult& stages, const std::vector<int>& ok,
                              const std::atomic<bool>* cancel, std::string& source) {
   if (config.rounds.empty()) {
@@ -28,35 +30,29 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
   }
   const RoundSpec& round = config.rounds.front();
   const Criterion& criterion = round.criterion;
-  if (criterion.kind == Criterion::Kind::rmse) {
-    source = "round " + round.name + ": rmse_m " + format_number(criterion.value);
-    return criterion.value;
+  if (criterion.kind != Criterion::Kind::reduction_min) {
+    source = "round " + round.name + ": rmse_m " + format_number(criterion.value) + " (" +
+             std::string(to_string(criterion.statistic)) + ")";
+    return criterion_threshold(criterion, {});
   }
-  // reduction_min (the first round cannot refer to an earlier one): the reference at the least demanding corner.
-  std::array<double, 4> v{};
-  v[static_cast<int>(round.x.param)] = least_demanding_end(round.x, config.demanding[static_cast<int>(round.x.param)]);
-  v[static_cast<int>(round.y.param)] = least_demanding_end(round.y, config.demanding[static_cast<int>(round.y.param)]);
-  for (const FixedValue& f : round.fixed) v[static_cast<int>(f.param)] = f.value.value;
-  const actuator::SeaParams sea{hz_to_rad_s(v[0]), v[1], v[2], v[3]};
-  sea.validate("rounds." + round.name);
-  const PointTrials trials(config, v);  // the study's actuators at that corner, as the round runs them
+  // The first round cannot refer to an earlier one: its reference is explicit or its least demanding corner.
+  const std::array<double, 4> v = reference_point(config, round, axis_values(round.x), axis_values(round.y));
+  const std::string context = "rounds." + round.name + (explicit_reference(criterion) ? ".criterion.reference" : "");
+  actuator::SeaParams{hz_to_rad_s(v[0]), v[1], v[2], v[3]}.validate(context);
+  const PointTrials trials(config, v, context);
   std::vector<double> per_sample(ok.size());
-  std::vector<int> ids(ok.size());
   tbb::parallel_for(std::size_t{0}, ok.size(), [&](std::size_t s) {
     if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;  // the caller throws Cancelled
     const SampleOutcome& o = stages.outcomes[ok[s]];
     per_sample[s] = trials.run(o.id, o.params, o.slip, o.leg).rmse_m;
-    ids[s] = o.id;
   });
-  GridPoint reference;
-  pool_rmse(per_sample, ids, reference);
-  char text[160];
-  std::snprintf(text, sizeof text, "round %s: reduction_min %s of %.4g mm (pooled RMSE at omega_n %s Hz, xi %s, Ks %s, rho %s)",
-                round.name.c_str(), format_number(criterion.value).c_str(), reference.rmse_m * 1e3,
-                format_number(v[0]).c_str(), format_number(v[1]).c_str(), format_number(v[2]).c_str(),
-                format_number(v[3]).c_str());
-  source = text;
-  return (1.0 - criterion.value) * reference.rmse_m;
+  const double threshold = criterion_threshold(criterion, per_sample);
+  char text[96];
+  std::snprintf(text, sizeof text, "%.4g mm", statistic_of(criterion.statistic, per_sample) * 1e3);
+  source = "round " + round.name + ": reduction_min " + format_number(criterion.value) + " of the " +
+           std::string(to_string(criterion.statistic)) + " RMSE " + text + " at " + values_text(v) +
+           (explicit_reference(criterion) ? " (criterion.reference)" : " (least demanding corner)");
+  return threshold;
 }
 
 void judge(const sim::ActuatorSet& actuators, double threshold_m, GaitCheck& g) {
@@ -102,8 +98,10 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
   if (options.threshold_m) {
     result.threshold_m = *options.threshold_m;
     result.threshold_source = options.threshold_source;
+    result.statistic = options.statistic;
   } else {
     result.threshold_m = first_round_threshold(config, stages, ok, options.cancel, result.threshold_source);
+    result.statistic = config.rounds.front().criterion.statistic;
   }
 
   const auto cancelled = [&options] {
@@ -148,7 +146,8 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
   GridPoint pooled;
   pool_rmse(per_sample, ids, pooled);
   result.pooled_rmse_m = pooled.rmse_m;
-  result.pass = result.n_gaits > 0 && result.pooled_rmse_m <= result.threshold_m && !hard_failure;
+  result.statistic_m = statistic_of(result.statistic, per_sample);  // the criterion's own statistic
+  result.pass = result.n_gaits > 0 && result.statistic_m <= result.threshold_m && !hard_failure;
   return result;
 }
 
@@ -176,9 +175,9 @@ ActuatorEnvelope actuator_envelope(const std::vector<GaitCheck>& gaits) {
 
 std::string check_verdict(const CheckResult& r) {
   char head[200];
-  std::snprintf(head, sizeof head, "%s: pooled RMSE %.4g mm %s threshold %.4g mm; %d of %d gaits within it",
-                r.pass ? "PASS" : "FAIL", r.pooled_rmse_m * 1e3, r.pooled_rmse_m <= r.threshold_m ? "<=" : ">",
-                r.threshold_m * 1e3, r.n_pass, r.n_gaits);
+  std::snprintf(head, sizeof head, "%s: %s RMSE %.4g mm %s threshold %.4g mm; %d of %d gaits within it",
+                r.pass ? "PASS" : "FAIL", std::string(to_string(r.statistic)).c_str(), r.statistic_m * 1e3,
+                r.statistic_m <= r.threshold_m ? "<=" : ">", r.threshold_m * 1e3, r.n_pass, r.n_gaits);
   std::string out = head;
   if (!r.reason_counts.empty()) {
     out += " (failing: ";

@@ -43,21 +43,6 @@ actuator::SeaParams sea_params(const std::array<double, 4>& v) {
   return {value_in_si(SeaParam::omega_n, v[0]), v[1], v[2], v[3]};
 }
 
-// lo + k·(hi − lo)/(n − 1), snapped to 12 significant digits so that a grid the user wrote in decimals has
-// decimal values (0.3, not 0.30000000000000004); the ends are exact.
-std::vector<double> axis_values(const Axis& axis) {
-  std::vector<double> values(axis.points);
-  const double lo = axis.min.value, hi = axis.max.value;
-  for (int k = 0; k < axis.points; ++k) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.12g", lo + k * (hi - lo) / (axis.points - 1));
-    values[k] = std::strtod(text, nullptr);
-  }
-  values.front() = lo;
-  values.back() = hi;
-  return values;
-}
-
 const RoundResult* find_round(const std::vector<RoundResult>& done, const std::string& name) {
   for (const RoundResult& r : done)
     if (r.spec.name == name) return &r;
@@ -317,41 +302,68 @@ void bootstrap_round(RoundResult& round, const std::vector<RoundResult>& done, c
   }
 }
 
-// The relative criterion's reference: explicit, an earlier round's, or this round's least demanding corner.
+// The relative criterion's reference: explicit or this round's least demanding corner (reference_point), or an
+// earlier round's.
 void set_reference(RoundResult& round, const std::vector<RoundResult>& done, const StudyConfig& config,
                    const PointEvaluator& evaluate) {
   const Criterion& c = round.spec.criterion;
-  const std::size_t ny = round.y_values.size();
-  const auto least = [&](const Axis& a, const std::vector<double>& values) {
-    return config.demanding[static_cast<int>(a.param)] == Demanding::higher ? std::size_t{0} : values.size() - 1;
-  };
-  const bool explicit_reference = std::any_of(c.reference.begin(), c.reference.end(), [](auto v) { return v.has_value(); });
-  if (explicit_reference) {
-    std::array<double, 4> v{};
-    for (const FixedValue& f : round.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
-    v[static_cast<int>(round.spec.x.param)] = round.x_values[least(round.spec.x, round.x_values)];
-    v[static_cast<int>(round.spec.y.param)] = round.y_values[least(round.spec.y, round.y_values)];
-    for (SeaParam p : kSeaParams)
-      if (c.reference[static_cast<int>(p)]) v[static_cast<int>(p)] = *c.reference[static_cast<int>(p)];
-    round.reference_values = v;
-    for (const GridPoint& g : round.grid)
-      if (g.values == v) round.reference_per_sample_rmse_m = g.per_sample_rmse_m;
-    if (round.reference_per_sample_rmse_m.empty() && !round.grid.empty() && !round.grid.front().per_sample_rmse_m.empty()) {
-      sea_params(v).validate("rounds." + round.spec.name + ".criterion.reference");
-      round.reference_per_sample_rmse_m = evaluate(v).per_sample_rmse_m;
-      round.reference_evaluated = true;
-    }
-  } else if (const RoundResult* base = c.round.empty() ? nullptr : find_round(done, c.round)) {
+  const RoundResult* base = c.round.empty() ? nullptr : find_round(done, c.round);
+  if (base != nullptr && !explicit_reference(c)) {
     round.reference_values = base->reference_values;
     round.reference_per_sample_rmse_m = base->reference_per_sample_rmse_m;
-  } else {
-    const GridPoint& g = round.grid[least(round.spec.x, round.x_values) * ny + least(round.spec.y, round.y_values)];
-    round.reference_values = g.values;
-    round.reference_per_sample_rmse_m = g.per_sample_rmse_m;
+    return;
+  }
+  const std::array<double, 4> v = reference_point(config, round.spec, round.x_values, round.y_values);
+  round.reference_values = v;
+  for (const GridPoint& g : round.grid)
+    if (g.values == v) round.reference_per_sample_rmse_m = g.per_sample_rmse_m;
+  if (round.reference_per_sample_rmse_m.empty() && !round.grid.empty() && !round.grid.front().per_sample_rmse_m.empty()) {
+    sea_params(v).validate("rounds." + round.spec.name + ".criterion.reference");
+    round.reference_per_sample_rmse_m = evaluate(v).per_sample_rmse_m;
+    round.reference_evaluated = true;
   }
 }
 
 }  // namespace
+
+// lo + k·(hi − lo)/(n − 1), snapped to 12 significant digits so that a grid the user wrote in decimals has
+// decimal values (0.3, not 0.30000000000000004); the ends are exact.
+std::vector<double> axis_values(const Axis& axis) {
+  std::vector<double> values(axis.points);
+  const double lo = axis.min.value, hi = axis.max.value;
+  for (int k = 0; k < axis.points; ++k) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", lo + k * (hi - lo) / (axis.points - 1));
+    values[k] = std::strtod(text, nullptr);
+  }
+  values.front() = lo;
+  values.back() = hi;
+  return values;
+}
+
+bool explicit_reference(const Criterion& c) {
+  return std::any_of(c.reference.begin(), c.reference.end(), [](auto v) { return v.has_value(); });
+}
+
+std::array<double, 4> reference_point(const StudyConfig& config, const RoundSpec& spec,
+                                      const std::vector<double>& x_values, const std::vector<double>& y_values) {
+  const auto least = [&](const Axis& a, const std::vector<double>& values) {
+    return config.demanding[static_cast<int>(a.param)] == Demanding::higher ? values.front() : values.back();
+  };
+  std::array<double, 4> v{};
+  for (const FixedValue& f : spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
+  v[static_cast<int>(spec.x.param)] = least(spec.x, x_values);
+  v[static_cast<int>(spec.y.param)] = least(spec.y, y_values);
+  for (SeaParam p : kSeaParams)
+    if (spec.criterion.reference[static_cast<int>(p)]) v[static_cast<int>(p)] = *spec.criterion.reference[static_cast<int>(p)];
+  return v;
+}
+
+double criterion_threshold(const Criterion& criterion, const std::vector<double>& reference_per_sample_rmse_m) {
+  if (criterion.kind != Criterion::Kind::reduction_min) return criterion.value;
+  if (reference_per_sample_rmse_m.empty()) return NAN;
+  return (1.0 - criterion.value) * statistic_of(criterion.statistic, reference_per_sample_rmse_m);
+}
 
 std::optional<double> round_value(const RoundResult& round, SeaParam param, ValueUse use) {
   if (!round.ran || round.point.line < 0) return std::nullopt;
@@ -529,13 +541,12 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     // Stage 5: the threshold, the grid corners, the frontier, its requirement point and its uncertainty.
     StageClock frontier_clock("round " + spec.name + " frontier");
     const long trials_before = evaluate.trials();
-    double threshold = criterion.value;
     double reference = 0.0;
     if (criterion.kind == Criterion::Kind::reduction_min) {
       set_reference(round, result.rounds, config, evaluate);
       reference = m == 0 ? NAN : statistic_of(criterion.statistic, round.reference_per_sample_rmse_m);
-      threshold = (1.0 - criterion.value) * reference;
     }
+    const double threshold = criterion_threshold(criterion, round.reference_per_sample_rmse_m);
     const Demanding dx = config.demanding[static_cast<int>(round.spec.x.param)];
     const Demanding dy = config.demanding[static_cast<int>(round.spec.y.param)];
     round.requirement = find_requirement(round.x_values, round.y_values, statistic, dx, dy, threshold);

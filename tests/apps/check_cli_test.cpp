@@ -60,6 +60,35 @@ TEST(CheckCli, AFailingActuatorIsAResultWithStatusOne) {
   EXPECT_NE(run.out.find("torque"), std::string::npos) << run.out;
   EXPECT_TRUE(fs::exists(dir / "out" / "check.csv"));
   EXPECT_TRUE(fs::exists(dir / "out" / "check.json"));
+  const std::string page = seareq::test::read_file(dir / "out" / "check.html");
+  EXPECT_NE(page.find("<p id=\"verdict\" class=\"verdict fail\">FAIL: pooled RMSE"), std::string::npos);
+  EXPECT_NE(page.find("slow.toml"), std::string::npos);
+}
+
+// A physical SEA with a sampled torque loop and its sensors, from the file's keys to the page; a sensor without
+// a rate is bad input naming the key.
+TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
+  const fs::path dir = scratch("loop");
+  const std::string physical =
+      "[all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100.0\nrotor_damping_nms_per_rad = 5e-5\n"
+      "ks_nm_per_rad = 100.0\nkp = 48.36106156533785\nkd = 0.2858849314766712\nka = 1.0\n";
+  const fs::path config = write(dir, "study.toml", kSmallStudy);
+  const fs::path actuator = write(dir, "loop.toml", physical + "torque_loop_rate_hz = 4000\ndeflection_counts_per_rev = "
+                                                                "131072\ntorque_noise_nm = 0.01\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "'");
+  EXPECT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
+  const auto& parameters = json.at("actuators").at("knee").at("parameters");
+  EXPECT_EQ(parameters.at("torque_loop_rate_hz").get<double>(), 4000.0);
+  EXPECT_EQ(parameters.at("deflection_counts_per_rev").get<double>(), 131072.0);
+  EXPECT_EQ(parameters.at("torque_noise_nm").get<double>(), 0.01);
+  EXPECT_NE(seareq::test::read_file(dir / "out" / "check.html").find("torque loop 4000 Hz"), std::string::npos);
+  const fs::path bad = write(dir, "bad.toml", physical + "torque_noise_nm = 0.01\n");
+  const auto refused = seareq::test::run_seareq("check '" + bad.string() + "' -o '" + (dir / "bad-out").string() + "'");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("torque_loop_rate_hz"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "bad-out"));
 }
 
 TEST(CheckCli, BadInputIsStatusTwoAndWritesNothing) {

@@ -30,9 +30,13 @@ def cli_check(cli, tmp_path, actuator, study_toml, *extra):
 
 def assert_same_files(check, cli_dir, tmp_path):
     ours = check.write(tmp_path / "py")
-    assert sorted(p.name for p in cli_dir.iterdir()) == ["check.csv", "check.json"]
+    assert sorted(p.name for p in cli_dir.iterdir()) == ["check.csv", "check.html", "check.json"]
     for name in ("check.json", "check.csv"):
         assert (pathlib.Path(ours) / name).read_bytes() == (cli_dir / name).read_bytes(), name
+    # check.html names the inputs as each was given (Python has no config file name): the rest is the same page.
+    page = (pathlib.Path(ours) / "check.html").read_text(encoding="utf-8")
+    cli_page = (cli_dir / "check.html").read_text(encoding="utf-8")
+    assert page[page.index('<p id="verdict"'):] == cli_page[cli_page.index('<p id="verdict"'):]
 
 
 def test_the_files_are_the_command_lines(cli, tmp_path, study_toml):

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include <unistd.h>
@@ -21,7 +22,9 @@
 #include "seareq/io/config.hpp"
 #include "seareq/io/figure_data.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/report/check_page.hpp"
 #include "seareq/report/report.hpp"
+#include "seareq/study/check.hpp"
 #include "seareq/study/pipeline.hpp"
 
 namespace seareq::report {
@@ -159,6 +162,17 @@ std::map<std::string, Measured> parse_probe(const std::string& dom) {
     else if (kind == "curve") m.curves.push_back(b);
   }
   return out;
+}
+
+// Every legend entry of a figure inside it, clear of its plot frames and of every other entry.
+void expect_legends_clear(const std::string& id, const Measured& m) {
+  for (std::size_t a = 0; a < m.legends.size(); ++a) {
+    EXPECT_TRUE(m.legends[a].inside(m.svg, 0.5)) << id << " legend " << m.legends[a] << " cut by the figure " << m.svg;
+    for (const Box& frame : m.frames)
+      EXPECT_FALSE(m.legends[a].overlaps(frame, 0.5)) << id << " legend " << m.legends[a] << " on a plot " << frame;
+    for (std::size_t b = a + 1; b < m.legends.size(); ++b)
+      EXPECT_FALSE(m.legends[a].overlaps(m.legends[b], 0.5)) << id << " legends " << m.legends[a] << " and " << m.legends[b];
+  }
 }
 
 // The values of attribute `name` on the elements whose start tag contains `marker`, in document order.
@@ -465,13 +479,7 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
     std::size_t legends = 0;
     for (const auto& [id, m] : figures) {
       legends += m.legends.size();
-      for (std::size_t a = 0; a < m.legends.size(); ++a) {
-        EXPECT_TRUE(m.legends[a].inside(m.svg, 0.5)) << id << " legend " << m.legends[a] << " cut by the figure " << m.svg;
-        for (const Box& frame : m.frames)
-          EXPECT_FALSE(m.legends[a].overlaps(frame, 0.5)) << id << " legend " << m.legends[a] << " on a plot " << frame;
-        for (std::size_t b = a + 1; b < m.legends.size(); ++b)
-          EXPECT_FALSE(m.legends[a].overlaps(m.legends[b], 0.5)) << id << " legends " << m.legends[a] << " and " << m.legends[b];
-      }
+      expect_legends_clear(id, m);
       for (const Box& curve : m.curves) {
         bool in_a_frame = false;
         for (const Box& frame : m.frames) in_a_frame = in_a_frame || curve.inside(frame, 2.0);
@@ -492,6 +500,62 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   const std::string bytes = test::read_file(png);
   ASSERT_GT(bytes.size(), 10000u);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  if (!::testing::Test::HasFailure()) fs::remove_all(work);
+}
+
+// check.html as a user sees it: every gait drawn and tabled, the reasons counted as check_run counts them, the
+// verdict the terminal prints, a hostile file name shown as text, the legend clear of the plot, one offline file.
+TEST(Chromium, RendersTheCheckPageWithItsData) {
+  if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is absent (Debian package chromium, scripts/setup.sh)";
+  const fs::path work = fs::temp_directory_path() / ("seareq_chromium_check_test_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  fs::create_directories(work);
+  const study::StudyConfig config = test::small_paper_study(20);
+  sim::ActuatorSet set = sim::paper_actuators({2.0 * std::numbers::pi * 35.0, 0.65, 100.0, 5.0}, {2.0 * std::numbers::pi * 35.0, 0.65, 100.0, 5.0});
+  set.joints[1].parametric.limits = {6.0, 15.0, 0.05};  // binds on some gaits
+  const study::CheckResult result = study::run_check(config, set);
+  ASSERT_GT(result.n_gaits, 0);
+  const std::string hostile = "<script>alert('x')</script>&.toml";
+  write_check_page(result, set, std::nullopt, {hostile, ""}, work);
+  ASSERT_EQ(chromium(work / "profile-dom", "--dump-dom file://" + fs::absolute(work / "check.html").string(),
+                     work / "dom.html"),
+            0);
+  const std::string dom = test::read_file(work / "dom.html");
+  ASSERT_GT(dom.size(), 1000u) << "empty DOM";
+  const std::size_t gaits = static_cast<std::size_t>(result.n_gaits);
+  EXPECT_EQ(tags(dom, "<circle class=\"gait ").size(), gaits);
+  EXPECT_EQ(tags(dom, "<tr class=\"gait").size(), gaits);
+  std::size_t failing = 0;
+  for (const std::string& tag : tags(dom, "<tr class=\"gait")) failing += attribute(tag, "data-pass") == "false";
+  EXPECT_EQ(failing, gaits - static_cast<std::size_t>(result.n_pass));
+  const std::vector<std::string> reasons = tags(dom, "<tr class=\"reason\"");
+  EXPECT_EQ(reasons.size(), result.reason_counts.size());
+  for (const std::string& tag : reasons)
+    EXPECT_EQ(std::stoi(attribute(tag, "data-count")), result.reason_counts.at(unescape(attribute(tag, "data-reason"))));
+  EXPECT_DOUBLE_EQ(number_attribute(tags(dom, "class=\"threshold\" data-threshold-m").at(0), "data-threshold-m"),
+                   result.threshold_m);
+  const std::size_t verdict = dom.find("<p id=\"verdict\"");
+  ASSERT_NE(verdict, std::string::npos);
+  const std::size_t text_begin = dom.find('>', verdict) + 1;
+  EXPECT_EQ(unescape(dom.substr(text_begin, dom.find("</p>", verdict) - text_begin)), study::check_verdict(result));
+  EXPECT_EQ(tags(dom, "<tr class=\"limit").size(), 2u * 5u);  // ankle and knee, five quantities each
+  // The file name is text, not markup: no script element, the name shown as written.
+  EXPECT_EQ(count(dom, "<script"), 0u);
+  EXPECT_NE(dom.find("&lt;script&gt;alert('x')&lt;/script&gt;&amp;.toml"), std::string::npos);
+  EXPECT_EQ(count(dom, "http"), count(dom, "xmlns=\"http://www.w3.org/2000/svg\""));
+
+  std::string page = test::read_file(work / "check.html");
+  page.insert(page.rfind("</body>"), kProbe);
+  { std::ofstream(work / "probe.html") << page; }
+  ASSERT_EQ(chromium(work / "profile-probe", "--window-size=1400,3000 --dump-dom file://" +
+                                                 fs::absolute(work / "probe.html").string(),
+                     work / "probe-dom.html"),
+            0);
+  const std::map<std::string, Measured> figures = parse_probe(test::read_file(work / "probe-dom.html"));
+  ASSERT_EQ(figures.count("check-rmse"), 1u);
+  const Measured& m = figures.at("check-rmse");
+  EXPECT_EQ(m.legends.size(), 3u);
+  expect_legends_clear("check-rmse", m);
   if (!::testing::Test::HasFailure()) fs::remove_all(work);
 }
 

@@ -164,6 +164,60 @@ TEST(Report, FrontierJoinsTheCrossingsCellByCell) {
   }
 }
 
+// The lookup figure marks an actuator's point with its margin to the bound interpolated at its own value of the
+// other parameter: given (`seareq report --actuator`), or from the config's [actuator.*] tables when they fix it.
+TEST(Report, LookupMarksTheActuatorWithItsMargin) {
+  const fs::path dir = with_frontier_file("actuator_mark",
+        "fixed_param,fixed_value,param,crossing,ci95_lo,ci95_hi,status\n"
+        "xi,0.3,omega_n_hz,30,28,32,crossed\n"
+        "xi,1,omega_n_hz,20,18,22,crossed\n");
+  std::string text = seareq::test::read_file(dir / "requirements.json");
+  text.replace(text.find("\"ran\": true,"), 13, "\"ran\": true, \"lookup\": true,");
+  write(dir / "requirements.json", text);
+  const auto number_after = [](const std::string& html, std::size_t from, const std::string& name) {
+    const std::size_t a = html.find(name + "=\"", from);
+    return std::stod(html.substr(a + name.size() + 2));
+  };
+  ResultsData data = read_results_dir(dir);
+  const actuator::SeaParams sea{2.0 * 3.14159265358979323846 * 40.0, 0.65, 100.0, 5.0};
+  data.actuators = actuator_points(sim::paper_actuators(sea, sea), "x.toml");
+  ASSERT_EQ(data.actuators.size(), 1u);
+  EXPECT_EQ(data.actuators[0].label, "ankle and knee (x.toml)");
+  std::string html = report_html(data);
+  std::size_t p = html.find("<circle class=\"actuator-point\"");
+  ASSERT_NE(p, std::string::npos) << "no actuator point";
+  EXPECT_EQ(count(html, "<circle class=\"actuator-point\""), 1u + 1u);  // the point and its legend mark
+  // ξ = 0.65 lies halfway between the crossings 30 Hz (ξ 0.3) and 20 Hz (ξ 1): ωn_min = 25 Hz, margin 40/25.
+  EXPECT_DOUBLE_EQ(number_after(html, p, "data-at"), 0.65);
+  EXPECT_NEAR(number_after(html, p, "data-value"), 40.0, 1e-12);
+  EXPECT_NEAR(number_after(html, p, "data-bound"), 25.0, 1e-12);
+  EXPECT_NEAR(number_after(html, p, "data-margin"), 1.6, 1e-12);
+  EXPECT_NE(html.find("ankle and knee (x.toml): ωn 40 against ωn_min 25 at its ξ = 0.65, margin 1.6 (meets it)"),
+            std::string::npos);
+  // Outside the panel's range (ξ = 2): not drawn.
+  data.actuators[0].values[1] = 2.0;
+  EXPECT_EQ(count(report_html(data), "<circle class=\"actuator-point\""), 0u);
+  // The config's tables, when they set every value (here a parametric [actuator.all]).
+  study::StudyConfig config = study::paper_study();
+  for (int j = 0; j < 2; ++j) {
+    config.actuators.joints[j].omega_n_hz = 40.0;
+    config.actuators.joints[j].xi = 0.65;
+    config.actuators.joints[j].ks_nm_per_rad = 100.0;
+    config.actuators.joints[j].rho_per_s = 5.0;
+  }
+  write(dir / "config.toml", io::to_toml(config));
+  write_report(dir);
+  html = seareq::test::read_file(dir / "report.html");
+  p = html.find("<circle class=\"actuator-point\"");
+  ASSERT_NE(p, std::string::npos);
+  EXPECT_NE(html.find("data-label=\"ankle and knee ([actuator.*] of the study config)\""), std::string::npos);
+  EXPECT_NEAR(number_after(html, p, "data-margin"), 1.6, 1e-12);
+  // The paper's config leaves the values to its rounds: no point.
+  write(dir / "config.toml", io::to_toml(study::paper_study()));
+  write_report(dir);
+  EXPECT_EQ(count(seareq::test::read_file(dir / "report.html"), "<circle class=\"actuator-point\""), 0u);
+}
+
 TEST(Report, StudiedTableShowsTheRunsConfig) {
   const fs::path dir = synthetic_dir("studied");
   write(dir / "config.toml", io::to_toml(study::paper_study()));

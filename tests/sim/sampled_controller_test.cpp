@@ -10,38 +10,21 @@
 #include "seareq/core/error.hpp"
 #include "seareq/core/units.hpp"
 #include "seareq/sim/actuated_trial.hpp"
+#include "support/worked_gait.hpp"
 
 namespace seareq::sim {
 namespace {
 
-const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};  // docs/method.md §4 worked example
-const actuator::SeaParams kPaperPoint{hz_to_rad_s(35.0), 0.65, 100.0, 5.0};
-
-struct Gait {
-  slip::SlipRecord record;
-  IdealLegTrial ideal;
-};
-const Gait& gait() {
-  static const Gait g = [] {
-    Gait out{slip::shoot_k(kWorked4), {}};
-    out.ideal = run_ideal_leg(LegSetup{}, kWorked4, out.record);
-    return out;
-  }();
-  return g;
-}
+using test::kPaperPoint;
+using test::kWorked4;
+using test::max_height_difference;
+const test::WorkedGait& gait() { return test::worked_gait(); }
 
 ActuatedLegTrial run(const ControllerSampling& controller, const actuator::NoiseKey& key = {}) {
   ActuatorSet set = paper_actuators(kPaperPoint, kPaperPoint);
   set.controller = controller;
   set.validate();
   return run_actuated_leg(LegSetup{}, set, kWorked4, gait().record, gait().ideal, true, key);
-}
-
-double max_height_difference(const ActuatedLegTrial& a, const ActuatedLegTrial& b) {
-  double d = 0.0;
-  for (std::size_t i = 0; i < a.trajectory.size(); ++i)
-    d = std::max(d, std::fabs(a.trajectory[i].hip_y_m - b.trajectory[i].hip_y_m));
-  return d;
 }
 
 TEST(SampledController, ConvergesToTheContinuousControllerAtFirstOrder) {

@@ -37,6 +37,47 @@ TEST(Check, ThePapersPointReproducesTheStudysPerSampleRmseAndThreshold) {
   }
 }
 
+// The threshold is the study's own for any criterion: a p95 or max statistic, an explicit reference off the grid
+// (its SEA runs evaluated apart), a reference on the grid, an absolute rmse_m. Each is compared exactly with
+// what run_study's round holds, and the verdict judges the same statistic.
+TEST(Check, TheThresholdIsTheStudysForAnyStatisticAndReference) {
+  struct Case {
+    Statistic statistic;
+    std::array<std::optional<double>, 4> reference;
+    Criterion::Kind kind;
+  };
+  const std::vector<Case> cases = {
+      {Statistic::p95, {22.5, 0.45, std::nullopt, std::nullopt}, Criterion::Kind::reduction_min},  // off the grid
+      {Statistic::max, {std::nullopt, std::nullopt, std::nullopt, std::nullopt}, Criterion::Kind::reduction_min},
+      {Statistic::p95, {std::nullopt, 0.65, std::nullopt, std::nullopt}, Criterion::Kind::reduction_min},  // on it
+      {Statistic::max, {}, Criterion::Kind::rmse},
+  };
+  const actuator::SeaParams sea{hz_to_rad_s(35.0), 0.65, 100.0, 5.0};
+  for (const Case& c : cases) {
+    StudyConfig config = test::small_paper_study(24, 3);
+    config.rounds.resize(1);
+    Criterion& criterion = config.rounds.front().criterion;
+    criterion.statistic = c.statistic;
+    criterion.reference = c.reference;
+    criterion.kind = c.kind;
+    if (c.kind == Criterion::Kind::rmse) criterion.value = 2e-3;
+    const StudyResult study = run_study(config);
+    const RoundResult& round = study.rounds.front();
+    ASSERT_TRUE(round.ran);
+    const CheckResult check = run_check(config, sim::paper_actuators(sea, sea, config.sea_initial));
+    EXPECT_EQ(check.threshold_m, round.requirement.threshold_m) << check.threshold_source;
+    EXPECT_EQ(check.statistic, c.statistic);
+    std::vector<double> rmse;
+    for (const GaitCheck& g : check.gaits) rmse.push_back(g.rmse_m);
+    EXPECT_EQ(check.statistic_m, statistic_of(c.statistic, rmse));
+    EXPECT_NE(check.statistic_m, check.pooled_rmse_m);  // the statistic is not the pooled one by accident
+    EXPECT_EQ(check.pass, check.statistic_m <= check.threshold_m);
+    if (c.kind == Criterion::Kind::reduction_min) {
+      EXPECT_EQ(check.threshold_m, (1.0 - criterion.value) * round.requirement.reference_rmse_m);
+    }
+  }
+}
+
 TEST(Check, ResultsDoNotDependOnTheThreadCount) {
   const StudyConfig config = test::small_paper_study(24, 3);
   sim::ActuatorSet set = sim::paper_actuators({hz_to_rad_s(35.0), 0.65, 100.0, 5.0}, {hz_to_rad_s(35.0), 0.65, 100.0, 5.0});
@@ -54,6 +95,35 @@ TEST(Check, ResultsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(one.gaits[s].reason, two.gaits[s].reason);
     EXPECT_EQ(one.gaits[s].usage[1].peak_motor_speed_rad_s, two.gaits[s].usage[1].peak_motor_speed_rad_s);
   }
+}
+
+// The physical SEA's torque-loop noise (and its deflection sensor) through run_check: byte-identical results for
+// one thread and two, and the noise does change the result (so the comparison is not between two noiseless runs).
+TEST(Check, TorqueLoopNoiseDoesNotDependOnTheThreadCount) {
+  const StudyConfig config = test::small_paper_study(24, 3);
+  sim::ActuatorSet set;
+  for (int j = 0; j < 2; ++j) {
+    set.joints[j].model = sim::ActuatorModel::physical;
+    set.joints[j].physical.sea = actuator::to_physical({hz_to_rad_s(35.0), 0.65, 100.0, 5.0}, 0.1, 1.0);
+    set.joints[j].physical.torque_loop_rate_hz = 4000.0;
+    set.joints[j].physical.deflection_counts_per_rev = 65536.0;
+    set.joints[j].physical.torque_noise_nm = 0.05;
+  }
+  CheckOptions options;
+  options.threshold_m = 1e-3;
+  options.threads = 1;
+  const CheckResult one = run_check(config, set, options);
+  options.threads = 2;
+  const CheckResult two = run_check(config, set, options);
+  ASSERT_EQ(one.gaits.size(), two.gaits.size());
+  ASSERT_GT(one.gaits.size(), 0u);
+  for (std::size_t s = 0; s < one.gaits.size(); ++s) {
+    EXPECT_EQ(one.gaits[s].rmse_m, two.gaits[s].rmse_m) << s;
+    EXPECT_EQ(one.gaits[s].usage[1].peak_motor_torque_nm, two.gaits[s].usage[1].peak_motor_torque_nm) << s;
+  }
+  for (int j = 0; j < 2; ++j) set.joints[j].physical.torque_noise_nm = 0.0;
+  const CheckResult quiet = run_check(config, set, options);
+  EXPECT_NE(quiet.pooled_rmse_m, one.pooled_rmse_m);
 }
 
 TEST(Check, BindingLimitsFailGaitsAndSayWhy) {

@@ -18,6 +18,16 @@
 //   ωf = 2π f, Kd s/(1 + s/ωf), as real torque loops do; state (θm, θ̇m, z) with ż = ωf (e − z) and
 //   τm = Ka [Kp e + Kd ωf (e − z)]. τm is then algebraic, so the limits clamp it at the motor speed θ̇m.
 //   As f → ∞ the filtered model converges to Eq. 4 (error O(1/ωf)); the fast mode −ωf sets the step size.
+// - Sampled (torque_loop_rate_hz = r > 0), either filter: the torque loop runs at the instants t_i = i/r. At each
+//   it measures the spring torque through a deflection sensor, τ̂s = Ks·q(θm − θl) + σ n_i (q: rounding to the
+//   sensor's counts, n_i a counter-based Gaussian, sensors.hpp), computes e_i = τd(t_i) − τ̂s, the derivative as
+//   a backward difference through the first-order filter's exact discretisation on a held input,
+//   d_i = d_{i−1} + g ((e_i − e_{i−1})/T − d_{i−1}), g = 1 − e^(−ωf T) (g = 1 unfiltered), and holds
+//   u_i = Ka [Kp e_i + Kd d_i] until t_{i+1} (zero-order hold; e_{−1} = e_0, d_{−1} = 0: the loop at rest at
+//   touchdown). The motor state is (θm, θ̇m, unused 0) and the limits clamp the held command at the motor speed
+//   continuously (the amplifier's voltage falls with the speed within a period too), so limits need no filter
+//   here. The integration restarts at every t_i (sim/actuated_trial.hpp). As r → ∞ it converges to the continuous
+//   loop of the same filter at first order in 1/r.
 //
 // Hot path: constexpr header functions on plain structs, no allocation, no checks; validate once.
 
@@ -40,9 +50,15 @@ struct PhysicalActuator {
   PhysicalSea sea{};                          // Jm, bm reflected to the joint; Ks, Kp, Kd, Ka
   double derivative_filter_hz = kNoFilter;    // corner of the derivative's first-order filter (Hz), > 0; ∞ = none
   ActuatorLimits limits{};
+  // The torque loop's sampling and its spring-deflection sensor (a sampled loop only).
+  double torque_loop_rate_hz = 0.0;        // r (Hz), ≥ 0; 0 = continuous
+  double deflection_counts_per_rev = 0.0;  // deflection sensor's resolution (counts per turn); 0 = infinite
+  double torque_noise_nm = 0.0;            // σ of the Gaussian noise on the measured spring torque (N·m); 0 = none
 
+  bool sampled() const { return torque_loop_rate_hz > 0.0; }
   // Throws seareq::InputError naming "<context>.<field>": invalid parameters (PhysicalSea::validate,
-  // ActuatorLimits::validate), a filter that is not > 0, or a torque limit without a finite filter.
+  // ActuatorLimits::validate), a filter that is not > 0, a torque limit on a continuous loop without a finite
+  // filter, a negative or non-finite rate or sensor value, or sensors on a continuous loop.
   void validate(std::string_view context) const;
 };
 
@@ -61,6 +77,9 @@ struct PhysicalCoefficients {
   double kakd;    // Ka Kd (s)
   double omega_f;  // ωf (rad/s); 0 for the unfiltered realisation
   ActuatorLimits limits;
+  double loop_rate_hz = 0.0;  // a sampled loop's rate (Hz); 0 = continuous (then the two below are 0)
+  double deflection_counts_per_rev = 0.0;
+  double torque_noise_nm = 0.0;
 };
 
 // No checks: pass a validated actuator.
@@ -81,7 +100,7 @@ constexpr double physical_spring_torque(const PhysicalCoefficients& c, const Phy
 // The motor speed θ̇m (rad/s, joint side) for the commanded torque τd at this instant.
 constexpr double physical_motor_speed(const PhysicalCoefficients& c, const PhysicalState& x, double tau_d_nm,
                                       double theta_l_rad) {
-  if (c.omega_f > 0.0) return x.v;
+  if (c.omega_f > 0.0 || c.loop_rate_hz > 0.0) return x.v;
   return (x.v + c.kakd * (tau_d_nm - physical_spring_torque(c, x, theta_l_rad))) * c.inv_jm;
 }
 
@@ -116,8 +135,17 @@ constexpr PhysicalState physical_derivative(const PhysicalCoefficients& c, const
   return {speed, c.kakp * e - c.bm * speed - tau_s, 0.0};
 }
 
+// Sampled loop: d/dt of (θm, θ̇m, 0) for the held command u (N·m), clamped by the limits at the motor speed.
+constexpr PhysicalState physical_derivative_held(const PhysicalCoefficients& c, const PhysicalState& x,
+                                                 double held_nm, double theta_l_rad) {
+  const double tau_s = physical_spring_torque(c, x, theta_l_rad);
+  const double tau_m = limit_torque(c.limits, held_nm, x.v).tau_nm;
+  return {x.v, (tau_m - c.bm * x.v - tau_s) * c.inv_jm, 0.0};
+}
+
 // The equilibrium for τd and θl held constant (θ̇m = 0, filter at rest): τs = τm, i.e. τs = Ka Kp (τd − τs)
 // clamped to the peak torque — τs = τd Ka Kp/(1 + Ka Kp), the P loop's steady error — or, unloaded, τd = 0.
+// A sampled loop's state is (θm, 0, 0).
 PhysicalState physical_initial_state(const PhysicalCoefficients& c, SeaInitial initial, double tau_d0_nm,
                                      double theta_l0_rad);
 

@@ -26,10 +26,16 @@ namespace seareq::io {
 struct StudyRequirements {
   double threshold_m = 0.0;
   std::string threshold_source;
+  study::Statistic statistic = study::Statistic::pooled;  // the statistic that round's threshold bounds
   nlohmann::json requirements;  // requirements.json's "requirements" object
 };
 // Throws InputError naming "--study" when DIR/requirements.json is missing, unreadable or has no round that ran.
 StudyRequirements read_study_requirements(const std::filesystem::path& dir);
+
+// The margins of each SEA's (ωn, ξ, Ks, ρ) — a physical SEA's Eq. 6–9 equivalent — to the study's requirements
+// (requirements.json's "requirements"): per joint and parameter {actuator, required_min or required_max, margin,
+// meets}; margin ≥ 1 meets it.
+nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::json& requirements);
 
 // Each joint's actuator as JSON (model, parameters in file units, limits, equivalent point and warnings).
 nlohmann::json actuators_json(const sim::ActuatorSet& actuators);

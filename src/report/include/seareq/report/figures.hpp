@@ -15,7 +15,10 @@
 //   lookup_figure        <svg id="lookup">: one <g class="panel" data-round data-param data-as-function-of> per lookup
 //                        round and per refined requirement, with one <circle class="lookup-point" data-at data-bound
 //                        data-lo data-hi> per refined crossing of the frontier file's lines along data-param, <circle
-//                        class="lookup-edge"> per edge, <polygon class="lookup-band"> (ci95) and <polyline class="lookup">.
+//                        class="lookup-edge"> per edge, <polygon class="lookup-band"> (ci95) and <polyline class="lookup">;
+//                        per actuator point of data.actuators within the panel's range <circle class="actuator-point"
+//                        data-label data-at data-value data-bound data-margin> (its margin to the interpolated bound,
+//                        ≥ 1 meets it; NaN where no refined crossing brackets it), stated in the caption too.
 //   trajectory_figure    <svg id="trajectories">: per shown sample one panel <g class="panel" data-role
 //                        data-t-end-ms> with <polyline class="trajectory ideal"> and <polyline class="trajectory
 //                        sea" data-omega-n-hz data-xi> per ωn; its time axis ends at the sample's stance time.

@@ -4,6 +4,7 @@
 // the wrong number of fields, a field that must be a number and is not — throws seareq::InputError with one
 // line naming the file (and line) and what was expected.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -43,6 +44,13 @@ struct RoundTable {
   std::optional<CsvTable> frontier;
 };
 
+// An actuator's Eq. 10 point (a physical SEA's Eq. 6–9 equivalent), drawn on the lookup figure so that the
+// designer sees its margin to the bound (figures.hpp, lookup_figure).
+struct ActuatorPoint {
+  std::string label;            // the joints it stands for ("ankle and knee") and where it came from
+  std::array<double, 4> values;  // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s] (the config keys' units)
+};
+
 struct ResultsData {
   std::filesystem::path dir;
   nlohmann::json requirements;        // requirements.json
@@ -52,6 +60,7 @@ struct ResultsData {
   CsvTable joints;                    // joints.csv
   std::optional<CsvTable> spectrum;   // spectrum.csv (io/spectrum.hpp) when present
   std::optional<study::StudyConfig> config;  // config.toml when present (filled by write_report, figures.hpp)
+  std::vector<ActuatorPoint> actuators;      // filled by write_report (report.hpp): the config's or a given one
 };
 
 ResultsData read_results_dir(const std::filesystem::path& dir);

@@ -35,7 +35,9 @@ struct ActuatorTable {
   double rotor_inertia_kg_m2 = 0.0, gear_ratio = 0.0, rotor_damping_nms_per_rad = 0.0;
   double kp = 0.0, kd = 0.0, ka = 0.0;
   double derivative_filter_hz = actuator::kNoFilter;  // ∞: none (Eq. 4 exactly)
-  double torque_loop_rate_hz = 0.0;                   // 0: continuous (the only rate implemented)
+  double torque_loop_rate_hz = 0.0;                   // 0: continuous
+  double deflection_counts_per_rev = 0.0;             // a sampled loop's deflection sensor; 0: infinite resolution
+  double torque_noise_nm = 0.0;                       // σ of its spring-torque noise; 0: none
   actuator::ActuatorLimits limits{};                  // 0: no limit
 };
 

@@ -3,16 +3,19 @@
 // the study (its sampling, Shooting K and ideal leg, exactly as run_study computes them) is run with the given
 // actuators (sim::run_actuated_leg) and judged against the study's criterion.
 //
-// The threshold is the study's, computed as the study computes it: by default from the study's first round —
-// rmse_max: its value; reduction_min: (1 − value)·(pooled RMSE of the ok gaits at that round's least demanding
-// corner, run with the study's actuators ([actuator.*]) as the round runs it); a finished study's threshold (from its results) can be
-// passed instead (CheckOptions::threshold_m).
+// The threshold is the study's, computed by the study's own stage-5 code (pipeline.hpp: reference_point,
+// criterion_threshold) for the study's first round — rmse_m: its value; reduction_min: (1 − value)·(the
+// criterion's statistic — pooled, p95 or max — of the ok gaits' RMSEs at its reference point: the explicit
+// criterion.reference, else the round's least demanding corner, run with the study's actuators ([actuator.*]) as
+// the round runs it); a finished study's threshold (from its results) can be passed instead
+// (CheckOptions::threshold_m, with its statistic).
 //
 // Per gait: pass = the run completed, its RMSE ≤ threshold and its spring stayed within its travel. The reason
 // of a failing gait lists, separated by ';': the run's status when it failed, "tracking" (RMSE above the
 // threshold), "deflection" (travel exceeded), and the limits that acted during the stance: "torque" (at the peak
-// torque), "speed" (on the torque–speed line). Overall: pass = the pooled RMSE (Eq. 11) over the gaits meets the
-// threshold — the study's own criterion — and no gait failed its run or exceeded its travel.
+// torque), "speed" (on the torque–speed line). Overall: pass = the criterion's statistic over the gaits meets the
+// threshold — the study's own criterion: the same statistic over the gaits (pooled RMSE, Eq. 11, by default) —
+// and no gait failed its run or exceeded its travel.
 
 #include <array>
 #include <atomic>
@@ -30,6 +33,7 @@ struct CheckOptions {
   int threads = 0;                      // 0: oneTBB's default
   std::optional<double> threshold_m;    // a finished study's threshold; else computed from the first round
   std::string threshold_source;         // how threshold_m was obtained (for the report)
+  Statistic statistic = Statistic::pooled;  // the statistic threshold_m bounds (that round's criterion.statistic)
   // Polled before each trial (stages 1–3 and every gait, as RunOptions::cancel): once it reads true, run_check
   // throws study::Cancelled (pipeline.hpp) within one trial per thread. May be null.
   const std::atomic<bool>* cancel = nullptr;
@@ -49,6 +53,8 @@ struct CheckResult {
   double threshold_m = 0.0;
   std::string threshold_source;         // e.g. "round I: reduction_min 0.939 of 8.24 mm at its least demanding corner"
   double pooled_rmse_m = 0.0;           // Eq. 11 over the checked gaits
+  Statistic statistic = Statistic::pooled;  // the criterion's statistic (the first round's, or CheckOptions')
+  double statistic_m = 0.0;             // that statistic of the gaits' RMSEs: what the threshold bounds
   int n_gaits = 0, n_pass = 0;
   bool pass = false;
   std::map<std::string, int> reason_counts;  // gaits per reason token

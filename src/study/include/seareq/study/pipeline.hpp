@@ -126,6 +126,22 @@ std::optional<double> round_value(const RoundResult& round, SeaParam param, Valu
 // found a requirement point; nullptr when none did.
 const RoundResult* requirement_round(const StudyResult& result, SeaParam param);
 
+// The values run_study grids an axis with: lo + k·(hi − lo)/(n − 1), snapped to 12 significant digits, the ends
+// exact.
+std::vector<double> axis_values(const Axis& axis);
+
+// Stage 5's threshold, one definition for run_study and `seareq check` (check.hpp):
+// - whether a criterion gives any criterion.reference value (then it is not an earlier round's reference);
+bool explicit_reference(const Criterion& criterion);
+// - the point (ωn [Hz], ξ, Ks, ρ) a reduction_min criterion takes its reference at when it is not an earlier
+//   round's: the round's least demanding grid corner (x_values, y_values: axis_values of its axes) with each
+//   explicit criterion.reference value over it;
+std::array<double, 4> reference_point(const StudyConfig& config, const RoundSpec& spec,
+                                      const std::vector<double>& x_values, const std::vector<double>& y_values);
+// - the threshold: rmse_m (and a resolved rmse_of_round) its value; reduction_min (1 − value)·(the criterion's
+//   statistic of the reference's per-sample RMSEs), NaN without any.
+double criterion_threshold(const Criterion& criterion, const std::vector<double>& reference_per_sample_rmse_m);
+
 // Pooled statistics of per-sample RMSEs (Eq. 11): fills rmse, max, p95, worst ids of `point`.
 void pool_rmse(const std::vector<double>& per_sample_rmse, const std::vector<int>& ids, GridPoint& point);
 

@@ -1,0 +1,45 @@
+#pragma once
+// The page of `seareq check` (docs/check.md): check.html, one self-contained file (inline CSS and SVG, no
+// scripts, nothing fetched) in the style of report.html, built from the check's result in memory:
+//
+//   <p id="verdict" class="verdict pass|fail">   the one-line verdict (study::check_verdict) and the threshold
+//   <table id="actuator-table">   one <tr class="actuator" data-joint data-model> per joint: parameters, a
+//                                  physical SEA's Eq. 6–9 equivalent and warnings, limits
+//   <table id="reason-table">     one <tr class="reason" data-reason data-count> per failing reason
+//   <table id="limit-table">      per SEA joint and quantity one <tr class="limit" data-joint data-quantity
+//                                  data-peak data-limit>: peak motor torque, peak motor speed, peak deflection
+//                                  against the actuator's limits, and the time at each torque bound
+//   <table id="margin-table">     with a study (--study): one <tr class="margin" data-joint data-param data-margin>
+//                                  per requirement (io::check_margins); a paragraph saying how to get it otherwise
+//   <svg id="check-rmse">         one <circle class="gait" data-id data-rmse-m data-pass> per gait, its RMSE
+//                                  against the threshold <line class="threshold" data-threshold-m>
+//   <table id="gait-table">       one <tr class="gait" data-id data-pass> per gait: status, RMSE, pass, reason and
+//                                  each SEA joint's peaks
+//
+// Everything a user supplied (file names, the threshold's source, warnings, reasons) is HTML-escaped.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "seareq/io/check_results.hpp"
+#include "seareq/sim/actuated_trial.hpp"
+#include "seareq/study/check.hpp"
+
+namespace seareq::report {
+
+// What the page names as its inputs.
+struct CheckSources {
+  std::string actuator_file;  // as given on the command line
+  std::string config_file;    // empty: the paper's study
+};
+
+std::string check_html(const study::CheckResult& result, const sim::ActuatorSet& actuators,
+                       const std::optional<io::StudyRequirements>& study, const CheckSources& sources);
+
+// Writes dir/check.html atomically (dir must exist) and returns its path; EnvironmentError when it cannot.
+std::filesystem::path write_check_page(const study::CheckResult& result, const sim::ActuatorSet& actuators,
+                                       const std::optional<io::StudyRequirements>& study, const CheckSources& sources,
+                                       const std::filesystem::path& dir);
+
+}  // namespace seareq::report

@@ -1,0 +1,82 @@
+// check.html's structure (report/check_page.hpp) without a browser: every gait and reason is there, the limits
+// table has the envelope's peaks, a study adds the margins, and every user-supplied string is escaped.
+#include "seareq/report/check_page.hpp"
+
+#include <gtest/gtest.h>
+
+#include "seareq/core/units.hpp"
+#include "seareq/report/svg.hpp"
+#include "support/small_study.hpp"
+
+namespace seareq::report {
+namespace {
+
+std::size_t count(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+struct Checked {
+  sim::ActuatorSet set;
+  study::CheckResult result;
+};
+const Checked& checked() {
+  static const Checked c = [] {
+    Checked out;
+    const actuator::SeaParams sea{hz_to_rad_s(35.0), 0.65, 100.0, 5.0};
+    out.set = sim::paper_actuators(sea, sea);
+    out.set.joints[1].parametric.limits = {6.0, 15.0, 0.05};
+    out.result = study::run_check(test::small_paper_study(20), out.set);
+    return out;
+  }();
+  return c;
+}
+
+TEST(CheckPage, HoldsEveryGaitReasonAndLimit) {
+  const Checked& c = checked();
+  ASSERT_GT(c.result.n_gaits, 0);
+  ASSERT_LT(c.result.n_pass, c.result.n_gaits) << "the limits should fail some gaits";
+  const std::string html = check_html(c.result, c.set, std::nullopt, {"knee.toml", ""});
+  const auto n = static_cast<std::size_t>(c.result.n_gaits);
+  EXPECT_EQ(count(html, "<circle class=\"gait "), n);
+  EXPECT_EQ(count(html, "<tr class=\"gait"), n);
+  EXPECT_EQ(count(html, "<tr class=\"gait fail\""), n - static_cast<std::size_t>(c.result.n_pass));
+  EXPECT_EQ(count(html, "<tr class=\"reason\""), c.result.reason_counts.size());
+  for (const auto& [reason, gaits] : c.result.reason_counts)
+    EXPECT_NE(html.find("data-reason=\"" + reason + "\" data-count=\"" + std::to_string(gaits) + "\""), std::string::npos)
+        << reason;
+  EXPECT_NE(html.find(escape(study::check_verdict(c.result))), std::string::npos);  // ">" is "&gt;" there
+  EXPECT_NE(html.find("<p id=\"verdict\" class=\"verdict fail\">"), std::string::npos);
+  // The knee's peak motor torque against its 6 N·m limit, with the envelope's own value.
+  const study::ActuatorEnvelope env = study::actuator_envelope(c.result.gaits);
+  EXPECT_NE(html.find("data-joint=\"knee\" data-quantity=\"motor_torque\" data-peak=\"" +
+                      attr(env.max[1].peak_motor_torque_nm) + "\" data-limit=\"6\""),
+            std::string::npos);
+  EXPECT_NE(html.find("id=\"no-margin\""), std::string::npos);
+  EXPECT_EQ(count(html, "<script"), 0u);
+  EXPECT_EQ(count(html, "<link"), 0u);
+}
+
+TEST(CheckPage, AStudyAddsTheMarginsAndEverythingUserSuppliedIsEscaped) {
+  const Checked& c = checked();
+  io::StudyRequirements study;
+  study.threshold_source = "study <b>dir</b> & 'x'";
+  study.requirements = nlohmann::json::parse(R"({"omega_n_hz": {"min": 30.0}, "ks": {"max": 200.0}})");
+  study::CheckResult result = c.result;
+  result.threshold_source = study.threshold_source;
+  result.reason_counts["<img src=x>"] = 1;
+  const std::string html = check_html(result, c.set, study, {"a<b>.toml", "c&d\".toml"});
+  EXPECT_EQ(html.find("<b>dir"), std::string::npos);
+  EXPECT_NE(html.find("study &lt;b&gt;dir&lt;/b&gt; &amp; &#39;x&#39;"), std::string::npos);
+  EXPECT_NE(html.find("a&lt;b&gt;.toml"), std::string::npos);
+  EXPECT_NE(html.find("c&amp;d&quot;.toml"), std::string::npos);
+  EXPECT_EQ(html.find("<img"), std::string::npos);
+  // ωn 35 Hz against ≥ 30 (margin 35/30), Ks 100 against ≤ 200 (margin 2), for ankle and knee.
+  EXPECT_EQ(count(html, "<tr class=\"margin\""), 4u);
+  EXPECT_NE(html.find("data-joint=\"knee\" data-param=\"omega_n_hz\" data-margin=\"1.16666"), std::string::npos);
+  EXPECT_NE(html.find("data-joint=\"ankle\" data-param=\"ks\" data-margin=\"2\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace seareq::report

@@ -75,13 +75,26 @@ std::string actuator_table(const sim::ActuatorSet& actuators) {
          td(std::string(sim::to_string(a.model))) + td(params) +
          td(a.model == sim::ActuatorModel::ideal ? "–" : limits_text(a.limits())) + "</tr>";
   }
-  return s + "</tbody></table>";
+  const sim::ControllerSampling& c = actuators.controller;
+  s += "</tbody></table><p id=\"controller\">Impedance controller: ";
+  if (!c.sampled()) {
+    s += "continuous (it reads the true joint state).</p>";
+  } else {
+    s += "sampled at " + number(c.rate_hz) + " Hz with a zero-order hold, " + std::to_string(c.delay_samples) +
+         " samples of delay, encoders of " +
+         (c.sensors.encoder_counts_per_rev > 0.0 ? number(c.sensors.encoder_counts_per_rev) + " counts per turn"
+                                                 : std::string("infinite resolution")) +
+         ", angle noise " + number(c.sensors.angle_noise_rad) + " rad, velocity filter " +
+         (c.sensors.velocity_filter_hz > 0.0 ? number(c.sensors.velocity_filter_hz) + " Hz" : std::string("none")) +
+         ".</p>";
+  }
+  return s;
 }
 
 std::string reason_table(const study::CheckResult& r) {
   if (r.reason_counts.empty()) return "<p id=\"no-reasons\">Every gait passes.</p>";
-  std::string s = "<table id=\"reason-table\" class=\"data\"><caption>Table 2. Why gaits fail: gaits per reason (a "
-                  "gait may have several; torque and speed say which limit acted during its stance).</caption>"
+  std::string s = "<p>A gait may fail for several reasons; torque and speed say which limit acted during its "
+                  "stance.</p><table id=\"reason-table\" class=\"data\"><caption>Table 2. Gaits per reason.</caption>"
                   "<thead><tr>" + th("Reason") + th("Gaits") + "</tr></thead><tbody>";
   for (const auto& [reason, count] : r.reason_counts) {
     s += "<tr class=\"reason\" data-reason=\"" + escape(reason) + "\" data-count=\"" + std::to_string(count) + "\">" +

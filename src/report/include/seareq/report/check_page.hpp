@@ -4,7 +4,8 @@
 //
 //   <p id="verdict" class="verdict pass|fail">   the one-line verdict (study::check_verdict) and the threshold
 //   <table id="actuator-table">   one <tr class="actuator" data-joint data-model> per joint: parameters, a
-//                                  physical SEA's Eq. 6–9 equivalent and warnings, limits
+//                                  physical SEA's Eq. 6–9 equivalent and warnings, limits; then
+//                                  <p id="controller">: the impedance controller's sampling and sensors
 //   <table id="reason-table">     one <tr class="reason" data-reason data-count> per failing reason
 //   <table id="limit-table">      per SEA joint and quantity one <tr class="limit" data-joint data-quantity
 //                                  data-peak data-limit>: peak motor torque, peak motor speed, peak deflection

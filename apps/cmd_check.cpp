@@ -56,7 +56,9 @@ void setup_check(CLI::App& root) {
     }
     const study::CheckResult result = study::run_check(config, actuators, options);
     io::write_check(result, actuators, study, args->output_dir);
-    report::write_check_page(result, actuators, study, {args->actuator_file, args->config_file}, args->output_dir);
+    report::CheckSources sources{args->actuator_file, args->config_file, {}};
+    if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators);
+    report::write_check_page(result, actuators, study, sources, args->output_dir);
     for (int j = 0; j < 3; ++j) {
       const sim::JointActuator& a = actuators.joints[j];
       if (a.model != sim::ActuatorModel::physical) continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "seareq/core/error.hpp"
 #include "seareq/io/results.hpp"
 #include "seareq/report/report.hpp"
 #include "seareq/report/svg.hpp"
@@ -143,6 +144,17 @@ std::string limit_table(const study::CheckResult& r, const sim::ActuatorSet& act
   return s + "</tbody></table>";
 }
 
+std::string lookup_list(const std::vector<LookupMargin>& margins) {
+  if (margins.empty()) return "";
+  std::string s = "<p>On the study's lookup panels (the bound interpolated at the actuator's own value of the other "
+                  "parameter, at the round's fixed values of the remaining two):</p><ul id=\"lookup-margins\">";
+  for (const LookupMargin& m : margins) {
+    s += "<li class=\"lookup-margin\" data-round=\"" + escape(m.round) + "\" data-param=\"" + escape(m.param) +
+         "\" data-margin=\"" + attr(m.margin) + "\">round " + escape(m.round) + ": " + lookup_margin_text(m) + "</li>";
+  }
+  return s + "</ul>";
+}
+
 std::string margin_section(const sim::ActuatorSet& actuators, const std::optional<io::StudyRequirements>& study) {
   if (!study) {
     return "<p id=\"no-margin\">No study was given: <code>seareq check … --study DIR</code> with the results of a "
@@ -236,6 +248,16 @@ std::string gait_table(const study::CheckResult& r, const sim::ActuatorSet& actu
 
 }  // namespace
 
+std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators) {
+  try {
+    ResultsData data = read_results_dir(study_dir);
+    data.actuators = actuator_points(actuators, "");
+    return lookup_margins(data);
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
 std::string check_html(const study::CheckResult& result, const sim::ActuatorSet& actuators,
                        const std::optional<io::StudyRequirements>& study, const CheckSources& sources) {
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seareq check</title><style>";
@@ -254,7 +276,7 @@ std::string check_html(const study::CheckResult& result, const sim::ActuatorSet&
   html += "<section id=\"limits-section\"><h2>3 What limits it: saturation, speed, travel</h2>" +
           limit_table(result, actuators) + "</section>";
   html += "<section id=\"margin-section\"><h2>4 Margin to the study's requirement</h2>" +
-          margin_section(actuators, study) + "</section>";
+          margin_section(actuators, study) + lookup_list(sources.lookup_margins) + "</section>";
   html += "<section id=\"gaits-section\"><h2>5 Gait by gait</h2>" + rmse_figure(result) +
           gait_table(result, actuators) + "</section></body></html>\n";
   return html;

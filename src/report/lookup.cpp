@@ -97,12 +97,46 @@ std::vector<PanelActuator> panel_actuators(const ResultsData& data, const Lookup
   return out;
 }
 
+// "ωn_min" or "Ks_max": the bound the panel plots.
+std::string bound_word(const ResultsData& data, const LookupPanel& p) {
+  const nlohmann::json& r = data.requirements.at("requirements");
+  return symbol(p.param) + (r.contains(p.param) && r.at(p.param).contains("max") ? "_max" : "_min");
+}
+
+LookupMargin margin_of(const ResultsData& data, const LookupPanel& p, const PanelActuator& m) {
+  const std::string word = bound_word(data, p);
+  const double bound = bound_at(p, m.at);
+  const double margin = !std::isfinite(bound) ? NAN : word.ends_with("_max") ? bound / m.value : m.value / bound;
+  return {p.round->name, p.param, p.other, word, m.point->label, m.at, m.value, bound, margin};
+}
+
+// "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 (falls short)", escaped for HTML.
+std::string margin_text(const LookupMargin& m) {
+  std::string s = escape(m.label) + ": " + escape(symbol(m.param)) + " " + label(m.value, 4) + " against " +
+                  escape(m.bound_word) + " " +
+                  (std::isfinite(m.bound) ? label(m.bound, 4) : std::string("(no refined crossing there)")) +
+                  " at its " + escape(symbol(m.other)) + " = " + label(m.at, 4);
+  if (std::isfinite(m.margin)) s += ", margin " + label(m.margin, 3) + (m.margin >= 1.0 ? " (meets it)" : " (falls short)");
+  return s;
+}
+
 std::string legend_line(double x, double y, const std::string& mark, const std::string& content) {
   std::string s = "<g class=\"legend-item\">";
   return s.append(mark).append(text(x + 24, y + 4, content, "start", "legend")).append("</g>");
 }
 
 }  // namespace
+
+std::vector<LookupMargin> lookup_margins(const ResultsData& data) {
+  std::vector<LookupMargin> out;
+  for (const LookupPanel& p : panels(data)) {
+    const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
+    for (const PanelActuator& m : panel_actuators(data, p, x_lo, x_hi)) out.push_back(margin_of(data, p, m));
+  }
+  return out;
+}
+
+std::string lookup_margin_text(const LookupMargin& margin) { return margin_text(margin); }
 
 std::string lookup_figure(const ResultsData& data, int figure_number) {
   std::string out = "<figure class=\"figure\" id=\"fig-lookup\">";
@@ -118,10 +152,7 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
   caption.append(std::to_string(figure_number)).append(".</b> Lookup: ");
   for (std::size_t k = 0; k < ps.size(); ++k) {
     const LookupPanel& p = ps[k];
-    const std::string bound_word = symbol(p.param) + (data.requirements.at("requirements").contains(p.param) &&
-                                                              data.requirements.at("requirements").at(p.param).contains("max")
-                                                          ? "_max"
-                                                          : "_min");
+    const std::string bound_word = report::bound_word(data, p);
     const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
     const std::vector<PanelActuator> marks = panel_actuators(data, p, x_lo, x_hi);
     double lo = INFINITY, hi = -INFINITY;
@@ -172,21 +203,15 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
       if (std::isfinite(q.lo)) c.append("\" data-lo=\"").append(attr(q.lo)).append("\" data-hi=\"").append(attr(q.hi));
       g.append(c).append("\"/>");
     }
-    const bool is_max = bound_word.ends_with("_max");
     std::string margins;
-    for (const PanelActuator& m : marks) {
-      const double bound = bound_at(p, m.at);
-      const double margin = !std::isfinite(bound) ? NAN : is_max ? bound / m.value : m.value / bound;
+    for (const PanelActuator& mark : marks) {
+      const LookupMargin m = margin_of(data, p, mark);
       std::string c = "<circle class=\"actuator-point\" data-label=\"";
-      c.append(escape(m.point->label)).append("\" data-at=\"").append(attr(m.at)).append("\" data-value=\"");
-      c.append(attr(m.value)).append("\" data-bound=\"").append(attr(bound)).append("\" data-margin=\"").append(attr(margin));
+      c.append(escape(m.label)).append("\" data-at=\"").append(attr(m.at)).append("\" data-value=\"");
+      c.append(attr(m.value)).append("\" data-bound=\"").append(attr(m.bound)).append("\" data-margin=\"").append(attr(m.margin));
       c.append("\" cx=\"").append(attr(f.x(m.at))).append("\" cy=\"").append(attr(f.y(m.value))).append("\" r=\"5\"/>");
       g.append(c);
-      margins.append(margins.empty() ? "" : "; ").append(escape(m.point->label)).append(": ").append(escape(symbol(p.param)));
-      margins.append(" ").append(label(m.value, 4)).append(" against ").append(escape(bound_word)).append(" ");
-      margins.append(std::isfinite(bound) ? label(bound, 4) : std::string("(no refined crossing there)"));
-      margins.append(" at its ").append(escape(symbol(p.other))).append(" = ").append(label(m.at, 4));
-      if (std::isfinite(margin)) margins.append(", margin ").append(label(margin, 3)).append(margin >= 1.0 ? " (meets it)" : " (falls short)");
+      margins.append(margins.empty() ? "" : "; ").append(margin_text(m));
     }
     body.append(g).append("</g>");
     if (k) caption.append("; ");

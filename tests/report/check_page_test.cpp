@@ -37,7 +37,7 @@ TEST(CheckPage, HoldsEveryGaitReasonAndLimit) {
   const Checked& c = checked();
   ASSERT_GT(c.result.n_gaits, 0);
   ASSERT_LT(c.result.n_pass, c.result.n_gaits) << "the limits should fail some gaits";
-  const std::string html = check_html(c.result, c.set, std::nullopt, {"knee.toml", ""});
+  const std::string html = check_html(c.result, c.set, std::nullopt, {"knee.toml", "", {}});
   const auto n = static_cast<std::size_t>(c.result.n_gaits);
   EXPECT_EQ(count(html, "<circle class=\"gait "), n);
   EXPECT_EQ(count(html, "<tr class=\"gait"), n);
@@ -66,7 +66,12 @@ TEST(CheckPage, AStudyAddsTheMarginsAndEverythingUserSuppliedIsEscaped) {
   study::CheckResult result = c.result;
   result.threshold_source = study.threshold_source;
   result.reason_counts["<img src=x>"] = 1;
-  const std::string html = check_html(result, c.set, study, {"a<b>.toml", "c&d\".toml"});
+  CheckSources sources{"a<b>.toml", "c&d\".toml", {}};
+  sources.lookup_margins.push_back({"IV", "omega_n_hz", "ks", "ωn_min", "knee <k>", 100.0, 35.0, 28.0, 1.25});
+  const std::string html = check_html(result, c.set, study, sources);
+  EXPECT_NE(html.find("<li class=\"lookup-margin\" data-round=\"IV\" data-param=\"omega_n_hz\" data-margin=\"1.25\">round "
+                      "IV: knee &lt;k&gt;: ωn 35 against ωn_min 28 at its Ks = 100, margin 1.25 (meets it)</li>"),
+            std::string::npos);
   EXPECT_EQ(html.find("<b>dir"), std::string::npos);
   EXPECT_NE(html.find("study &lt;b&gt;dir&lt;/b&gt; &amp; &#39;x&#39;"), std::string::npos);
   EXPECT_NE(html.find("a&lt;b&gt;.toml"), std::string::npos);

@@ -516,7 +516,7 @@ TEST(Chromium, RendersTheCheckPageWithItsData) {
   const study::CheckResult result = study::run_check(config, set);
   ASSERT_GT(result.n_gaits, 0);
   const std::string hostile = "<script>alert('x')</script>&.toml";
-  write_check_page(result, set, std::nullopt, {hostile, ""}, work);
+  write_check_page(result, set, std::nullopt, {hostile, "", {}}, work);
   ASSERT_EQ(chromium(work / "profile-dom", "--dump-dom file://" + fs::absolute(work / "check.html").string(),
                      work / "dom.html"),
             0);

@@ -22,8 +22,10 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "seareq/io/check_results.hpp"
+#include "seareq/report/figures.hpp"
 #include "seareq/sim/actuated_trial.hpp"
 #include "seareq/study/check.hpp"
 
@@ -33,7 +35,14 @@ namespace seareq::report {
 struct CheckSources {
   std::string actuator_file;  // as given on the command line
   std::string config_file;    // empty: the paper's study
+  // With --study: the actuator's margins on the study's lookup panels (figures.hpp lookup_margins, e.g. its ωn
+  // against ωn_min at its own Ks), each an <li class="lookup-margin" data-round data-param data-margin>.
+  std::vector<LookupMargin> lookup_margins;
 };
+
+// The lookup margins of `actuators` on a finished study's results (DIR of `seareq check --study DIR`); empty
+// when DIR lacks the round files the lookup needs (requirements.json alone gives the threshold only).
+std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators);
 
 std::string check_html(const study::CheckResult& result, const sim::ActuatorSet& actuators,
                        const std::optional<io::StudyRequirements>& study, const CheckSources& sources);

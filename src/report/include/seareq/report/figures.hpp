@@ -45,6 +45,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "seareq/report/results_dir.hpp"
 
@@ -54,6 +55,18 @@ std::string requirement_tables(const ResultsData& data);
 std::string studied_table(const ResultsData& data);  // a note instead when data.config is empty
 std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int figure_number);
 std::string lookup_figure(const ResultsData& data, int figure_number);
+
+// The margins lookup_figure draws: per lookup panel and actuator point of data.actuators within its range, the
+// actuator's value of the bound's parameter over the bound interpolated at its own value of the other one
+// (`bound_word` "ωn_min": value/bound; "…_max": bound/value; ≥ 1 meets it; NaN where no refined crossing
+// brackets it). `seareq check --study` states them on check.html.
+struct LookupMargin {
+  std::string round, param, other, bound_word, label;
+  double at, value, bound, margin;
+};
+std::vector<LookupMargin> lookup_margins(const ResultsData& data);
+// One margin as a sentence (HTML-escaped): "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 …".
+std::string lookup_margin_text(const LookupMargin& margin);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);
 std::string frequency_figure(const ResultsData& data, int figure_number);

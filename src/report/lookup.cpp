@@ -60,12 +60,83 @@ std::vector<LookupPanel> panels(const ResultsData& data) {
   return out;
 }
 
+int key_index(const std::string& key) {
+  if (key == "omega_n_hz") return 0;
+  if (key == "xi") return 1;
+  if (key == "ks") return 2;
+  if (key == "rho") return 3;
+  return -1;
+}
+
+// The bound at `at`, linear between the panel's neighbouring refined crossings (NaN outside them).
+double bound_at(const LookupPanel& p, double at) {
+  const LookupPoint* below = nullptr;
+  for (const LookupPoint& q : p.points) {
+    if (!(q.status == "crossed" || q.status == "crossed_more_than_once") || !std::isfinite(q.bound)) continue;
+    if (q.at == at) return q.bound;
+    if (q.at < at) below = &q;
+    else if (below != nullptr) return below->bound + (q.bound - below->bound) * (at - below->at) / (q.at - below->at);
+    else return NAN;
+  }
+  return NAN;
+}
+
+// An actuator's point in a panel: x its value of the panel's other parameter, y its value of the bound's.
+struct PanelActuator {
+  const ActuatorPoint* point;
+  double at, value;
+};
+std::vector<PanelActuator> panel_actuators(const ResultsData& data, const LookupPanel& p, double x_lo, double x_hi) {
+  std::vector<PanelActuator> out;
+  const int ip = key_index(p.param), io = key_index(p.other);
+  if (ip < 0 || io < 0) return out;
+  for (const ActuatorPoint& a : data.actuators) {
+    const double at = a.values[static_cast<std::size_t>(io)], value = a.values[static_cast<std::size_t>(ip)];
+    if (std::isfinite(at) && std::isfinite(value) && at >= x_lo && at <= x_hi) out.push_back({&a, at, value});
+  }
+  return out;
+}
+
+// "ωn_min" or "Ks_max": the bound the panel plots.
+std::string bound_word(const ResultsData& data, const LookupPanel& p) {
+  const nlohmann::json& r = data.requirements.at("requirements");
+  return symbol(p.param) + (r.contains(p.param) && r.at(p.param).contains("max") ? "_max" : "_min");
+}
+
+LookupMargin margin_of(const ResultsData& data, const LookupPanel& p, const PanelActuator& m) {
+  const std::string word = bound_word(data, p);
+  const double bound = bound_at(p, m.at);
+  const double margin = !std::isfinite(bound) ? NAN : word.ends_with("_max") ? bound / m.value : m.value / bound;
+  return {p.round->name, p.param, p.other, word, m.point->label, m.at, m.value, bound, margin};
+}
+
+// "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 (falls short)", escaped for HTML.
+std::string margin_text(const LookupMargin& m) {
+  std::string s = escape(m.label) + ": " + escape(symbol(m.param)) + " " + label(m.value, 4) + " against " +
+                  escape(m.bound_word) + " " +
+                  (std::isfinite(m.bound) ? label(m.bound, 4) : std::string("(no refined crossing there)")) +
+                  " at its " + escape(symbol(m.other)) + " = " + label(m.at, 4);
+  if (std::isfinite(m.margin)) s += ", margin " + label(m.margin, 3) + (m.margin >= 1.0 ? " (meets it)" : " (falls short)");
+  return s;
+}
+
 std::string legend_line(double x, double y, const std::string& mark, const std::string& content) {
   std::string s = "<g class=\"legend-item\">";
   return s.append(mark).append(text(x + 24, y + 4, content, "start", "legend")).append("</g>");
 }
 
 }  // namespace
+
+std::vector<LookupMargin> lookup_margins(const ResultsData& data) {
+  std::vector<LookupMargin> out;
+  for (const LookupPanel& p : panels(data)) {
+    const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
+    for (const PanelActuator& m : panel_actuators(data, p, x_lo, x_hi)) out.push_back(margin_of(data, p, m));
+  }
+  return out;
+}
+
+std::string lookup_margin_text(const LookupMargin& margin) { return margin_text(margin); }
 
 std::string lookup_figure(const ResultsData& data, int figure_number) {
   std::string out = "<figure class=\"figure\" id=\"fig-lookup\">";
@@ -76,22 +147,22 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
   const double panel_w = 330, frame_w = 240, frame_h = 220, top = 40;
   const double width = std::max(620.0, panel_w * static_cast<double>(ps.size()) + 20), height = top + frame_h + 130;
   std::string body;
+  bool any_actuator = false;
   std::string caption = "<figcaption><b>Fig. ";
   caption.append(std::to_string(figure_number)).append(".</b> Lookup: ");
   for (std::size_t k = 0; k < ps.size(); ++k) {
     const LookupPanel& p = ps[k];
-    const std::string bound_word = symbol(p.param) + (data.requirements.at("requirements").contains(p.param) &&
-                                                              data.requirements.at("requirements").at(p.param).contains("max")
-                                                          ? "_max"
-                                                          : "_min");
+    const std::string bound_word = report::bound_word(data, p);
+    const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
+    const std::vector<PanelActuator> marks = panel_actuators(data, p, x_lo, x_hi);
     double lo = INFINITY, hi = -INFINITY;
     for (const LookupPoint& q : p.points)
       for (double v : {q.bound, q.lo, q.hi})
         if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    for (const PanelActuator& m : marks) lo = std::min(lo, m.value), hi = std::max(hi, m.value);
     if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
     if (hi - lo < 1e-9 * std::max(1.0, std::fabs(hi))) lo -= 0.5, hi += 0.5;
     const std::array<double, 2> y_range = nice_range(lo, hi, 5);
-    const double x_lo = p.points.empty() ? 0.0 : p.points.front().at, x_hi = p.points.empty() ? 1.0 : p.points.back().at;
     const Frame f = make_frame(80 + panel_w * static_cast<double>(k), top, frame_w, frame_h,
                                {x_lo, x_hi > x_lo ? x_hi : x_lo + 1.0}, y_range);
     std::vector<double> x_ticks;
@@ -132,6 +203,16 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
       if (std::isfinite(q.lo)) c.append("\" data-lo=\"").append(attr(q.lo)).append("\" data-hi=\"").append(attr(q.hi));
       g.append(c).append("\"/>");
     }
+    std::string margins;
+    for (const PanelActuator& mark : marks) {
+      const LookupMargin m = margin_of(data, p, mark);
+      std::string c = "<circle class=\"actuator-point\" data-label=\"";
+      c.append(escape(m.label)).append("\" data-at=\"").append(attr(m.at)).append("\" data-value=\"");
+      c.append(attr(m.value)).append("\" data-bound=\"").append(attr(m.bound)).append("\" data-margin=\"").append(attr(m.margin));
+      c.append("\" cx=\"").append(attr(f.x(m.at))).append("\" cy=\"").append(attr(f.y(m.value))).append("\" r=\"5\"/>");
+      g.append(c);
+      margins.append(margins.empty() ? "" : "; ").append(margin_text(m));
+    }
     body.append(g).append("</g>");
     if (k) caption.append("; ");
     caption.append(escape(bound_word)).append(" against ").append(escape(symbol(p.other))).append(" (round ");
@@ -139,6 +220,8 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
     int nowhere = 0;
     for (const LookupPoint& q : p.points) nowhere += q.status == "holds_nowhere";
     if (nowhere > 0) caption.append(", no ").append(escape(symbol(p.param))).append(" in range suffices at ").append(std::to_string(nowhere)).append(" of its grid values");
+    if (!margins.empty()) caption.append(" — the actuator, ").append(margins);
+    any_actuator = any_actuator || !marks.empty();
   }
   // Legend under the panels.
   const double ly = top + frame_h + 78;
@@ -149,9 +232,19 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
                           "95 % bootstrap interval"));
   body.append(legend_line(80, ly + 24, "<circle class=\"lookup-edge\" cx=\"89\" cy=\"" + attr(ly + 24) + "\" r=\"4\"/>",
                           "edge of the grid: no bound within the range"));
+  if (any_actuator) {
+    body.append(legend_line(80, ly + 48, "<circle class=\"actuator-point\" cx=\"89\" cy=\"" + attr(ly + 48) + "\" r=\"5\"/>",
+                            "the actuator: its own values of both parameters"));
+  }
   caption.append(". Each point is the refined crossing of one grid line of the round's frontier file, with its 95 % "
-                 "percentile-bootstrap interval as the band; the other two parameters are the round's fixed values.</figcaption>");
-  out.append(svg_element("lookup", "plot", width, height, body, "Bounds as functions of the other swept parameter"));
+                 "percentile-bootstrap interval as the band; the other two parameters are the round's fixed values.");
+  if (any_actuator) {
+    caption.append(" The orange point is the actuator's (a physical SEA's Eq. 6–9 equivalent); its margin is its value "
+                   "over the bound interpolated at its own value of the other parameter (≥ 1 meets it), which holds "
+                   "at the round's fixed values of the remaining two, not necessarily the actuator's.");
+  }
+  caption.append("</figcaption>");
+  out.append(svg_element("lookup", "plot", width, height + (any_actuator ? 24.0 : 0.0), body, "Bounds as functions of the other swept parameter"));
   return out.append(caption).append("</figure>");
 }
 

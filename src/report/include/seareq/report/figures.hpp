@@ -15,7 +15,10 @@
 //   lookup_figure        <svg id="lookup">: one <g class="panel" data-round data-param data-as-function-of> per lookup
 //                        round and per refined requirement, with one <circle class="lookup-point" data-at data-bound
 //                        data-lo data-hi> per refined crossing of the frontier file's lines along data-param, <circle
-//                        class="lookup-edge"> per edge, <polygon class="lookup-band"> (ci95) and <polyline class="lookup">.
+//                        class="lookup-edge"> per edge, <polygon class="lookup-band"> (ci95) and <polyline class="lookup">;
+//                        per actuator point of data.actuators within the panel's range <circle class="actuator-point"
+//                        data-label data-at data-value data-bound data-margin> (its margin to the interpolated bound,
+//                        ≥ 1 meets it; NaN where no refined crossing brackets it), stated in the caption too.
 //   trajectory_figure    <svg id="trajectories">: per shown sample one panel <g class="panel" data-role
 //                        data-t-end-ms> with <polyline class="trajectory ideal"> and <polyline class="trajectory
 //                        sea" data-omega-n-hz data-xi> per ωn; its time axis ends at the sample's stance time.
@@ -42,6 +45,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "seareq/report/results_dir.hpp"
 
@@ -51,6 +55,18 @@ std::string requirement_tables(const ResultsData& data);
 std::string studied_table(const ResultsData& data);  // a note instead when data.config is empty
 std::string heatmap_figure(const ResultsData& data, const RoundTable& round, int figure_number);
 std::string lookup_figure(const ResultsData& data, int figure_number);
+
+// The margins lookup_figure draws: per lookup panel and actuator point of data.actuators within its range, the
+// actuator's value of the bound's parameter over the bound interpolated at its own value of the other one
+// (`bound_word` "ωn_min": value/bound; "…_max": bound/value; ≥ 1 meets it; NaN where no refined crossing
+// brackets it). `seareq check --study` states them on check.html.
+struct LookupMargin {
+  std::string round, param, other, bound_word, label;
+  double at, value, bound, margin;
+};
+std::vector<LookupMargin> lookup_margins(const ResultsData& data);
+// One margin as a sentence (HTML-escaped): "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 …".
+std::string lookup_margin_text(const LookupMargin& margin);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);
 std::string frequency_figure(const ResultsData& data, int figure_number);

@@ -7,8 +7,10 @@ list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
 add_library(seareq_commands OBJECT ${app_sources})
 target_include_directories(seareq_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(seareq_commands PUBLIC seareq::report CLI11::CLI11)
-target_compile_definitions(seareq_commands PRIVATE SEAREQ_VERSION="${PROJECT_VERSION}"
-                                                   SEAREQ_GIT_REVISION="${seareq_git_revision}")  # set at the top
+# Only the two files that print them see the version and revision, so a new revision recompiles two files, not
+# every command.
+set_source_files_properties(cli.cpp cmd_run.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "SEAREQ_VERSION=\"${PROJECT_VERSION}\";SEAREQ_GIT_REVISION=\"${seareq_git_revision}\"")
 seareq_warnings(seareq_commands)
 
 add_executable(seareq main.cpp)

@@ -13,6 +13,7 @@
 #include "seareq/core/units.hpp"
 #include "seareq/io/config.hpp"
 #include "seareq/io/config_schema.hpp"
+#include "support/sanitized.hpp"
 
 namespace seareq::io {
 namespace {
@@ -96,7 +97,7 @@ TEST(ConfigGetSet, ReadsAndWritesByKeyPath) {
 
   set(c, "robot.links[0].mass_kg", 0.6);
   EXPECT_EQ(c.leg.chain.links[0].mass_kg, 0.6);
-  EXPECT_EQ(c.leg.chain.total_mass_kg, 3.0 + 0.6 + 0.5 + 0.5);  // the chain is rebuilt
+  EXPECT_EQ(c.leg.chain.total_mass_kg(), 3.0 + 0.6 + 0.5 + 0.5);  // the chain is rebuilt
   set(c, "sampling.method", std::string("lhs"));
   EXPECT_EQ(c.sampling.method, sampling::SamplingMethod::lhs);
   set(c, "robot.min_fold_deg", std::int64_t{12});  // a number key takes an integer
@@ -271,7 +272,10 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
   std::printf("ConfigProperty seed: %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
   int accepted = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  // Each config costs ~50 ms (~170 set() calls, each re-checking every key as a loaded file is checked): 200 in
+  // release, 40 under the sanitizers.
+  const int trials = test::case_count(200, 40);
+  for (int trial = 0; trial < trials; ++trial) {
     study::StudyConfig c = study::paper_study();
     for (const ConfigKey& key : config_keys()) {
       if (key.type == KeyType::table || key.type == KeyType::table_array || rng() % 3 == 0) continue;
@@ -308,7 +312,7 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
     }
     EXPECT_EQ(back.leg.posture.index(), c.leg.posture.index());
     EXPECT_EQ(leg::min_fold_rad_of(back.leg.posture), leg::min_fold_rad_of(c.leg.posture));
-    EXPECT_EQ(back.leg.chain.coupling, c.leg.chain.coupling);
+    EXPECT_EQ(back.leg.chain.three()->coupling, c.leg.chain.three()->coupling);
     EXPECT_EQ(back.output_dir, c.output_dir);
   }
   EXPECT_GT(accepted, 200 * 20);  // most draws are valid: the test explores the space, not the defaults

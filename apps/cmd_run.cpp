@@ -74,8 +74,12 @@ void setup_run(CLI::App& root) {
       if (!args->output_dir.empty()) config.output_dir = args->output_dir;
       if (!study::ranks::is_root()) return;
       transaction.emplace(config.output_dir, output->count() > 0 ? "-o" : "output.dir");
+      // The journal's key is the study without its output directory: the journal's place already ties it to the
+      // directory, and `-o out` and `-o ./out/` are one run.
+      study::StudyConfig study_alone = config;
+      study_alone.output_dir.clear();
       journal.emplace(io::Journal::path_for(transaction->dir()),
-                      io::journal_key(io::to_toml(config), SEAREQ_VERSION, SEAREQ_GIT_REVISION), args->resume);
+                      io::journal_key(io::to_toml(study_alone), SEAREQ_VERSION, SEAREQ_GIT_REVISION), args->resume);
     });
     const CancelOnSignal on_signal;
     study::RunOptions options;

@@ -11,7 +11,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
   clang libclang-rt-14-dev  # the fuzz preset: libFuzzer with ASan and UBSan (tests/fuzz)
   libmujoco-dev  # the dynamics oracle of tests/mujoco (a test dependency only)
-  libopenmpi-dev openmpi-bin  # SEAREQ_MPI: `mpirun -n K seareq run` (src/study/ranks_mpi.cpp)
+  libopenmpi-dev openmpi-bin  # SEAREQ_MPI: `mpirun -n K seareq run` (src/study/ranks.cpp)
   libsqlite3-dev  # the resume journal of `seareq run --resume` (src/io/journal.cpp)
 )
 missing=()

@@ -3,7 +3,8 @@
 # Usage: resume_test.sh SEAREQ EXAMPLES_DIR WORK_DIR CASE
 #   kill9    SIGKILL at random moments, each run resumed, until one finishes: the files are an uninterrupted run's
 #   signals  SIGINT and SIGTERM stop at a chunk (exit 130, 143) and say how to resume; the resume finishes the same
-#   refused  a resume with another config, or with no journal, exits 2, names the reason and writes nothing
+#   refused  a resume with another config, or with no journal, exits 2, names the reason and writes nothing; the
+#            same config with its directory spelled another way (-o ./out/) resumes
 set -uo pipefail
 seareq=$1 examples=$2 work=$3 case=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -94,6 +95,10 @@ refused)
   [ ! -s stdout.txt ] || fail "another config: printed on stdout"
   [ ! -e out ] || fail "another config: results were written"
   [ -e out.journal.sqlite ] || fail "another config: the refusal removed the journal"
+  # The same study with its directory spelled another way is the same run.
+  "$seareq" run "$config" --quiet --threads 1 -o ./out/ --resume >stdout.txt 2>stderr.txt ||
+    fail "the same config with -o ./out/: refused: $(cat stderr.txt)"
+  [ -d out ] || fail "the same config with -o ./out/: no results"
   ;;
 *) fail "unknown case $case" ;;
 esac

@@ -78,7 +78,13 @@ void set_up_together(const std::function<void()>& set_up) {
   if (worst == 0) return;
   // The lowest failing rank prints (rank 0 whenever it failed): size − rank is largest there.
   g_reporting_rank = ranks::size() - ranks::max(error ? ranks::size() - ranks::rank() : 0);
-  if (error && reports_errors()) std::rethrow_exception(error);
+  if (error && reports_errors()) {  // printed here, then ended as an error every rank agreed on (main)
+    try {
+      std::rethrow_exception(error);
+    } catch (...) {
+      exit_status_of_current_exception(true);
+    }
+  }
   throw ExitWith{error ? status : worst};
 }
 

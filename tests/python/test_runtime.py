@@ -46,13 +46,21 @@ def count_while(work):
     return during, elapsed
 
 
+def repeat_for(seconds, work):
+    start = time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        work()
+
+
 def test_run_and_trial_release_the_gil():
     baseline, spin_s = count_while(lambda: time.sleep(0.3))  # sleep releases the GIL: the free-running rate
     rate = baseline / spin_s
     during, elapsed = count_while(lambda: seareq.run(small_config(n=60)))
     assert during > 0.2 * rate * elapsed, (during, rate, elapsed)
     config = seareq.Config.default()
-    during, elapsed = count_while(lambda: [seareq.trial(config, **LEG_OK) for _ in range(10)])
+    # Ten trials take ~8 ms, too short for the spinning thread to be scheduled on a loaded machine: repeat them
+    # for a third of a second.
+    during, elapsed = count_while(lambda: repeat_for(0.3, lambda: seareq.trial(config, **LEG_OK)))
     assert during > 0.2 * rate * elapsed, (during, rate, elapsed)
     during, elapsed = count_while(lambda: seareq.check(PAPER_POINT, config=small_config(n=60)))
     assert during > 0.2 * rate * elapsed, (during, rate, elapsed)

@@ -453,6 +453,14 @@ void pool_rmse(const std::vector<double>& per_sample, const std::vector<int>& id
 
 namespace {
 
+// Grid point p of a round (x-major, as round-<name>.csv lists them): base with the two swept values set.
+PointValues swept_point(const RoundResult& round, PointValues base, std::size_t p) {
+  const std::size_t ny = round.y_values.size();
+  base[static_cast<int>(round.spec.x.param)] = round.x_values[p / ny];
+  base[static_cast<int>(round.spec.y.param)] = round.y_values[p % ny];
+  return base;
+}
+
 // The journal as one design point's inner run sees it: its stages ("slip+ideal_leg", "round I", …) under a name
 // of their own, so that a resume takes each leg's chunks back for that leg and never the study's or another
 // point's (the journal finds a chunk by stage name and index range alone).
@@ -503,9 +511,7 @@ void run_design_round(RoundResult& round, const StudyConfig& config, const Study
   round.design_points.resize(points);
   for (std::size_t p = 0; p < points; ++p) {
     PointValues& v = round.grid[p].values;
-    v = base;
-    v[static_cast<int>(round.spec.x.param)] = round.x_values[p / ny];
-    v[static_cast<int>(round.spec.y.param)] = round.y_values[p % ny];
+    v = swept_point(round, base, p);
     std::optional<PrefixedStore> journal;
     if (options.journal != nullptr)
       journal.emplace(*options.journal, "round " + round.spec.name + " leg " + std::to_string(p) + ": ");
@@ -635,9 +641,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     round.grid.resize(points);
     for (std::size_t p = 0; p < points; ++p) {
       auto& v = round.grid[p].values;
-      v = base;
-      v[static_cast<int>(round.spec.x.param)] = round.x_values[p / ny];
-      v[static_cast<int>(round.spec.y.param)] = round.y_values[p % ny];
+      v = swept_point(round, base, p);
       for (const FixedValue& f : round.spec.fixed) v[static_cast<int>(f.param)] = f.value.value;
       sea_params(v).validate("rounds." + spec.name);
     }

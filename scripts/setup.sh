@@ -13,6 +13,7 @@ packages=(
   libmujoco-dev  # the dynamics oracle of tests/mujoco (a test dependency only)
   libopenmpi-dev openmpi-bin  # SEAREQ_MPI: `mpirun -n K seareq run` (src/study/ranks.cpp)
   libsqlite3-dev  # the resume journal of `seareq run --resume` (src/io/journal.cpp)
+  sqlite3  # tests/apps/resume_test.sh and ranks_test.sh read the journal to kill a run at a chosen stage
 )
 missing=()
 for p in "${packages[@]}"; do

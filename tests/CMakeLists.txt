@@ -40,7 +40,7 @@ endif()
 # (CI runs as root) unless told. ranks_test.sh says what each case checks.
 if(SEAREQ_MPI)
   find_program(SEAREQ_MPIRUN NAMES mpirun mpiexec REQUIRED)
-  foreach(case files error dies resume alone)
+  foreach(case files error dies resume alone keys legs)
     add_test(NAME mpi.${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/ranks_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                      ${CMAKE_CURRENT_BINARY_DIR}/mpi-${case} ${case})
@@ -50,7 +50,7 @@ if(SEAREQ_MPI)
 endif()
 
 # seareq run --resume (issue 16 item 2): kills, signals and refusals; resume_test.sh says what each case checks.
-foreach(case kill9 signals refused)
+foreach(case kill9 signals refused keys legs)
   add_test(NAME resume.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                    ${CMAKE_CURRENT_BINARY_DIR}/resume-${case} ${case})

@@ -7,6 +7,10 @@
 #   dies     a rank killed mid-run: the run fails, says which rank, and leaves no results directory
 #   resume   the ranks of a 2-rank run killed (SIGKILL) mid-run; --resume with 3 ranks ends with the files of
 #            one uninterrupted process (the journal is rank 0's, the others get its chunks)
+#   keys     a study whose rounds sweep an actuator and a controller key (tests/data/runs/key-axis.toml) and
+#   legs     a leg-design study (tests/data/runs/leg-design.toml; its inner runs journal their stages as
+#            "round legs leg P: …"): with 2 ranks, and with 2 ranks killed (SIGKILL) mid-run and resumed with 2,
+#            every file is one process's
 #   alone    rank 0 alone fails mid-run (its journal outgrows a file-size limit) while rank 1 waits for the next
 #            chunk: the run ends promptly, with rank 0's message and a non-zero status, and writes nothing
 set -uo pipefail
@@ -104,6 +108,18 @@ SCRIPT
   grep -q "^seareq: rank 0 of 2: cannot write the journal" stderr.txt ||
     fail "a failure on rank 0 alone: no message names rank 0 and the journal: $(cat stderr.txt)"
   [ ! -e out ] || fail "a failure on rank 0 alone: $work/out was written"
+  ;;
+keys | legs)
+  small=$here/../data/runs/$([ $case = keys ] && echo key-axis || echo leg-design).toml
+  pattern=$([ $case = keys ] && echo 'round T frontier' || echo 'round legs leg 1: %')
+  "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>&1 || fail "run alone"
+  mv out alone
+  "${mpi[@]}" -n 2 "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>stderr.txt ||
+    fail "run with 2 ranks: $(cat stderr.txt)"
+  same_files alone out
+  kill_at_stage_and_resume "$pattern" "${mpi[@]}" -n 2 "$seareq" run "$small" --quiet --threads 1 -o out
+  same_files alone out
+  [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
   ;;
 *) fail "unknown case $case" ;;
 esac

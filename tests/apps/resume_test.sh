@@ -5,6 +5,11 @@
 #   signals  SIGINT and SIGTERM stop at a chunk (exit 130, 143) and say how to resume; the resume finishes the same
 #   refused  a resume with another config, or with no journal, exits 2, names the reason and writes nothing; the
 #            same config with its directory spelled another way (-o ./out/) resumes
+#   keys     a study whose rounds sweep an actuator and a controller key (tests/data/runs/key-axis.toml), killed
+#            after its first round, resumed: the files are an uninterrupted run's
+#   legs     a leg-design study (tests/data/runs/leg-design.toml) killed inside its design round, once the journal
+#            holds the inner runs of leg 1 (stages "round legs leg 1: …"), resumed: the files are an uninterrupted
+#            run's
 set -uo pipefail
 seareq=$1 examples=$2 work=$3 case=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -99,6 +104,20 @@ refused)
   "$seareq" run "$config" --quiet --threads 1 -o ./out/ --resume >stdout.txt 2>stderr.txt ||
     fail "the same config with -o ./out/: refused: $(cat stderr.txt)"
   [ -d out ] || fail "the same config with -o ./out/: no results"
+  ;;
+keys | legs)
+  small=$here/../data/runs/$([ $case = keys ] && echo key-axis || echo leg-design).toml
+  pattern=$([ $case = keys ] && echo 'round T frontier' || echo 'round legs leg 1: %')
+  "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>&1 || fail "the uninterrupted run"
+  mv out reference
+  kill_at_stage_and_resume "$pattern" "$seareq" run "$small" --quiet --threads 1 -o out
+  same_files reference out
+  [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
+  if [ $case = legs ]; then  # the design points' inner stages, each under its own leg's name
+    grep -q '^round legs leg 0: round I$' killed-stages.txt || fail "no inner round I of leg 0 in the journal: $(cat killed-stages.txt)"
+    grep -q '^round legs leg 1: ' killed-stages.txt || fail "no stage of leg 1 in the journal: $(cat killed-stages.txt)"
+    ! grep -q '^round legs leg 8: ' killed-stages.txt || fail "the kill came after the last leg: $(cat killed-stages.txt)"
+  fi
   ;;
 *) fail "unknown case $case" ;;
 esac

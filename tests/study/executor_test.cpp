@@ -1,37 +1,20 @@
 // The chunked executor's journal path (issue 16 item 2) at the study level: a study that takes some or all of
 // its chunks from a ChunkStore ends with the very result of a study that ran them, and a stop leaves only whole
-// chunks in the store. (Ranks: tests/mpi/ranks_test.sh; the SQLite store: tests/io/journal_test.cpp.)
+// chunks in the store. (Ranks: tests/apps/ranks_test.sh; the SQLite store: tests/io/journal_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstring>
-#include <map>
 
 #include "seareq/study/executor.hpp"
 #include "seareq/study/pipeline.hpp"
+#include "support/memory_store.hpp"
 #include "support/small_study.hpp"
 
 namespace seareq::study {
 namespace {
 
-// Chunks in memory; optionally raises a flag after its n-th put (a signal arriving mid-run).
-class MemoryStore : public ChunkStore {
- public:
-  std::optional<std::vector<double>> find(const std::string& stage, long begin, long end) override {
-    ++finds;
-    const auto it = chunks.find({stage, begin, end});
-    if (it == chunks.end()) return std::nullopt;
-    ++hits;
-    return it->second;
-  }
-  void put(const std::string& stage, long begin, long end, const std::vector<double>& data) override {
-    chunks[{stage, begin, end}] = data;
-    if (++puts == stop_after && stop != nullptr) stop->store(true);
-  }
-  std::map<std::tuple<std::string, long, long>, std::vector<double>> chunks;
-  long finds = 0, hits = 0, puts = 0, stop_after = -1;
-  std::atomic<bool>* stop = nullptr;
-};
+using test::MemoryStore;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

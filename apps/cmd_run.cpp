@@ -80,6 +80,10 @@ void setup_run(CLI::App& root) {
       study_alone.output_dir.clear();
       journal.emplace(io::Journal::path_for(transaction->dir()),
                       io::journal_key(io::to_toml(study_alone), SEAREQ_VERSION, SEAREQ_GIT_REVISION), args->resume);
+      if (journal->replaced_earlier())
+        std::cerr << "seareq: warning: removed " << journal->path().string()
+                  << ", the journal of an earlier stopped run on this results directory (--resume would have "
+                     "continued it)\n";
     });
     const CancelOnSignal on_signal;
     study::RunOptions options;
@@ -95,7 +99,12 @@ void setup_run(CLI::App& root) {
     const auto start = std::chrono::steady_clock::now();
     study::StudyResult result;
     try {
-      result = study::run_study(config, options);
+      try {
+        result = study::run_study(config, options);
+      } catch (const study::Cancelled&) {
+        share_received_signal();  // every rank stopped at the same chunk: all exit with the signal one received
+        throw;
+      }
       if (transaction)
         report::write_run_files(result, info, transaction->staging(), config.output_dir, throw_if_cancelled);
     } catch (const study::Cancelled&) {

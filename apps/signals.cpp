@@ -3,6 +3,7 @@
 #include <csignal>
 
 #include "seareq/study/pipeline.hpp"
+#include "seareq/study/ranks.hpp"
 
 namespace seareq::app {
 namespace {
@@ -35,6 +36,8 @@ CancelOnSignal::~CancelOnSignal() {
 
 const std::atomic<bool>& cancel_requested() { return g_cancel; }
 int received_signal() { return g_signal; }
+
+void share_received_signal() { g_signal = study::ranks::max(static_cast<int>(g_signal)); }
 
 void throw_if_cancelled() {
   if (g_cancel.load()) throw study::Cancelled();

@@ -21,6 +21,10 @@ class CancelOnSignal {
 const std::atomic<bool>& cancel_requested();
 // The signal that raised it (0 when none).
 int received_signal();
+// After every rank stopped at the same chunk (study::Cancelled from the executor), makes each report the same
+// signal: the largest any rank received (a SIGTERM sent to rank 0 alone stops the others, which received none,
+// and all exit 143). Call it on every rank.
+void share_received_signal();
 // Throws study::Cancelled when a signal arrived.
 void throw_if_cancelled();
 

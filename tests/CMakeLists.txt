@@ -11,6 +11,9 @@ seareq_tests(study    DEPS seareq::study)
 seareq_tests(io       DEPS seareq::io)
 seareq_tests(report   DEPS seareq::report)
 seareq_tests(apps     DEPS nlohmann_json::nlohmann_json)
+if(SEAREQ_MPI)  # launcher_cli_test.cpp: what a build with MPI says to processes MPI did not join
+  target_compile_definitions(seareq_apps_tests PRIVATE SEAREQ_TEST_MPI=1)
+endif()
 
 # No file a user reads names the private specification (README.md, docs/, examples/, apps/); the second test
 # runs the same check on a tree with a planted reference and must fail, so the check is known to bite.
@@ -40,7 +43,7 @@ endif()
 # (CI runs as root) unless told. ranks_test.sh says what each case checks.
 if(SEAREQ_MPI)
   find_program(SEAREQ_MPIRUN NAMES mpirun mpiexec REQUIRED)
-  foreach(case files error dies resume alone keys legs)
+  foreach(case files error dies resume alone keys legs signal)
     add_test(NAME mpi.${case}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/ranks_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                      ${CMAKE_CURRENT_BINARY_DIR}/mpi-${case} ${case})
@@ -50,7 +53,7 @@ if(SEAREQ_MPI)
 endif()
 
 # seareq run --resume (issue 16 item 2): kills, signals and refusals; resume_test.sh says what each case checks.
-foreach(case kill9 signals refused keys legs)
+foreach(case kill9 signals refused keys legs replaced)
   add_test(NAME resume.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                    ${CMAKE_CURRENT_BINARY_DIR}/resume-${case} ${case})

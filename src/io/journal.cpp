@@ -68,7 +68,10 @@ Journal::Journal(const fs::path& path, const std::string& key, bool resume) : pa
     throw InputError("--resume", quoted(path),
                      "the journal of a stopped run on this results directory; there is none (the run finished, or "
                      "never started: run without --resume)");
-  if (!resume) remove_files(path);
+  if (!resume) {
+    replaced_earlier_ = fs::exists(path, ec);
+    remove_files(path);
+  }
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
     const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);

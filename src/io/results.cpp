@@ -246,7 +246,7 @@ nlohmann::json frontier_json(const study::RoundResult& r, const StudyConfig& c) 
 // Issue 18: what a motor is chosen by, per SEA joint at the point that meets every requirement (envelope.hpp).
 // Absent (nullopt) when no round set a requirement: requirements.json then has no such key.
 std::optional<nlohmann::json> actuator_envelopes_json(const study::StudyResult& result) {
-  const std::optional<study::RequirementEnvelope> e = study::requirement_envelope(result);
+  const std::optional<study::RequirementEnvelope>& e = result.requirement_envelope;
   if (!e) return std::nullopt;
   nlohmann::json out = {{"at", values_json(e->at, result.config)}, {"round", e->round}, {"gaits", e->completed}};
   const int links = result.config.leg.chain.link_count();

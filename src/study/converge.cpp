@@ -24,6 +24,8 @@ ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<i
     std::array<double, 4> bound, half_width;
     double feasible;
   };
+  RunOptions replicate_options = options;
+  replicate_options.requirement_envelope = false;  // the bounds alone are compared
   std::vector<std::vector<Design>> designs;
   std::array<bool, 4> tracked{true, false, false, false};
   for (int n : sample_counts) {
@@ -32,7 +34,7 @@ ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<i
       StudyConfig c = config;
       c.sampling.n = n;
       c.sampling.seed = 1 + (config.sampling.seed - 1 + r) % 2147483646;
-      const StudyResult study = run_study(c, options);
+      const StudyResult study = run_study(c, replicate_options);
       Design d{};
       d.bound.fill(NAN);
       d.half_width.fill(NAN);

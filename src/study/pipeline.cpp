@@ -506,6 +506,7 @@ void run_design_round(RoundResult& round, const StudyConfig& config, const Study
   RunOptions inner = options;
   inner.samples = &study.samples;
   inner.progress = nullptr;
+  inner.requirement_envelope = false;
   const PointValues base = point_values(config, {});
   round.grid.resize(points);
   round.design_points.resize(points);
@@ -721,6 +722,13 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     result.timings.push_back(frontier_clock.stop(frontier_trials));
     if (options.progress && ranks::is_root()) options.progress("round " + spec.name + " frontier", 1, 1);
     result.rounds.push_back(std::move(round));
+  }
+
+  // The last stage: the actuators' envelope at the requirement point (detailed runs of the ok gaits).
+  if (options.requirement_envelope) {
+    StageClock envelope_clock("actuator envelope");
+    result.requirement_envelope = requirement_envelope(result, executor);
+    result.timings.push_back(envelope_clock.stop(result.requirement_envelope ? result.requirement_envelope->completed : 0));
   }
   return result;
 }

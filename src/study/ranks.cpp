@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #ifdef SEAREQ_HAVE_MPI
 #include <mpi.h>
@@ -35,7 +36,40 @@ void check(int code, const char* what) {
 }
 #endif
 
+// A launcher variable's whole-number value (-1 when absent or not a number).
+long launcher_value(const char* name) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) return -1;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' ? value : -1;
+}
+
 }  // namespace
+
+std::string launch_refusal() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
+    const long count = launcher_value(name);
+    if (count < 0) continue;
+    if (count <= 1 || g_size > 1) return "";
+    const std::string started =
+        "started as one of " + std::to_string(count) + " processes (" + name + "=" + std::to_string(count) + "), but ";
+#ifdef SEAREQ_HAVE_MPI
+    return started + "MPI did not join them (the launcher passed no PMI: with srun use --mpi=pmix or --mpi=pmi2), "
+                     "so each would run the whole study; start them with MPI, or start one process";
+#else
+    return started + "this seareq was built without MPI (SEAREQ_MPI=OFF), so each would run the whole study; start "
+                     "one process, or build with -DSEAREQ_MPI=ON";
+#endif
+  }
+  return "";
+}
+
+bool first_launched() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "SLURM_PROCID"})
+    if (const long r = launcher_value(name); r >= 0) return r == 0;
+  return true;
+}
 
 Session::Session([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 #ifdef SEAREQ_HAVE_MPI

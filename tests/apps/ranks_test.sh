@@ -3,7 +3,8 @@
 # on any machine. Usage: ranks_test.sh SEAREQ EXAMPLES_DIR WORK_DIR CASE
 #   files    run with 1, 2 (× 2 threads) and 3 ranks, check with 3 and converge with 2 give every result file
 #            byte for byte as one process
-#   error    a config error: every rank exits 2, the message is printed once, nothing is written
+#   error    a config error: every rank exits 2, the message is printed once, nothing is written; --help and
+#            --version are printed once
 #   dies     a rank killed mid-run: the run fails, says which rank, and leaves no results directory
 #   resume   the ranks of a 2-rank run killed (SIGKILL) mid-run; --resume with 3 ranks ends with the files of
 #            one uninterrupted process (the journal is rank 0's, the others get its chunks)
@@ -11,6 +12,8 @@
 #   legs     a leg-design study (tests/data/runs/leg-design.toml; its inner runs journal their stages as
 #            "round legs leg P: …"): with 2 ranks, and with 2 ranks killed (SIGKILL) mid-run and resumed with 2,
 #            every file is one process's
+#   signal   SIGTERM sent to rank 0 alone: every rank stops at the same chunk and exits 143 (the others received
+#            no signal), rank 0 alone says so; --resume then finishes with one process's files
 #   alone    rank 0 alone fails mid-run (its journal outgrows a file-size limit) while rank 1 waits for the next
 #            chunk: the run ends promptly, with rank 0's message and a non-zero status, and writes nothing
 set -uo pipefail
@@ -56,6 +59,11 @@ error)
   [ "$(grep -cF -- "$message" stderr.txt)" = 1 ] || fail "3 ranks: the message is not printed once: $(cat stderr.txt)"
   [ ! -s stdout.txt ] || fail "3 ranks: a bad config printed on stdout: $(cat stdout.txt)"
   [ ! -e out ] || fail "3 ranks: a bad config wrote $work/out"
+  for words in "--help" "run --help" "--version"; do
+    "${mpi[@]}" -n 3 "$seareq" $words >stdout.txt 2>stderr.txt || fail "3 ranks: $words exits non-zero"
+    "$seareq" $words >alone.txt
+    cmp -s alone.txt stdout.txt || fail "3 ranks: $words is not printed once as alone: $(cat stdout.txt)"
+  done
   ;;
 dies)
   # Rank 1 is killed (SIGKILL) two seconds in, while the fine round I keeps both ranks busy for longer.
@@ -120,6 +128,35 @@ keys | legs)
   kill_at_stage_and_resume "$pattern" "${mpi[@]}" -n 2 "$seareq" run "$small" --quiet --threads 1 -o out
   same_files alone out
   [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
+  ;;
+signal)
+  config=$examples/fine-round-I.toml
+  "$seareq" run "$config" --quiet --threads 1 -o out >/dev/null || fail "run alone"
+  mv out alone
+  # Each rank notes its seareq's pid and exit status; mpirun must not end the ranks when the first one exits.
+  cat > rank.sh <<SCRIPT
+#!/usr/bin/env bash
+"$seareq" run "$config" --quiet --threads 1 -o out &
+echo \$! > pid-\$OMPI_COMM_WORLD_RANK
+wait \$!
+status=\$?
+echo \$status > status-\$OMPI_COMM_WORLD_RANK
+exit \$status
+SCRIPT
+  chmod +x rank.sh
+  "${mpi[@]}" --mca orte_abort_on_non_zero_status 0 -n 2 ./rank.sh >stdout.txt 2>stderr.txt &
+  pid=$!
+  until_journal_holds out.journal.sqlite 'round I' $pid || fail "the run ended before round I was journalled"
+  kill -TERM "$(cat pid-0)"
+  wait $pid
+  for r in 0 1; do
+    [ "$(cat status-$r 2>/dev/null)" = 143 ] || fail "SIGTERM to rank 0: rank $r exits $(cat status-$r 2>/dev/null), not 143"
+  done
+  [ "$(grep -c 'stopped by SIGTERM' stderr.txt)" = 1 ] || fail "SIGTERM to rank 0: not said once: $(cat stderr.txt)"
+  [ ! -e out ] || fail "SIGTERM to rank 0: results were written"
+  "${mpi[@]}" -n 2 "$seareq" run "$config" --quiet --threads 1 -o out --resume >/dev/null 2>stderr.txt ||
+    fail "the resume: $(cat stderr.txt)"
+  same_files alone out
   ;;
 *) fail "unknown case $case" ;;
 esac

@@ -5,6 +5,7 @@
 #   signals  SIGINT and SIGTERM stop at a chunk (exit 130, 143) and say how to resume; the resume finishes the same
 #   refused  a resume with another config, or with no journal, exits 2, names the reason and writes nothing; the
 #            same config with its directory spelled another way (-o ./out/) resumes
+#   replaced a run without --resume over a killed run's journal starts over and warns in one line naming it
 #   keys     a study whose rounds sweep an actuator and a controller key (tests/data/runs/key-axis.toml), killed
 #            after its first round, resumed: the files are an uninterrupted run's
 #   legs     a leg-design study (tests/data/runs/leg-design.toml) killed inside its design round, once the journal
@@ -104,6 +105,23 @@ refused)
   "$seareq" run "$config" --quiet --threads 1 -o ./out/ --resume >stdout.txt 2>stderr.txt ||
     fail "the same config with -o ./out/: refused: $(cat stderr.txt)"
   [ -d out ] || fail "the same config with -o ./out/: no results"
+  ;;
+replaced)
+  small=$here/../data/runs/key-axis.toml
+  "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>stderr.txt || fail "the first run"
+  [ ! -s stderr.txt ] || fail "a run with no journal before it warns: $(cat stderr.txt)"
+  mv out reference
+  "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>&1 &
+  pid=$!
+  until_journal_holds out.journal.sqlite 'slip+ideal_leg' $pid || fail "the run ended before its journal held stage 2"
+  kill -9 $pid
+  wait $pid 2>/dev/null
+  "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>stderr.txt || fail "the run over the journal failed"
+  [ "$(wc -l < stderr.txt)" = 1 ] || fail "not one line: $(cat stderr.txt)"
+  grep -q "^seareq: warning: removed $work/out.journal.sqlite, .*--resume" stderr.txt ||
+    fail "the warning does not name the journal and --resume: $(cat stderr.txt)"
+  same_files reference out
+  [ ! -e out.journal.sqlite ] || fail "the finished run left its journal"
   ;;
 keys | legs)
   small=$here/../data/runs/$([ $case = keys ] && echo key-axis || echo leg-design).toml

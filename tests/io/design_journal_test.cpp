@@ -58,8 +58,9 @@ TEST(DesignJournal, EveryLegsInnerStagesAreStoredUnderItsOwnName) {
   for (const auto& [key, data] : store.chunks) {
     const std::string& stage = std::get<0>(key);
     if (stage.rfind(kLeg, 0) != 0) outer.insert(stage);
+    else EXPECT_EQ(stage.find("actuator envelope"), std::string::npos) << "a leg runs no envelope of its own";
   }
-  EXPECT_EQ(outer, (std::set<std::string>{"sample", "slip+ideal_leg", "round I", "round I frontier"}));
+  EXPECT_EQ(outer, (std::set<std::string>{"sample", "slip+ideal_leg", "round I", "round I frontier", "actuator envelope"}));
   for (int p = 0; p < 4; ++p) {
     const std::string prefix = kLeg + std::to_string(p) + ": ";
     ASSERT_EQ(store.chunks.count({prefix + "slip+ideal_leg", 0, 12}), 1u) << prefix;

@@ -7,6 +7,9 @@
 #include <tbb/global_control.h>
 
 #include "seareq/core/units.hpp"
+#include "seareq/study/executor.hpp"
+#include "seareq/study/pipeline.hpp"
+#include "support/memory_store.hpp"
 #include "support/small_study.hpp"
 
 namespace seareq::study {
@@ -15,7 +18,7 @@ namespace {
 TEST(RequirementEnvelope, IsCheckOfTheRequirementPointAndObeysTheSpring) {
   const StudyConfig config = test::small_paper_study(24, 3);
   const StudyResult result = run_study(config);
-  const std::optional<RequirementEnvelope> e = requirement_envelope(result);
+  const std::optional<RequirementEnvelope>& e = result.requirement_envelope;
   ASSERT_TRUE(e.has_value());
   const RoundResult* last = nullptr;
   for (const RoundResult& r : result.rounds)
@@ -47,13 +50,14 @@ TEST(RequirementEnvelope, DoesNotDependOnTheThreads) {
   const StudyConfig config = test::small_paper_study(16, 3);
   const StudyResult result = run_study(config);
   std::optional<RequirementEnvelope> one, two;
+  const TrialExecutor executor({});
   {
     tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
-    one = requirement_envelope(result);
+    one = requirement_envelope(result, executor);
   }
   {
     tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
-    two = requirement_envelope(result);
+    two = requirement_envelope(result, executor);
   }
   ASSERT_TRUE(one && two);
   for (int j = 0; j < 3; ++j) {
@@ -62,10 +66,36 @@ TEST(RequirementEnvelope, DoesNotDependOnTheThreads) {
   }
 }
 
+// The study's last stage, journalled as the others: a resume takes the gaits' runs back from the journal (and
+// runs nothing), and a run that does not ask for it has none.
+TEST(RequirementEnvelope, IsAJournalledStageOfTheStudy) {
+  const StudyConfig config = test::small_paper_study(24, 3);
+  test::MemoryStore store;
+  RunOptions options;
+  options.journal = &store;
+  const StudyResult first = run_study(config, options);
+  ASSERT_TRUE(first.requirement_envelope.has_value());
+  EXPECT_EQ(store.chunks.count({"actuator envelope", 0, static_cast<long>(first.ok_ids.size())}), 1u);
+  const long puts = store.puts;
+  const StudyResult again = run_study(config, options);
+  EXPECT_EQ(store.puts, puts) << "every chunk, the envelope's too, came from the journal";
+  ASSERT_TRUE(again.requirement_envelope.has_value());
+  for (int j = 0; j < 3; ++j) {
+    const sim::JointUsage &u = first.requirement_envelope->envelope.max[j], &v = again.requirement_envelope->envelope.max[j];
+    EXPECT_EQ(u.peak_motor_torque_nm, v.peak_motor_torque_nm);
+    EXPECT_EQ(u.rms_spring_torque_nm, v.rms_spring_torque_nm);
+    EXPECT_EQ(u.torque_speed_s, v.torque_speed_s);
+  }
+  EXPECT_EQ(first.requirement_envelope->completed, again.requirement_envelope->completed);
+  options.journal = nullptr;
+  options.requirement_envelope = false;
+  EXPECT_FALSE(run_study(config, options).requirement_envelope.has_value());
+}
+
 TEST(RequirementEnvelope, AbsentWithIdealActuatorsInTheRounds) {
   StudyConfig config = test::small_paper_study(8, 2);
   config.ideal_actuators_in_rounds = true;
-  EXPECT_FALSE(requirement_envelope(run_study(config)).has_value());
+  EXPECT_FALSE(run_study(config).requirement_envelope.has_value());
 }
 
 }  // namespace

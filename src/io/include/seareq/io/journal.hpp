@@ -40,6 +40,8 @@ class Journal final : public study::ChunkStore {
   void put(const std::string& stage, long begin, long end, const std::vector<double>& data) override;
 
   long chunks() const;  // stored chunks
+  // resume == false and an earlier run's journal was there: it was removed (the caller warns, naming path()).
+  bool replaced_earlier() const { return replaced_earlier_; }
   const std::filesystem::path& path() const { return path_; }
 
   // Closes and deletes the journal (the run's results are in place: nothing is left to resume).
@@ -49,6 +51,7 @@ class Journal final : public study::ChunkStore {
   void exec(const char* sql);
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
+  bool replaced_earlier_ = false;
 };
 
 // The key a run's journal is written for: the config's hash (as manifest.json's config_fnv1a64) and the build.

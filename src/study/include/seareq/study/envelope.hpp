@@ -4,6 +4,8 @@
 // each run (detailed, sim::run_actuated_leg) with the study's actuators ([actuator.*]) at the point that meets
 // every requirement: the requirement point of the last non-lookup round that set one, whose values already hold
 // the earlier rounds' requirements. A parametric SEA's motor torque is its spring torque (it has no motor).
+// run_study runs it as its last stage ("actuator envelope", split across ranks and journalled as the others) and
+// keeps it in StudyResult::requirement_envelope, which requirements.json is written from.
 
 #include <array>
 #include <cstdint>
@@ -11,9 +13,12 @@
 #include <optional>
 
 #include "seareq/study/check.hpp"
-#include "seareq/study/pipeline.hpp"
+#include "seareq/study/config.hpp"
 
 namespace seareq::study {
+
+struct StudyResult;
+class TrialExecutor;
 
 struct RequirementEnvelope {
   PointValues at{};                      // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s], the swept keys: the point run
@@ -33,7 +38,8 @@ std::uint64_t point_noise_key(const PointValues& values, int count);
 StudyConfig with_keys_at(const StudyConfig& config, const PointValues& values);
 
 // nullopt when no round set a requirement, no gait is ok, or the rounds run ideal actuators ([sea]
-// ideal_actuators). The same for any thread count (the runs are written by index, reduced in id order).
-std::optional<RequirementEnvelope> requirement_envelope(const StudyResult& result);
+// ideal_actuators). The gaits' runs go through the executor (every rank calls it, as a stage of run_study), so
+// the envelope is the same for any ranks and threads (written by index, reduced in id order).
+std::optional<RequirementEnvelope> requirement_envelope(const StudyResult& result, const TrialExecutor& executor);
 
 }  // namespace seareq::study

@@ -18,6 +18,7 @@
 
 #include "seareq/sampling/draw.hpp"
 #include "seareq/study/config.hpp"
+#include "seareq/study/envelope.hpp"
 #include "seareq/study/frontier.hpp"
 #include "seareq/study/requirements.hpp"
 
@@ -112,6 +113,9 @@ struct StudyResult {
   std::map<std::string, int> slip_counts, leg_counts;  // per status name
   int vaulting = 0;
   std::vector<int> ok_ids;  // the stage-3 ok samples, ascending: the order of every per-sample vector
+  // The actuators' envelope at the requirement point (envelope.hpp), the study's last stage; nullopt when it
+  // has none or RunOptions::requirement_envelope was off.
+  std::optional<RequirementEnvelope> requirement_envelope;
   std::vector<StageTiming> timings;
 };
 
@@ -128,6 +132,9 @@ struct RunOptions {
   // taken from it instead of being run. Under mpirun the trials are split across the ranks (ranks.hpp) and
   // every rank returns the whole result.
   class ChunkStore* journal = nullptr;
+  // Whether to run the last stage, the actuators' envelope at the requirement point (StudyResult::
+  // requirement_envelope): off where nobody reads it (a leg-design point's inner run, converge's replicates).
+  bool requirement_envelope = true;
 };
 
 // Thrown by run_study when RunOptions::cancel was raised.

@@ -5,6 +5,7 @@
 // MPI is initialised only when a launcher's environment says the process is one of several, so a plain run
 // never touches MPI (OpenMPI's singleton start refuses root, spawns helpers and costs a fraction of a second).
 
+#include <string>
 #include <vector>
 
 namespace seareq::study::ranks {
@@ -18,6 +19,19 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 };
+
+// When a launcher started this process as one of several but MPI did not make it one of several ranks (a build
+// without MPI, or srun without a PMI plugin), the one-line reason to refuse to run: each process would run the
+// whole study and fight the others for the results directory; "" otherwise. The launcher's count is read from
+// OMPI_COMM_WORLD_SIZE (OpenMPI's mpirun), else PMI_SIZE (MPICH's launchers, srun --mpi=pmi2), else
+// SLURM_STEP_NUM_TASKS (srun's job step; never SLURM_NTASKS, which a batch script's own shell has for the whole
+// allocation while it is one process), in that order: mpirun's ranks inside an allocation inherit the Slurm step
+// of mpirun's daemons, one task per node.
+std::string launch_refusal();
+
+// Whether this process is the first the launcher started (its rank variable is 0 or absent): the one of several
+// unjoined processes that prints launch_refusal().
+bool first_launched();
 
 int rank();  // 0 … size() − 1
 int size();  // 1 without MPI

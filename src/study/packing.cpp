@@ -31,23 +31,6 @@ void unpack_envelope(Unpacker& u, sim::JointEnvelope& e) {
   get_array(u, e.peak_power_w);
 }
 
-void pack_point(Packer& p, const LineEvaluation& e) {
-  p.put(e.value);
-  p.put(e.statistic_m);
-  p.put_vector(e.per_sample_rmse_m);
-  p.put_ints(e.failed_ids);
-  p.put_int(e.decided_by_failed);
-  p.put_int(e.on_grid);
-}
-void unpack_point(Unpacker& u, LineEvaluation& e) {
-  e.value = u.get();
-  e.statistic_m = u.get();
-  e.per_sample_rmse_m = u.get_vector();
-  e.failed_ids = u.get_ints();
-  e.decided_by_failed = u.get_int() != 0;
-  e.on_grid = u.get_int() != 0;
-}
-
 }  // namespace
 
 void pack_outcome(Packer& p, const SampleOutcome& o) {
@@ -122,28 +105,6 @@ void unpack_samples(Unpacker& u, sampling::SampleSet& s) {
   s.levels = u.get_ints();
   s.seed_out = static_cast<std::int32_t>(u.get_int());
   s.metrics.reset();
-}
-
-void pack_refined_line(Packer& p, const FrontierLine& line, long trials) {
-  p.put_int(static_cast<long>(line.status));
-  p.put_int(line.sign_changes);
-  p.put(line.crossing), p.put(line.grid_holding), p.put(line.grid_failing);
-  p.put_int(line.converged);
-  p.put_int(line.refine_evaluations);
-  p.put_int(trials);
-  p.put_int(static_cast<long>(line.points.size()));
-  for (const LineEvaluation& e : line.points) pack_point(p, e);
-}
-
-void unpack_refined_line(Unpacker& u, FrontierLine& line, long& trials) {
-  line.status = static_cast<LineStatus>(u.get_int());
-  line.sign_changes = u.get_int32();
-  line.crossing = u.get(), line.grid_holding = u.get(), line.grid_failing = u.get();
-  line.converged = u.get_int() != 0;
-  line.refine_evaluations = u.get_int32();
-  trials = u.get_int();
-  line.points.resize(static_cast<std::size_t>(u.get_int()));
-  for (LineEvaluation& e : line.points) unpack_point(u, e);
 }
 
 void pack_usage(Packer& p, const std::array<sim::JointUsage, 3>& usage) {

@@ -17,10 +17,6 @@ void unpack_outcome(Unpacker& u, SampleOutcome& o);
 void pack_samples(Packer& p, const sampling::SampleSet& s);  // stage 1's design (no metrics: the study has none)
 void unpack_samples(Unpacker& u, sampling::SampleSet& s);
 
-// What find_frontier sets on one line (bracket, refinement and its points) and the SEA trials it ran.
-void pack_refined_line(Packer& p, const FrontierLine& line, long trials);
-void unpack_refined_line(Unpacker& u, FrontierLine& line, long& trials);
-
 void pack_usage(Packer& p, const std::array<sim::JointUsage, 3>& usage);
 void unpack_usage(Unpacker& u, std::array<sim::JointUsage, 3>& usage);
 

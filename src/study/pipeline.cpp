@@ -238,17 +238,18 @@ std::vector<LineEvaluation> known_on(const EvaluationCache& cache, const RoundRe
   return out;
 }
 
-// Brackets every line on its grid points and refines its crossing by new SEA runs (lines split across the
-// ranks and threads by the executor; each line's runs are sequential, so the result does not depend on the
-// schedule). Returns the SEA trials run.
+// Brackets every line on its grid points and refines its crossing by new SEA runs. The lines are refined one
+// after the other, each point's samples split across the ranks and threads by the executor (a journal stage of
+// its own: "round NAME frontier line L point K"): a line's points depend on each other, and lines cost unlike
+// amounts (one to six points), so splitting by line left a rank idle while another refined its last lines.
+// Every rank follows every line, so the result does not depend on the schedule. Returns the SEA trials run.
 long find_frontier(RoundResult& round, const StudyConfig& config, const PointEvaluator& evaluate,
                    const EvaluationCache& cache, const TrialExecutor& executor) {
   const Statistic statistic = round.spec.criterion.statistic;
   const double threshold = round.requirement.threshold_m;
   round.frontier = grid_lines(round);
   std::vector<long> line_trials(round.frontier.size(), 0);
-  // Every rank brackets every line on its grid points (no SEA runs); only the lines that cross are refined, and
-  // those are what the executor shares out, so that each rank gets its share of the lines that cost.
+  // Every rank brackets every line on its grid points (no SEA runs); only the lines that cross are refined.
   std::vector<Bracket> brackets;
   std::vector<std::size_t> crossed;
   for (std::size_t l = 0; l < round.frontier.size(); ++l) {
@@ -291,7 +292,9 @@ long find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
     for (LineEvaluation& e : inside) line.points.push_back(std::move(e));
     std::vector<LineEvaluation> runs;
     const auto statistic_at = [&](double v) {
-      LineEvaluation e = evaluate(values_on(round, line, v), line_trials[l]);
+      const std::string stage = "round " + round.spec.name + " frontier line " + std::to_string(l) + " point " +
+                                std::to_string(runs.size());
+      LineEvaluation e = evaluate.across_ranks(values_on(round, line, v), executor, stage, line_trials[l]);
       e.value = v;
       e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
       runs.push_back(std::move(e));
@@ -305,10 +308,7 @@ long find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
     for (LineEvaluation& e : runs) line.points.push_back(std::move(e));
     sort_points(line);
   };
-  executor.run(
-      "round " + round.spec.name + " frontier", static_cast<long>(crossed.size()), kLineChunk, refine,
-      [&](long c, Packer& p) { pack_refined_line(p, round.frontier[crossed[c]], line_trials[crossed[c]]); },
-      [&](long c, Unpacker& u) { unpack_refined_line(u, round.frontier[crossed[c]], line_trials[crossed[c]]); });
+  for (std::size_t c = 0; c < crossed.size(); ++c) refine(static_cast<long>(c));
   return std::accumulate(line_trials.begin(), line_trials.end(), 0L);
 }
 

@@ -119,7 +119,7 @@ SCRIPT
   ;;
 keys | legs)
   small=$here/../data/runs/$([ $case = keys ] && echo key-axis || echo leg-design).toml
-  pattern=$([ $case = keys ] && echo 'round T frontier' || echo 'round legs leg 1: %')
+  pattern=$([ $case = keys ] && echo 'round T frontier%' || echo 'round legs leg 1: %')
   "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>&1 || fail "run alone"
   mv out alone
   "${mpi[@]}" -n 2 "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>stderr.txt ||

@@ -7,7 +7,7 @@
 #            same config with its directory spelled another way (-o ./out/) resumes
 #   replaced a run without --resume over a killed run's journal starts over and warns in one line naming it
 #   keys     a study whose rounds sweep an actuator and a controller key (tests/data/runs/key-axis.toml), killed
-#            after its first round, resumed: the files are an uninterrupted run's
+#            inside its first round's frontier, resumed: the files are an uninterrupted run's
 #   legs     a leg-design study (tests/data/runs/leg-design.toml) killed inside its design round, once the journal
 #            holds the inner runs of leg 1 (stages "round legs leg 1: …"), resumed: the files are an uninterrupted
 #            run's
@@ -125,7 +125,7 @@ replaced)
   ;;
 keys | legs)
   small=$here/../data/runs/$([ $case = keys ] && echo key-axis || echo leg-design).toml
-  pattern=$([ $case = keys ] && echo 'round T frontier' || echo 'round legs leg 1: %')
+  pattern=$([ $case = keys ] && echo 'round T frontier%' || echo 'round legs leg 1: %')
   "$seareq" run "$small" --quiet --threads 1 -o out >/dev/null 2>&1 || fail "the uninterrupted run"
   mv out reference
   kill_at_stage_and_resume "$pattern" "$seareq" run "$small" --quiet --threads 1 -o out

@@ -57,7 +57,7 @@ TEST(DesignJournal, EveryLegsInnerStagesAreStoredUnderItsOwnName) {
   std::set<std::string> outer;
   for (const auto& [key, data] : store.chunks) {
     const std::string& stage = std::get<0>(key);
-    if (stage.rfind(kLeg, 0) != 0) outer.insert(stage);
+    if (stage.rfind(kLeg, 0) != 0) outer.insert(stage.rfind("round I frontier line ", 0) == 0 ? "round I frontier" : stage);
     else EXPECT_EQ(stage.find("actuator envelope"), std::string::npos) << "a leg runs no envelope of its own";
   }
   EXPECT_EQ(outer, (std::set<std::string>{"sample", "slip+ideal_leg", "round I", "round I frontier", "actuator envelope"}));

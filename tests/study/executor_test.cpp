@@ -114,7 +114,7 @@ TEST(TrialExecutor, AStudyMissingSomeChunksRunsOnlyThoseAndEndsTheSame) {
 
 TEST(TrialExecutor, AStopLeavesWholeChunksThatAResumeCompletes) {
   const StudyResult plain = run_study(study());
-  for (long stop_after : {1, 5}) {  // after the design; after round I's frontier
+  for (long stop_after : {1, 5}) {  // after the design; after the fifth chunk (in round I)
     std::atomic<bool> stop{false};
     MemoryStore store;
     store.stop = &stop;

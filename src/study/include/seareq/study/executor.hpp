@@ -111,6 +111,5 @@ class TrialExecutor {
 
 inline constexpr long kTrialChunk = 1024;   // SEA trials per chunk
 inline constexpr long kSampleChunk = 256;   // samples per chunk of stages 2 and 3 (~24 kB packed each)
-inline constexpr long kLineChunk = 16;     // crossed frontier lines per chunk (each refined by several SEA points)
 
 }  // namespace seareq::study

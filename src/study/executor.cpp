@@ -38,6 +38,10 @@ bool TrialExecutor::cancelled() const {
   return options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed);
 }
 
+void TrialExecutor::report(const std::string& stage, long done, long total) const {
+  if (ranks::is_root() && options_.progress) options_.progress(stage, done, total);
+}
+
 void TrialExecutor::run(const std::string& stage, long n, long chunk, const std::function<void(long)>& run,
                         const std::function<void(long, Packer&)>& pack,
                         const std::function<void(long, Unpacker&)>& unpack) const {
@@ -60,7 +64,7 @@ void TrialExecutor::run(const std::string& stage, long n, long chunk, const std:
       if (stored) {
         unpack_share(stored->data(), stored->data() + stored->size(), begin, 1, end, unpack);
         ++reused_;
-        if (ranks::is_root() && options_.progress) options_.progress(stage, end, n);
+        report(stage, end, n);
         continue;
       }
     }
@@ -86,7 +90,7 @@ void TrialExecutor::run(const std::string& stage, long n, long chunk, const std:
       for (long k = begin; k < end; ++k) pack_record(k, ordered, pack);
       store->put(stage, begin, end, ordered.data());
     }
-    if (ranks::is_root() && options_.progress) options_.progress(stage, end, n);
+    report(stage, end, n);
   }
 }
 

@@ -264,6 +264,7 @@ long find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
       line.crossing = line.grid_holding = line.grid_failing = line.points[b.holding].value;
     if (line.refined()) crossed.push_back(l);
   }
+  const TrialExecutor points = executor.without_progress();  // progress by line, below
   const auto refine = [&](long index) {
     const std::size_t l = crossed[static_cast<std::size_t>(index)];
     FrontierLine& line = round.frontier[l];
@@ -294,7 +295,7 @@ long find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
     const auto statistic_at = [&](double v) {
       const std::string stage = "round " + round.spec.name + " frontier line " + std::to_string(l) + " point " +
                                 std::to_string(runs.size());
-      LineEvaluation e = evaluate.across_ranks(values_on(round, line, v), executor, stage, line_trials[l]);
+      LineEvaluation e = evaluate.across_ranks(values_on(round, line, v), points, stage, line_trials[l]);
       e.value = v;
       e.statistic_m = statistic_of(statistic, e.per_sample_rmse_m);
       runs.push_back(std::move(e));
@@ -308,7 +309,10 @@ long find_frontier(RoundResult& round, const StudyConfig& config, const PointEva
     for (LineEvaluation& e : runs) line.points.push_back(std::move(e));
     sort_points(line);
   };
-  for (std::size_t c = 0; c < crossed.size(); ++c) refine(static_cast<long>(c));
+  for (std::size_t c = 0; c < crossed.size(); ++c) {
+    refine(static_cast<long>(c));
+    executor.report("round " + round.spec.name + " frontier", static_cast<long>(c + 1), static_cast<long>(crossed.size()));
+  }
   return std::accumulate(line_trials.begin(), line_trials.end(), 0L);
 }
 

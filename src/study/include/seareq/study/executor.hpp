@@ -103,6 +103,16 @@ class TrialExecutor {
   // Chunks taken from the store (a resume's reuse).
   long reused_chunks() const { return reused_; }
 
+  // The same executor without its progress callback, for stages whose caller reports progress in its own
+  // units (report): a frontier's points, counted by line.
+  TrialExecutor without_progress() const {
+    Options quiet = options_;
+    quiet.progress = nullptr;
+    return TrialExecutor(std::move(quiet));
+  }
+  // The progress callback (rank 0 only), for such a stage.
+  void report(const std::string& stage, long done, long total) const;
+
  private:
   bool cancelled() const;
   Options options_;

@@ -21,6 +21,9 @@ resume=()
 [ -e "${out}.journal.sqlite" ] && resume=(--resume)
 # srun starts the ranks (seareq is built with SEAREQ_MPI against the cluster's MPI); `mpirun -n 4` in a
 # salloc shell does the same. --threads 0 would take all the cores oneTBB sees; the allocation's are exact.
+# srun must hand the ranks an MPI process manager (PMIx or PMI-2: add --mpi=pmix where the cluster's default is
+# none): without one, every task is refused at once (exit 2, "MPI did not join them") instead of each running
+# the whole study.
 srun --cpu-bind=none seareq run "$config" -o "$out" --threads "${SLURM_CPUS_PER_TASK}" "${resume[@]}" &
 pid=$!
 trap 'kill -TERM $pid' TERM  # --signal's SIGTERM to srun, which passes it to every rank

@@ -241,7 +241,8 @@ std::vector<LineEvaluation> known_on(const EvaluationCache& cache, const RoundRe
 // Brackets every line on its grid points and refines its crossing by new SEA runs. The lines are refined one
 // after the other, each point's samples split across the ranks and threads by the executor (a journal stage of
 // its own: "round NAME frontier line L point K"): a line's points depend on each other, and lines cost unlike
-// amounts (one to six points), so splitting by line left a rank idle while another refined its last lines.
+// amounts (three to eight points in bench/mpi_speedup.toml), so splitting by line left a rank idle while
+// another refined its last lines.
 // Every rank follows every line, so the result does not depend on the schedule. Returns the SEA trials run.
 long find_frontier(RoundResult& round, const StudyConfig& config, const PointEvaluator& evaluate,
                    const EvaluationCache& cache, const TrialExecutor& executor) {

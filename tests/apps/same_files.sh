@@ -18,6 +18,7 @@ same_files() {
 # only (mode=ro: never created by the poll).
 until_journal_holds() {
   local journal=$1 pattern=$2 pid=$3 count
+  command -v sqlite3 >/dev/null || { fail "no sqlite3 shell to read the journal (scripts/setup.sh installs it)"; return 1; }
   for _ in $(seq 3000); do
     kill -0 "$pid" 2>/dev/null || return 1
     if [ -e "$journal" ]; then

@@ -64,12 +64,12 @@ void setup_check(CLI::App& root) {
     if (study::ranks::is_root()) {
       io::write_check(result, actuators, study, args->output_dir);
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
-      if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators);
+      if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators, result.links);
       report::write_check_page(result, actuators, study, sources, args->output_dir);
     }
     for (int j = 0; j < 3; ++j) {
       const sim::JointActuator& a = actuators.joints[j];
-      if (a.model != sim::ActuatorModel::physical) continue;
+      if (a.model != sim::ActuatorModel::physical || !sim::has_joint(result.links, j)) continue;  // two links: no ankle
       const actuator::Equivalent eq = actuator::equivalent_parametric(a.physical);
       out() << sim::kJointNames[j] << ": physical SEA, Eqs. 6-9 give omega_n "
             << format_number(eq.params.omega_n_rad_s / (2.0 * std::numbers::pi)) << " Hz, xi "

@@ -91,7 +91,7 @@ std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const s
         const TemporaryDirectory dir;
         io::write_check(result, actuators, requirements, dir.path());
         report::CheckSources sources{is_text ? "(text)" : actuator, "", {}};
-        if (study_dir) sources.lookup_margins = report::study_lookup_margins(*study_dir, actuators);
+        if (study_dir) sources.lookup_margins = report::study_lookup_margins(*study_dir, actuators, result.links);
         report::write_check_page(result, actuators, requirements, sources, dir.path());
         out->json_text = read_all(dir.path() / "check.json");
         out->csv_text = read_all(dir.path() / "check.csv");

@@ -33,9 +33,10 @@ nlohmann::json limits_json(const actuator::ActuatorLimits& l) {
 
 }  // namespace
 
-nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::json& requirements) {
+nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::json& requirements, int links) {
   nlohmann::json out = nlohmann::json::object();
   for (int j = 0; j < 3; ++j) {
+    if (!sim::has_joint(links, j)) continue;  // a two-link leg's ankle: no SEA there
     const auto point = parametric_point(actuators.joints[j]);
     if (!point) continue;
     const nlohmann::json values = point_json(*point);
@@ -102,9 +103,10 @@ StudyRequirements read_study_requirements(const std::filesystem::path& dir) {
   return out;
 }
 
-nlohmann::json actuators_json(const sim::ActuatorSet& actuators) {
+nlohmann::json actuators_json(const sim::ActuatorSet& actuators, int links) {
   nlohmann::json out = nlohmann::json::object();
   for (int j = 0; j < 3; ++j) {
+    if (!sim::has_joint(links, j)) continue;  // a two-link leg has no ankle for an [all] table to stand for
     const sim::JointActuator& a = actuators.joints[j];
     nlohmann::json aj = {{"model", std::string(sim::to_string(a.model))}};
     if (a.model == sim::ActuatorModel::parametric) {
@@ -135,7 +137,8 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
                  const std::optional<StudyRequirements>& study, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   nlohmann::json j;
-  j["actuators"] = actuators_json(actuators);
+  const int links = result.links;
+  j["actuators"] = actuators_json(actuators, links);
   j["threshold_m"] = result.threshold_m;
   j["threshold_source"] = result.threshold_source;
   j["pooled_rmse_m"] = result.pooled_rmse_m;
@@ -145,13 +148,14 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
   j["verdict"] = study::check_verdict(result);
   j["gaits"] = {{"checked", result.n_gaits}, {"pass", result.n_pass}, {"fail", result.n_gaits - result.n_pass}};
   j["reasons"] = result.reason_counts;
-  if (study) j["margins"] = check_margins(actuators, study->requirements);
+  if (study) j["margins"] = check_margins(actuators, study->requirements, links);
   nlohmann::json rows = nlohmann::json::array();
   for (const study::GaitCheck& g : result.gaits) {
     nlohmann::json row = {{"id", g.id},         {"status", std::string(sim::to_string(g.status))},
                           {"rmse_m", g.rmse_m}, {"pass", g.pass},
                           {"reason", g.reason}, {"stance_time_s", g.stance_time_s}};
     for (int k = 0; k < 3; ++k) {
+      if (!sim::has_joint(links, k)) continue;
       const auto values = usage_values(g.usage[k]);
       for (int c = 0; c < kUsageCount; ++c) row[std::string(sim::kJointNames[k])][kUsageColumns[c]] = values[c];
     }
@@ -161,7 +165,7 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
   // The envelope a motor is chosen by, per SEA joint over the gaits whose run completed.
   const study::ActuatorEnvelope env = study::actuator_envelope(result.gaits);
   for (int k = 0; k < 3; ++k) {
-    if (actuators.joints[k].model == sim::ActuatorModel::ideal) continue;
+    if (actuators.joints[k].model == sim::ActuatorModel::ideal || !sim::has_joint(links, k)) continue;
     nlohmann::json e;
     const auto values = usage_values(env.max[k]);
     for (int c = 0; c < kUsageCount; ++c) e[kUsageColumns[c]] = values[c];
@@ -179,8 +183,9 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
   for (const study::GaitCheck& g : result.gaits) {
     csv << g.id << ',' << sim::to_string(g.status) << ',' << format_number(g.rmse_m) << ','
         << (g.pass ? "true" : "false") << ',' << g.reason << ',' << format_number(g.stance_time_s);
+    // A joint the leg does not have (a two-link leg's ankle): empty cells, as samples.csv leaves them.
     for (int k = 0; k < 3; ++k)
-      for (double v : usage_values(g.usage[k])) csv << ',' << format_number(v);
+      for (double v : usage_values(g.usage[k])) csv << ',' << (sim::has_joint(links, k) ? format_number(v) : "");
     csv << '\n';
   }
   if (!json || !csv) throw InputError("-o", dir.string(), "a writable directory");

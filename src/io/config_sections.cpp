@@ -36,7 +36,8 @@ Setting `mass_model`, `length_m` or `mass_kg` derives `com_offset_m` and `inerti
 unless they are given. **Two links** are a two-segment leg (most quadrupeds): joints knee and hip, the knee the
 only SEA, no redundancy and so no posture rule (`posture` and `ankle_knee_ratio` are then errors); `knee` picks
 the knee's side of the paw→hip line and `min_fold_deg` its fold margin (docs/method.md §4). Result files keep
-their ankle columns, empty for such a leg, and leave the ankle out of the JSON files.)",
+their ankle columns, empty for such a leg (`seareq run`'s CSVs and `seareq check`'s check.csv), and leave the ankle
+out of the JSON files, the pages and the terminal.)",
        ""},
       {"controller", "[controller] — impedance control (paper Eq. 3) and its sampling", "",
        R"(`rate_hz = 0` (the default) runs the controller in continuous time on the true state, as the paper does;

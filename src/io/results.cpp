@@ -418,12 +418,14 @@ void write_design_csv(std::ostream& out, const study::RoundResult& round, const 
   for (std::string_view j : sim::kJointNames) out << ",peak_speed_" << j << "_rad_s";
   out << ",repeat_param,repeat_bound,repeat_status\n";
   const int columns = study::param_count(config);
+  const int links = config.leg.chain.link_count();  // a design round sweeps lengths and masses, never the count
   for (std::size_t p = 0; p < round.grid.size(); ++p) {
     const study::DesignPoint& d = round.design_points[p];
     for (int k = 0; k < columns; ++k) out << num(round.grid[p].values[static_cast<std::size_t>(k)]) << ',';
     out << d.n_slip_ok << ',' << d.n_ok << ',' << num(d.reachable_fraction);
-    for (int j = 0; j < 3; ++j) out << ',' << (d.n_ok > 0 ? num(d.envelopes.max.peak_torque_nm[j]) : "");
-    for (int j = 0; j < 3; ++j) out << ',' << (d.n_ok > 0 ? num(d.envelopes.max.peak_speed_rad_s[j]) : "");
+    const auto cell = [&](double v, int j) { return d.n_ok > 0 && sim::has_joint(links, j) ? num(v) : std::string(); };
+    for (int j = 0; j < 3; ++j) out << ',' << cell(d.envelopes.max.peak_torque_nm[j], j);
+    for (int j = 0; j < 3; ++j) out << ',' << cell(d.envelopes.max.peak_speed_rad_s[j], j);
     out << ',' << d.repeat_param << ',' << (std::isnan(d.repeat_bound) ? "" : num(d.repeat_bound)) << ','
         << d.repeat_status << '\n';
   }

@@ -55,8 +55,11 @@ TorqueSpectrum torque_spectrum(const study::StudyResult& result) {
     const double f = kSpectrumLowHz * std::pow(kSpectrumHighHz / kSpectrumLowHz, static_cast<double>(j) / (kSpectrumFrequencies - 1));
     if (f <= f_max_hz) out.f_hz.push_back(f);
   }
-  // Per joint (knee index 1, ankle index 0 of sim::kJointNames): every sample's spectrum, then the quantiles.
+  // Per joint (knee index 1, ankle index 0 of sim::kJointNames): every sample's spectrum, then the quantiles. A
+  // two-link leg has no ankle: its bands stay empty.
+  const bool ankle = sim::has_joint(result.config.leg.chain.link_count(), 0);
   for (const auto& [joint, bands] : {std::pair{1, &out.knee}, std::pair{0, &out.ankle}}) {
+    if (joint == 0 && !ankle) continue;
     std::vector<std::vector<double>> per_sample;
     for (const study::SampleOutcome* o : ok) {
       std::vector<double> tau_nm;
@@ -75,10 +78,11 @@ TorqueSpectrum torque_spectrum(const study::StudyResult& result) {
 
 void write_spectrum_csv(std::ostream& out, const TorqueSpectrum& spectrum) {
   out << "frequency_hz,knee_median_nm,knee_p95_nm,ankle_median_nm,ankle_p95_nm\n";
+  const bool ankle = !spectrum.ankle[0].empty();  // a two-link leg's ankle: empty cells, as samples.csv has
   for (std::size_t j = 0; j < spectrum.f_hz.size(); ++j)
     out << format_number(spectrum.f_hz[j]) << ',' << format_number(spectrum.knee[0][j]) << ','
-        << format_number(spectrum.knee[1][j]) << ',' << format_number(spectrum.ankle[0][j]) << ','
-        << format_number(spectrum.ankle[1][j]) << '\n';
+        << format_number(spectrum.knee[1][j]) << ',' << (ankle ? format_number(spectrum.ankle[0][j]) : "") << ','
+        << (ankle ? format_number(spectrum.ankle[1][j]) : "") << '\n';
 }
 
 }  // namespace seareq::io

@@ -40,11 +40,13 @@ std::string limits_text(const actuator::ActuatorLimits& l) {
   return s.empty() ? "none" : s;
 }
 
-std::string actuator_table(const sim::ActuatorSet& actuators) {
+// Every table lists only the joints the leg has (a two-link leg: knee and hip, sim::has_joint).
+std::string actuator_table(const sim::ActuatorSet& actuators, int links) {
   std::string s = "<table id=\"actuator-table\" class=\"data\"><caption>Table 1. The actuators checked (joint side of "
                   "the gearbox).</caption><thead><tr>" + th("Joint") + th("Model") + th("Parameters") +
                   th("Limits") + "</tr></thead><tbody>";
   for (int j = 0; j < 3; ++j) {
+    if (!sim::has_joint(links, j)) continue;
     const sim::JointActuator& a = actuators.joints[j];
     std::string params;
     if (a.model == sim::ActuatorModel::parametric) {
@@ -112,7 +114,7 @@ std::string limit_table(const study::CheckResult& r, const sim::ActuatorSet& act
                   th("Gaits where it acted") + "</tr></thead><tbody>";
   for (int j = 0; j < 3; ++j) {
     const sim::JointActuator& a = actuators.joints[j];
-    if (a.model == sim::ActuatorModel::ideal) continue;
+    if (a.model == sim::ActuatorModel::ideal || !sim::has_joint(r.links, j)) continue;
     const actuator::ActuatorLimits& l = a.limits();
     int at_peak = 0, on_line = 0, over_travel = 0;
     for (const study::GaitCheck& g : r.gaits) {
@@ -155,12 +157,13 @@ std::string lookup_list(const std::vector<LookupMargin>& margins) {
   return s + "</ul>";
 }
 
-std::string margin_section(const sim::ActuatorSet& actuators, const std::optional<io::StudyRequirements>& study) {
+std::string margin_section(const sim::ActuatorSet& actuators, const std::optional<io::StudyRequirements>& study,
+                           int links) {
   if (!study) {
     return "<p id=\"no-margin\">No study was given: <code>seareq check … --study DIR</code> with the results of a "
            "finished <code>seareq run</code> adds the margins of each SEA's (ωn, ξ, Ks, ρ) to its requirements.</p>";
   }
-  const nlohmann::json margins = io::check_margins(actuators, study->requirements);
+  const nlohmann::json margins = io::check_margins(actuators, study->requirements, links);
   std::string s = "<table id=\"margin-table\" class=\"data\"><caption>Table 4. Each SEA's point (a physical SEA's "
                   "Eq. 6–9 equivalent) against the study's requirements: a margin ≥ 1 meets it.</caption><thead><tr>" +
                   th("Joint") + th("Parameter") + th("Actuator") + th("Required") + th("Margin") + th("Meets") +
@@ -226,7 +229,7 @@ std::string gait_table(const study::CheckResult& r, const sim::ActuatorSet& actu
                   "column).</caption><thead><tr>" + th("Gait") + th("Status") + th("RMSE [mm]") + th("Pass") +
                   th("Reason");
   for (int j = 0; j < 3; ++j) {
-    if (actuators.joints[j].model == sim::ActuatorModel::ideal) continue;
+    if (actuators.joints[j].model == sim::ActuatorModel::ideal || !sim::has_joint(r.links, j)) continue;
     const std::string n(sim::kJointNames[j]);
     s += th(n + " peak motor torque [N·m]") + th(n + " peak motor speed [rad/s]") + th(n + " peak deflection [rad]");
   }
@@ -237,7 +240,7 @@ std::string gait_table(const study::CheckResult& r, const sim::ActuatorSet& actu
          td(std::string(sim::to_string(g.status))) + td(number(g.rmse_m * 1e3)) + td(g.pass ? "yes" : "no") +
          td(g.reason.empty() ? "–" : escape(g.reason));
     for (int j = 0; j < 3; ++j) {
-      if (actuators.joints[j].model == sim::ActuatorModel::ideal) continue;
+      if (actuators.joints[j].model == sim::ActuatorModel::ideal || !sim::has_joint(r.links, j)) continue;
       s += td(number(g.usage[j].peak_motor_torque_nm)) + td(number(g.usage[j].peak_motor_speed_rad_s)) +
            td(number(g.usage[j].peak_deflection_rad));
     }
@@ -248,10 +251,11 @@ std::string gait_table(const study::CheckResult& r, const sim::ActuatorSet& actu
 
 }  // namespace
 
-std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators) {
+std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators,
+                                               int links) {
   try {
     ResultsData data = read_results_dir(study_dir);
-    data.actuators = actuator_points(actuators, "");
+    data.actuators = actuator_points(actuators, "", links);
     return lookup_margins(data);
   } catch (const InputError&) {
     return {};
@@ -271,12 +275,12 @@ std::string check_html(const study::CheckResult& result, const sim::ActuatorSet&
           escape(study::check_verdict(result)) + "</p>";
   html += "<p id=\"threshold\">Threshold " + number(result.threshold_m * 1e3) + " mm: " +
           escape(result.threshold_source) + ".</p>";
-  html += "<section id=\"actuators-section\"><h2>1 The actuators</h2>" + actuator_table(actuators) + "</section>";
+  html += "<section id=\"actuators-section\"><h2>1 The actuators</h2>" + actuator_table(actuators, result.links) + "</section>";
   html += "<section id=\"reasons-section\"><h2>2 Why gaits fail</h2>" + reason_table(result) + "</section>";
   html += "<section id=\"limits-section\"><h2>3 What limits it: saturation, speed, travel</h2>" +
           limit_table(result, actuators) + "</section>";
   html += "<section id=\"margin-section\"><h2>4 Margin to the study's requirement</h2>" +
-          margin_section(actuators, study) + lookup_list(sources.lookup_margins) + "</section>";
+          margin_section(actuators, study, result.links) + lookup_list(sources.lookup_margins) + "</section>";
   html += "<section id=\"gaits-section\"><h2>5 Gait by gait</h2>" + rmse_figure(result) +
           gait_table(result, actuators) + "</section></body></html>\n";
   return html;

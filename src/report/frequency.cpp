@@ -5,6 +5,7 @@
 #include <complex>
 #include <map>
 #include <set>
+#include <string_view>
 
 #include "seareq/report/figures.hpp"
 #include "seareq/report/svg.hpp"
@@ -63,15 +64,16 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
   // The spectra as the run computed them from the full-rate ideal torques (spectrum.csv, io/spectrum.hpp).
   std::vector<double> f_log_valid;
   std::map<std::string, std::array<std::vector<double>, 2>> bands;  // joint → {median, p95}
+  // A two-link leg has no ankle (requirements.json's joint_envelopes leave it out): no ankle spectrum drawn.
+  const bool has_ankle = !data.requirements.contains("joint_envelopes") ||
+                         data.requirements.at("joint_envelopes").contains("ankle");
   double a_max = 1e-6;
   if (data.spectrum) {
     const CsvTable& sp = *data.spectrum;
     for (std::size_t r = 0; r < sp.rows.size(); ++r) {
       f_log_valid.push_back(std::log10(sp.number(r, sp.column("frequency_hz"))));
       for (const char* joint : {"knee", "ankle"}) {
-        // A two-link leg has no ankle (requirements.json's joint_envelopes leave it out): no spectrum drawn.
-        if (data.requirements.contains("joint_envelopes") && !data.requirements.at("joint_envelopes").contains(joint))
-          continue;
+        if (std::string_view(joint) == "ankle" && !has_ankle) continue;
         for (int q = 0; q < 2; ++q) {
           const double a = sp.number(r, sp.column(std::string(joint).append(q ? "_p95_nm" : "_median_nm")));
           bands[joint][static_cast<std::size_t>(q)].push_back(a);
@@ -147,7 +149,7 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
   if (has_bandwidth) body.append(legend_entry(lx, 80, "bandwidth", bw));
   body.append(legend_entry(lx, 300, "spectrum knee median", "knee, median"));
   body.append(legend_entry(lx, 320, "spectrum knee p95", "knee, 95th pct."));
-  if (!data.spectrum || bands.contains("ankle")) {
+  if (has_ankle) {
     body.append(legend_entry(lx, 340, "spectrum ankle median", "ankle, median"));
     body.append(legend_entry(lx, 360, "spectrum ankle p95", "ankle, 95th pct."));
   }
@@ -162,7 +164,8 @@ std::string frequency_figure(const ResultsData& data, int figure_number) {
                    "joints.csv).</figcaption>");
     return out.append(caption).append("</figure>");
   }
-  caption.append("Bottom: amplitude spectra of the ideal knee and ankle torques over the stance of the ");
+  caption.append(has_ankle ? "Bottom: amplitude spectra of the ideal knee and ankle torques over the stance of the "
+                            : "Bottom: amplitude spectra of the ideal knee torque over the stance of the ");
   caption.append(std::to_string(samples)).append(" samples that completed it (each at its full-rate output instants, "
                  "mean removed, Hann-windowed; spectrum.csv), median and 95th percentile over samples at each "
                  "frequency, up to ");

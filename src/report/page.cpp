@@ -90,10 +90,11 @@ std::string report_html(const ResultsData& data) {
   return html;
 }
 
-std::vector<ActuatorPoint> actuator_points(const sim::ActuatorSet& actuators, const std::string& source) {
+std::vector<ActuatorPoint> actuator_points(const sim::ActuatorSet& actuators, const std::string& source, int links) {
   std::vector<ActuatorPoint> points;
   std::vector<std::string> joints;
   for (int j = 0; j < 3; ++j) {
+    if (!sim::has_joint(links, j)) continue;  // a two-link leg's ankle: no actuator there to mark
     const sim::JointActuator& a = actuators.joints[j];
     actuator::SeaParams p{};
     if (a.model == sim::ActuatorModel::parametric) p = a.parametric.sea;
@@ -118,12 +119,13 @@ std::filesystem::path write_report(const std::filesystem::path& dir, const std::
   try {
     ResultsData data = read_results_dir(dir);
     data.config = load_studied_config(dir);
+    const int links = data.config ? data.config->leg.chain.link_count() : 3;
     if (actuator) {
-      data.actuators = actuator_points(*actuator, actuator_source);
+      data.actuators = actuator_points(*actuator, actuator_source, links);
     } else if (data.config) {
       try {  // the config's tables, when they fix the actuator (in the paper's study the rounds give its values)
         data.actuators = actuator_points(study::fixed_actuators(data.config->actuators, data.config->controller_sampling),
-                                         "[actuator.*] of the study config");
+                                         "[actuator.*] of the study config", links);
       } catch (const InputError&) {
       }
     }

@@ -198,8 +198,11 @@ ResultsData read_results_dir(const std::filesystem::path& dir) {
   data.joints = csv("joints.csv", joint_columns);
   if (std::filesystem::exists(dir / "spectrum.csv")) {
     data.spectrum = csv("spectrum.csv", {"frequency_hz", "knee_median_nm", "knee_p95_nm", "ankle_median_nm", "ankle_p95_nm"});
+    // Every cell a number, but a two-link leg's ankle cells, which are empty (io/spectrum.hpp).
     for (std::size_t row = 0; row < data.spectrum->rows.size(); ++row)
-      for (std::size_t c = 0; c < data.spectrum->header.size(); ++c) data.spectrum->number(row, c);
+      for (std::size_t c = 0; c < data.spectrum->header.size(); ++c)
+        if (!(data.spectrum->header[c].starts_with("ankle_") && data.spectrum->field(row, c).empty()))
+          data.spectrum->number(row, c);
   }
   return data;
 }

@@ -143,7 +143,7 @@ std::string studied_table(const ResultsData& data) {
                "k l0/(m g) ∈ [" + label(c.shooting.k_dimless_min) + ", " + label(c.shooting.k_dimless_max) + "], " +
                    std::to_string(c.shooting.scan_points) + " points, relative tolerance " +
                    label(c.shooting.k_rel_tol)));
-  s.append(row("SEA", "sea", "SEA model (Eq. 10) at knee and ankle",
+  s.append(row("SEA", "sea", two ? "SEA model (Eq. 10) at the knee" : "SEA model (Eq. 10) at knee and ankle",
                std::string("initial state ") + (c.sea_initial == actuator::SeaInitial::steady ? "steady (τs(0) = τd(0))"
                                                                                              : "unloaded (τs(0) = 0)") +
                    "; RMSE over N_pts = " + std::to_string(c.leg.rmse_points) + " instants per stance" +

@@ -49,8 +49,12 @@ std::string requirement_tables(const ResultsData& data) {
                                                           : std::string();
   if (!statement.empty()) s.append("<pre class=\"statement\">").append(escape(statement)).append("</pre>");
 
+  // A two-link leg (no ankle in joint_envelopes) has one SEA, its knee.
+  const bool ankle = !j.contains("joint_envelopes") || j.at("joint_envelopes").contains("ankle");
   s.append("<table id=\"requirement-table\" class=\"data\"><caption>Table 1. Requirements on the series elastic "
-           "actuators (knee and ankle), from the requirement point of the last round sweeping each parameter, with the "
+           "actuator");
+  s.append(ankle ? "s (knee and ankle)" : " (the knee)");
+  s.append(", from the requirement point of the last round sweeping each parameter, with the "
            "95 % bootstrap interval of a refined bound; a bound at the grid's least demanding end is none.</caption>"
            "<thead><tr><th>Parameter</th><th>Bound</th><th>Unit</th><th>Harder when</th><th>Round</th>"
            "<th>Torque bandwidth</th></tr></thead><tbody>");

@@ -104,6 +104,7 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
       ok.push_back(k);
 
   CheckResult result;
+  result.links = config.leg.chain.link_count();
   if (options.threshold_m) {
     result.threshold_m = *options.threshold_m;
     result.threshold_source = options.threshold_source;

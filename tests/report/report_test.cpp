@@ -180,7 +180,7 @@ TEST(Report, LookupMarksTheActuatorWithItsMargin) {
   };
   ResultsData data = read_results_dir(dir);
   const actuator::SeaParams sea{2.0 * 3.14159265358979323846 * 40.0, 0.65, 100.0, 5.0};
-  data.actuators = actuator_points(sim::paper_actuators(sea, sea), "x.toml");
+  data.actuators = actuator_points(sim::paper_actuators(sea, sea), "x.toml", 3);
   ASSERT_EQ(data.actuators.size(), 1u);
   EXPECT_EQ(data.actuators[0].label, "ankle and knee (x.toml)");
   std::string html = report_html(data);

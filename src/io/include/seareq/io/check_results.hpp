@@ -8,6 +8,8 @@
 //   check.csv   one row per gait: id, status, rmse_m, pass, reason, stance_time_s, then per joint (ankle, knee,
 //               hip) peak_motor_torque_nm, peak_motor_speed_rad_s, peak_deflection_rad, peak_spring_torque_nm,
 //               rms_spring_torque_nm, peak_torque_limited_s, torque_speed_limited_s
+//   A two-link leg (CheckResult::links) has no ankle: check.json leaves it out everywhere, check.csv keeps its
+//   columns with empty cells (as samples.csv does).
 //   check.json also has "envelope": per SEA joint the largest of those over the gaits whose run completed
 //               (study::actuator_envelope), and the gait that set the peak motor torque
 
@@ -34,11 +36,12 @@ StudyRequirements read_study_requirements(const std::filesystem::path& dir);
 
 // The margins of each SEA's (ωn, ξ, Ks, ρ) — a physical SEA's Eq. 6–9 equivalent — to the study's requirements
 // (requirements.json's "requirements"): per joint and parameter {actuator, required_min or required_max, margin,
-// meets}; margin ≥ 1 meets it.
-nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::json& requirements);
+// meets}; margin ≥ 1 meets it. Only the joints a leg of `links` links has (sim::has_joint: no ankle for two).
+nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::json& requirements, int links);
 
-// Each joint's actuator as JSON (model, parameters in file units, limits, equivalent point and warnings).
-nlohmann::json actuators_json(const sim::ActuatorSet& actuators);
+// Each joint's actuator as JSON (model, parameters in file units, limits, equivalent point and warnings), for the
+// joints a leg of `links` links has.
+nlohmann::json actuators_json(const sim::ActuatorSet& actuators, int links);
 
 // Writes check.json and check.csv into dir (created if needed). `study` adds the margins.
 void write_check(const study::CheckResult& result, const sim::ActuatorSet& actuators,

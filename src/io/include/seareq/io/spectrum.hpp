@@ -7,7 +7,7 @@
 //   spectrum.csv   frequency_hz,knee_median_nm,knee_p95_nm,ankle_median_nm,ankle_p95_nm
 //                  one row per frequency of kSpectrumFrequencies log-spaced values in [1, 300] Hz, up to 80 % of the
 //                  lowest Nyquist frequency over the samples (beyond it a spectrum aliases); no rows when no sample
-//                  is ok. Amplitudes in N·m.
+//                  is ok. Amplitudes in N·m. A two-link leg has no ankle: its two cells are empty.
 
 #include <array>
 #include <ostream>
@@ -30,7 +30,7 @@ std::vector<double> amplitude_spectrum(const std::vector<double>& values, double
 struct TorqueSpectrum {
   std::vector<double> f_hz;                  // ascending, the rows of spectrum.csv
   std::array<std::vector<double>, 2> knee;   // {median, p95} per frequency [N·m]
-  std::array<std::vector<double>, 2> ankle;  // {median, p95}
+  std::array<std::vector<double>, 2> ankle;  // {median, p95}; empty for a two-link leg (no ankle)
   int samples = 0;                           // ok samples summarised
 };
 // Over the stage-3 ok samples of result, in id order (deterministic; quantiles by linear interpolation).

@@ -3,6 +3,7 @@
 // scripts, nothing fetched) in the style of report.html, built from the check's result in memory:
 //
 //   <p id="verdict" class="verdict pass|fail">   the one-line verdict (study::check_verdict) and the threshold
+// Only the joints the leg has (CheckResult::links: a two-link leg has no ankle row or column).
 //   <table id="actuator-table">   one <tr class="actuator" data-joint data-model> per joint: parameters, a
 //                                  physical SEA's Eq. 6–9 equivalent and warnings, limits; then
 //                                  <p id="controller">: the impedance controller's sampling and sensors
@@ -41,8 +42,10 @@ struct CheckSources {
 };
 
 // The lookup margins of `actuators` on a finished study's results (DIR of `seareq check --study DIR`); empty
-// when DIR lacks the round files the lookup needs (requirements.json alone gives the threshold only).
-std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators);
+// when DIR lacks the round files the lookup needs (requirements.json alone gives the threshold only). links: the
+// leg's (a two-link leg's ankle is no actuator point).
+std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators,
+                                               int links);
 
 std::string check_html(const study::CheckResult& result, const sim::ActuatorSet& actuators,
                        const std::optional<io::StudyRequirements>& study, const CheckSources& sources);

@@ -22,8 +22,9 @@ std::string_view page_css();
 std::string report_html(const ResultsData& data);
 
 // The SEA joints' Eq. 10 points of an actuator set (a physical SEA's Eq. 6–9 equivalent), one per distinct
-// point, labelled with its joints and `source`; an ideal joint has none.
-std::vector<ActuatorPoint> actuator_points(const sim::ActuatorSet& actuators, const std::string& source);
+// point, labelled with its joints and `source`; an ideal joint has none, nor a joint a leg of `links` links lacks
+// (a two-link leg's ankle).
+std::vector<ActuatorPoint> actuator_points(const sim::ActuatorSet& actuators, const std::string& source, int links);
 
 // Reads dir, writes dir/report.html atomically and returns its path. Throws InputError (one line) when a
 // file of dir is missing or malformed, EnvironmentError when report.html cannot be written. The page names

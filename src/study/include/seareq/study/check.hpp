@@ -50,6 +50,8 @@ struct GaitCheck {
 };
 
 struct CheckResult {
+  int links = 3;                        // the leg's links: a two-link leg has no ankle (sim::has_joint), and its
+                                        // result files leave the ankle out (JSON) or empty (CSV)
   double threshold_m = 0.0;
   std::string threshold_source;         // e.g. "round I: reduction_min 0.939 of 8.24 mm at its least demanding corner"
   double pooled_rmse_m = 0.0;           // Eq. 11 over the checked gaits

@@ -2,6 +2,8 @@ file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.c
 if(bench_sources)
   add_executable(seareq_bench ${bench_sources})
   target_link_libraries(seareq_bench PRIVATE seareq::report benchmark::benchmark_main)
+  # design_bench.cpp runs examples/leg-design.toml as shipped.
+  target_compile_definitions(seareq_bench PRIVATE SEAREQ_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   seareq_warnings(seareq_bench)
 endif()
 

@@ -1,8 +1,10 @@
 #include "seareq/study/pipeline.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -453,6 +455,15 @@ void pool_rmse(const std::vector<double>& per_sample, const std::vector<int>& id
 
 namespace {
 
+// Whether two SLIP touchdowns are the same inputs to the bit (0.0 and −0.0, or two NaNs, are told apart).
+bool same_bits(const slip::SlipParams& a, const slip::SlipParams& b) {
+  static_assert(sizeof(slip::SlipParams) == 6 * sizeof(double), "compare every field of SlipParams");
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  return bits(a.l0_m) == bits(b.l0_m) && bits(a.u_m_s) == bits(b.u_m_s) && bits(a.v_m_s) == bits(b.v_m_s) &&
+         bits(a.theta0_rad) == bits(b.theta0_rad) && bits(a.mass_kg) == bits(b.mass_kg) &&
+         bits(a.gravity_m_s2) == bits(b.gravity_m_s2);
+}
+
 // Grid point p of a round (x-major, as round-<name>.csv lists them): base with the two swept values set.
 PointValues swept_point(const RoundResult& round, PointValues base, std::size_t p) {
   const std::size_t ny = round.y_values.size();
@@ -505,6 +516,7 @@ void run_design_round(RoundResult& round, const StudyConfig& config, const Study
   }
   RunOptions inner = options;
   inner.samples = &study.samples;
+  inner.slip_from = &study;  // the SLIP does not see the segments: their points reuse the study's Shooting K
   inner.progress = nullptr;
   const PointValues base = point_values(config, {});
   round.grid.resize(points);
@@ -519,6 +531,7 @@ void run_design_round(RoundResult& round, const StudyConfig& config, const Study
     const StudyResult on_leg = run_study(with_keys_at(leg_config, v), inner);
     DesignPoint& d = round.design_points[p];
     d.n_slip_ok = on_leg.slip_counts.contains("ok") ? on_leg.slip_counts.at("ok") : 0;
+    d.slip_reused = on_leg.slip_reused;
     d.n_ok = static_cast<int>(on_leg.ok_ids.size());
     d.reachable_fraction = on_leg.samples.n > 0 ? static_cast<double>(d.n_ok) / on_leg.samples.n : 0.0;
     d.envelopes = on_leg.envelopes;
@@ -565,21 +578,30 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
   if (ranks::any(options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed))) throw Cancelled();
   result.timings.push_back(sample_clock.stop(result.samples.n));
 
-  // Stages 2 and 3: Shooting K and the ideal leg, once per sample.
+  // Stages 2 and 3: Shooting K and the ideal leg, once per sample. A sample whose Shooting K inputs equal those of
+  // RunOptions::slip_from's (bit for bit) takes its result from there.
   StageClock leg_clock("slip+ideal_leg");
   const int n = result.samples.n;
   result.outcomes.resize(n);
+  const StudyResult* slip_from = options.slip_from;
+  if (slip_from != nullptr && (slip_from->outcomes.size() != static_cast<std::size_t>(n) || !(slip_from->config.shooting == config.shooting)))
+    slip_from = nullptr;
+  const auto reusable = [&](long k, const slip::SlipParams& params) {
+    return slip_from != nullptr && same_bits(slip_from->outcomes[static_cast<std::size_t>(k)].params, params);
+  };
   executor.run(
       "slip+ideal_leg", n, kSampleChunk,
       [&](long k) {
         SampleOutcome& o = result.outcomes[k];
         o.id = static_cast<int>(k) + 1;
         o.params = slip_params_of(result.samples, static_cast<int>(k), config.leg);
-        o.slip = slip::shoot_k(o.params, config.shooting);
+        o.slip = reusable(k, o.params) ? slip_from->outcomes[static_cast<std::size_t>(k)].slip
+                                       : slip::shoot_k(o.params, config.shooting);
         o.leg = sim::run_ideal_leg(config.leg, o.params, o.slip);
       },
       [&](long k, Packer& p) { pack_outcome(p, result.outcomes[k]); },
       [&](long k, Unpacker& u) { unpack_outcome(u, result.outcomes[k]); });
+  for (int k = 0; k < n; ++k) result.slip_reused += reusable(k, result.outcomes[k].params);  // every rank alike
   result.timings.push_back(leg_clock.stop(n));
 
   std::vector<int> ok;  // indices of the samples that are ok at stage 3

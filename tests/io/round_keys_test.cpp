@@ -12,6 +12,7 @@
 #include "seareq/io/config.hpp"
 #include "seareq/io/config_schema.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/study/envelope.hpp"
 #include "seareq/study/pipeline.hpp"
 
 namespace seareq::io {
@@ -201,6 +202,61 @@ TEST(RoundKeys, ALegDesignRoundAtThePapersLegReproducesTheStudy) {
   write_round_csv(csv, legs, r.config);
   EXPECT_NE(csv.str().find("reachable_fraction"), std::string::npos);
   EXPECT_EQ(study_status(r), "ok");  // a design round sets no requirement and is no failure
+}
+
+// A leg-design point takes the study's Shooting K result for a gait whose SLIP touchdown is the study's bit for bit
+// (RunOptions::slip_from): a point that changes only a segment reuses every gait, one that changes the body mass
+// (the SLIP's mass) none. Either way its stages 2–3 equal, to the bit, a run that searches every stiffness anew.
+TEST(RoundKeys, ALegDesignPointReusesShootingKOnlyForTheSameSlipBitForBit) {
+  const std::string text =
+      "[sampling]\nn = 12\n"
+      "[[rounds]]\nname = \"legs\"\nx = { param = \"robot.links[2].length_m\", min = 0.2, max = 0.3, points = 2 }\n"
+      "y = { param = \"robot.body_mass_kg\", min = 3.0, max = 4.0, points = 2 }\n";
+  const study::StudyConfig c = load_config_text(text, "t.toml");
+  ASSERT_EQ(c.leg.chain.body_mass_kg, 3.0);  // the y axis starts at the study's own body mass
+  const study::StudyResult r = study::run_study(c);
+  EXPECT_EQ(r.slip_reused, 0);  // the study itself has nothing to reuse
+  const study::RoundResult& legs = r.rounds[0];
+  ASSERT_EQ(legs.design_points.size(), 4u);
+  study::StudyConfig stages = c;
+  stages.rounds.clear();
+  for (std::size_t p = 0; p < 4; ++p) {
+    SCOPED_TRACE(p);
+    const study::StudyConfig leg = study::with_keys_at(stages, legs.grid[p].values);
+    study::RunOptions searched;
+    searched.samples = &r.samples;
+    const study::StudyResult fresh = study::run_study(leg, searched);
+    study::RunOptions reusing = searched;
+    reusing.slip_from = &r;
+    const study::StudyResult reused = study::run_study(leg, reusing);
+    const bool same_body = legs.grid[p].values[5] == 3.0;  // x-major: points 0 and 2 keep 3 kg
+    EXPECT_EQ(reused.slip_reused, same_body ? 12 : 0);
+    EXPECT_EQ(legs.design_points[p].slip_reused, reused.slip_reused);
+    EXPECT_EQ(fresh.slip_reused, 0);
+    for (std::size_t k = 0; k < fresh.outcomes.size(); ++k) {
+      const slip::SlipRecord &a = fresh.outcomes[k].slip, &b = reused.outcomes[k].slip;
+      EXPECT_EQ(a.status, b.status);
+      EXPECT_EQ(a.k_opt_n_per_m, b.k_opt_n_per_m);
+      EXPECT_EQ(a.stance_time_s, b.stance_time_s);
+      EXPECT_EQ(a.r_min_m, b.r_min_m);
+      EXPECT_EQ(a.liftoff.theta_rad, b.liftoff.theta_rad);
+      EXPECT_EQ(a.symmetry_error, b.symmetry_error);
+      EXPECT_EQ(fresh.outcomes[k].leg.status, reused.outcomes[k].leg.status);
+      EXPECT_EQ(fresh.outcomes[k].leg.envelope.peak_torque_nm, reused.outcomes[k].leg.envelope.peak_torque_nm);
+    }
+    // And the design round's own point is that run.
+    EXPECT_EQ(legs.design_points[p].n_slip_ok, fresh.slip_counts.contains("ok") ? fresh.slip_counts.at("ok") : 0);
+    EXPECT_EQ(legs.design_points[p].n_ok, static_cast<int>(fresh.ok_ids.size()));
+    EXPECT_EQ(legs.design_points[p].envelopes.max.peak_torque_nm, fresh.envelopes.max.peak_torque_nm);
+    EXPECT_EQ(legs.design_points[p].envelopes.max.peak_speed_rad_s, fresh.envelopes.max.peak_speed_rad_s);
+  }
+  // A heavier body changes the SLIP: its stiffness is searched again and differs.
+  study::RunOptions searched;
+  searched.samples = &r.samples;
+  const study::StudyResult heavier = study::run_study(study::with_keys_at(stages, legs.grid[1].values), searched);
+  const std::size_t first = static_cast<std::size_t>(r.ok_ids.at(0) - 1);
+  ASSERT_EQ(heavier.outcomes[first].slip.status, slip::SlipStatus::ok);
+  EXPECT_NE(heavier.outcomes[first].slip.k_opt_n_per_m, r.outcomes[first].slip.k_opt_n_per_m);
 }
 
 }  // namespace

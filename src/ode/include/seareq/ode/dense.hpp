@@ -35,6 +35,7 @@ struct Tolerances {
   // above what a stage of the paper study needs (hundreds of steps) and bounds a run at about a second of CPU
   // time and, for a 10-state SEA leg's history, about 40 MB.
   long max_steps = 20'000;
+  bool operator==(const Tolerances&) const = default;  // every field (a run's inputs compared, study::run_study)
 };
 
 // step_budget: Tolerances::max_steps steps were taken without the caller's events ending the run.

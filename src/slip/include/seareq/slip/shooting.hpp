@@ -18,6 +18,7 @@ struct ShootingOptions {
   double k_rel_tol = 1e-10;       // relative width of the final bracket on k
   double symmetry_tol = 1e-6;     // a root is accepted only if lift-off mirrors touchdown to this (relative)
   StanceOptions stance{};
+  bool operator==(const ShootingOptions&) const = default;  // every field: shoot_k's options compared
 };
 
 enum class SlipStatus {

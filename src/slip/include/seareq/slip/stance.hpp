@@ -31,6 +31,7 @@ struct StanceOptions {
   double collapse_fraction = 0.05;  // a leg shorter than this fraction of l0 has collapsed
   // bench/README.md: k_opt changes by < 1e-8 relative against a 100× tighter tolerance.
   ode::Tolerances tolerances{.abs = 1e-9, .rel = 1e-9};
+  bool operator==(const StanceOptions&) const = default;
 };
 
 // State (x, y, ẋ, ẏ) of the CoM relative to the foot.

@@ -54,6 +54,8 @@ struct JointEnvelopes {  // over all stage-3 ok samples, joints ankle, knee, hip
 // it depends on) run on that leg.
 struct DesignPoint {
   int n_slip_ok = 0;                 // gaits Shooting K found a periodic stance for
+  int slip_reused = 0;               // of the samples, those whose Shooting K result was the study's own
+                                     // (RunOptions::slip_from; not written, a measure of the work saved)
   int n_ok = 0;                      // gaits the ideal leg tracks (stage 3 ok)
   double reachable_fraction = 0.0;   // n_ok / samples
   JointEnvelopes envelopes{};        // over the point's ok gaits
@@ -113,6 +115,7 @@ struct StudyResult {
   int vaulting = 0;
   std::vector<int> ok_ids;  // the stage-3 ok samples, ascending: the order of every per-sample vector
   std::vector<StageTiming> timings;
+  int slip_reused = 0;      // samples whose Shooting K result came from RunOptions::slip_from (not searched again)
 };
 
 struct RunOptions {
@@ -124,6 +127,12 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;
   // When set: the sampling design to run instead of drawing one (a leg-design round reuses the study's).
   const sampling::SampleSet* samples = nullptr;
+  // When set (a leg-design round's inner run): a finished study on the same samples. A sample whose SLIP touchdown
+  // (slip_params_of: the gait, the body mass and g) equals that study's bit for bit, under equal Shooting K
+  // options, takes that study's Shooting K result instead of searching again. shoot_k is a pure function of the
+  // two, so the result is the same to the bit; a leg-design point that changes only the segments (the SLIP does
+  // not see them) reuses every sample, one that changes the body mass none.
+  const StudyResult* slip_from = nullptr;
   // The resume journal (rank 0's; executor.hpp): finished chunks are stored in it, and chunks found in it are
   // taken from it instead of being run. Under mpirun the trials are split across the ranks (ranks.hpp) and
   // every rank returns the whole result.

@@ -528,6 +528,10 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
   out << '\n';
   for (const study::RoundResult& r : result.rounds) {
     if (!r.ran) continue;
+    if (r.design) {  // legs, not SEA points: no threshold, no frontier
+      out << design_round_summary(r, result);
+      continue;
+    }
     int failed = 0;
     for (const auto& g : r.grid) failed += g.n_failed;
     out << "round " << r.spec.name << ": " << r.x_values.size() << " x " << r.y_values.size() << " points, threshold "

@@ -1,6 +1,9 @@
 // The report's leg-design figure (issue 14 item 5): per leg of a leg-design round, the fraction of the gaits
 // the ideal leg reaches, as a heat map over the round's two robot keys, each cell labelled with its fraction and
-// (when the round repeats a SEA round) the bound that round found on that leg.
+// (when the round repeats a SEA round) the bound that round found on that leg. When one axis is
+// robot.ankle_knee_ratio the round compares posture rules (the coupled rule's λ), and a table under the figure
+// states each rule's reachable fraction at each value of the other axis (issue 14 item 4).
+#include <map>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,10 +24,47 @@ std::vector<double> unique_sorted(const CsvTable& t, std::size_t col) {
 
 double half_cell(const std::vector<double>& v) { return v.size() > 1 ? 0.5 * (v[1] - v[0]) : 0.5; }
 
+constexpr const char* kRatioKey = "robot.ankle_knee_ratio";
+
 std::string fixed(double v, int digits) {
   char b[32];
   std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
+}
+
+// One row per posture rule (λ), one column per value of the other axis: the reachable fraction.
+std::string posture_table(const RoundTable& round) {
+  const CsvTable& g = round.grid;
+  const bool on_x = round.x_key == kRatioKey;
+  const std::size_t cr = g.column(kRatioKey), co = g.column(on_x ? round.y_key : round.x_key);
+  const std::size_t cf = g.column("reachable_fraction");
+  std::map<double, std::map<double, double>> fraction;  // λ → other value → fraction
+  for (std::size_t r = 0; r < g.rows.size(); ++r) fraction[g.number(r, cr)][g.number(r, co)] = g.number(r, cf);
+  const std::vector<double> others = unique_sorted(g, co);
+  std::string s = "<table id=\"posture-table-";
+  s.append(escape(round.name)).append("\" class=\"data posture-rules\"><caption>Reachable fraction per posture rule in "
+                                     "leg-design round ").append(escape(round.name));
+  s.append(": the coupled rule θ_ankle = −λ θ_knee (λ = 1 the pantograph's shape, 0 a locked ankle), the fraction of "
+           "the sampled gaits the ideal leg reaches at each ").append(escape(on_x ? round.y_key : round.x_key));
+  s.append(".</caption><thead><tr><th>Rule</th>");
+  for (double o : others) s.append("<th>").append(escape(on_x ? round.y_key : round.x_key)).append(" = ").append(fixed(o, 6)).append("</th>");
+  s.append("</tr></thead><tbody>");
+  for (const auto& [lambda, row] : fraction) {
+    s.append("<tr class=\"posture-rule\" data-ratio=\"").append(attr(lambda)).append("\"><td>λ = ").append(fixed(lambda, 6));
+    if (lambda == 1.0) s.append(" (pantograph's shape)");
+    if (lambda == 0.0) s.append(" (locked ankle)");
+    s.append("</td>");
+    for (double o : others) {
+      const auto at = row.find(o);
+      if (at == row.end()) {
+        s.append("<td>–</td>");
+        continue;
+      }
+      s.append("<td data-reachable-fraction=\"").append(attr(at->second)).append("\">").append(fixed(100.0 * at->second, 3)).append(" %</td>");
+    }
+    s.append("</tr>");
+  }
+  return s.append("</tbody></table>");
 }
 
 }  // namespace
@@ -86,7 +126,9 @@ std::string design_figure(const RoundTable& round, int figure_number) {
   if (has_bound && round.info.contains("repeat") && round.info.at("repeat").is_string())
     caption.append(" finds when run again on that leg (over the gaits it reaches).");
   caption.append("</figcaption>");
-  return out.append(caption).append("</figure>");
+  out.append(caption).append("</figure>");
+  if (round.x_key == kRatioKey || round.y_key == kRatioKey) out.append(posture_table(round));
+  return out;
 }
 
 }  // namespace seareq::report

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 
@@ -257,6 +258,45 @@ TEST(RoundKeys, ALegDesignPointReusesShootingKOnlyForTheSameSlipBitForBit) {
   const std::size_t first = static_cast<std::size_t>(r.ok_ids.at(0) - 1);
   ASSERT_EQ(heavier.outcomes[first].slip.status, slip::SlipStatus::ok);
   EXPECT_NE(heavier.outcomes[first].slip.k_opt_n_per_m, r.outcomes[first].slip.k_opt_n_per_m);
+}
+
+// A leg-design round over the coupled rule's λ compares posture rules: the terminal states each rule's
+// reachable fraction at each value of the other axis, and each equals a study run with that rule alone; λ = 1 is
+// the pantograph's shape, so its fraction is the pantograph study's.
+TEST(RoundKeys, ALegDesignRoundOverPostureRulesStatesEachRulesReachableFraction) {
+  const std::string rules =
+      "[sampling]\nn = 12\n[robot]\nposture = \"coupled\"\nankle_knee_ratio = 1.0\n"
+      "[[rounds]]\nname = \"rules\"\nx = { param = \"robot.ankle_knee_ratio\", min = -0.5, max = 1.0, points = 2 }\n"
+      "y = { param = \"robot.min_fold_deg\", min = 10.0, max = 20.0, points = 2 }\n";
+  const study::StudyResult r = study::run_study(load_config_text(rules, "t.toml"));
+  std::ostringstream summary;
+  print_summary(summary, r, 0.0);
+  const std::string text = summary.str();
+  EXPECT_EQ(text.find("threshold"), std::string::npos) << text;  // legs, not SEA points
+  EXPECT_NE(text.find("round rules (leg design): 2 x 2 legs over robot.ankle_knee_ratio and robot.min_fold_deg"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("reachable fraction per posture rule (coupled, θ_ankle = −λ θ_knee), at robot.min_fold_deg = 10, 20:"),
+            std::string::npos) << text;
+  // Each rule alone, as its own study on the same gaits.
+  const auto fraction_of = [](const std::string& robot) {
+    const study::StudyResult alone = study::run_study(load_config_text("[sampling]\nn = 12\n[robot]\n" + robot, "a.toml"));
+    return static_cast<double>(alone.ok_ids.size()) / 12.0;
+  };
+  const auto percent = [](double f) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g %%", 100.0 * f);
+    return std::string(b);
+  };
+  const double curled10 = fraction_of("posture = \"coupled\"\nankle_knee_ratio = -0.5\nmin_fold_deg = 10.0\n");
+  const double curled20 = fraction_of("posture = \"coupled\"\nankle_knee_ratio = -0.5\nmin_fold_deg = 20.0\n");
+  const double panto10 = fraction_of("posture = \"pantograph\"\nmin_fold_deg = 10.0\n");
+  const double panto20 = fraction_of("posture = \"pantograph\"\nmin_fold_deg = 20.0\n");
+  EXPECT_NE(text.find("    λ = -0.5: " + percent(curled10) + ", " + percent(curled20) + "\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("    λ = 1 (the pantograph's shape): " + percent(panto10) + ", " + percent(panto20) + "\n"),
+            std::string::npos) << text;
+  EXPECT_EQ(r.rounds[0].design_points[2].reachable_fraction, panto10);  // x-major: λ = 1, 10°
+  // The curled leg reaches shorter (docs/method.md: r_min 0.1518 m at λ = −0.5 against 0.2575 m): more gaits.
+  EXPECT_GT(curled10, panto10);
 }
 
 }  // namespace

@@ -14,7 +14,9 @@
 
 #include "seareq/core/error.hpp"
 #include "seareq/io/config.hpp"
+#include "seareq/report/figures.hpp"
 #include "seareq/report/report.hpp"
+#include "seareq/report/results_dir.hpp"
 #include "support/files.hpp"
 
 namespace seareq::report {
@@ -74,6 +76,42 @@ fs::path synthetic_dir(const std::string& name) {
         "sample_id,t_s,speed_ankle_rad_s,torque_ankle_nm,speed_knee_rad_s,torque_knee_nm,speed_hip_rad_s,torque_hip_nm\n"
         "1,0,-6,1,6,1.5,7,1.6\n1,0.05,-3,5,3,8,2,4\n1,0.1,0,9,0,16,0,11\n1,0.15,5,2,-5,3,-4,2\n");
   return dir;
+}
+
+// A leg-design round over the coupled rule's λ compares posture rules: under its heat map a table states each
+// rule's reachable fraction at each value of the other axis, read from round-<name>.csv; a round over lengths
+// compares no rules and has none.
+TEST(Report, ALegDesignRoundOverPostureRulesTabulatesTheReachableFractionPerRule) {
+  const std::string header = "omega_n_hz,xi,ks,rho,robot.ankle_knee_ratio,robot.min_fold_deg,n_slip_ok,n_ok,reachable_fraction\n";
+  RoundTable round;
+  round.name = "rules";
+  round.x_key = "robot.ankle_knee_ratio";
+  round.y_key = "robot.min_fold_deg";
+  round.info = {{"design", true}, {"repeat", nullptr}};
+  round.grid = parse_csv(header + "35,0.65,100,5,-0.5,10,12,9,0.75\n35,0.65,100,5,-0.5,20,12,6,0.5\n"
+                                  "35,0.65,100,5,1,10,12,3,0.25\n35,0.65,100,5,1,20,12,1,0.0833\n",
+                         "round-rules.csv", {});
+  const std::string html = design_figure(round, 1);
+  EXPECT_EQ(count(html, "<table id=\"posture-table-rules\""), 1u);
+  EXPECT_EQ(count(html, "<tr class=\"posture-rule\""), 2u);
+  const std::size_t curled = html.find("<tr class=\"posture-rule\" data-ratio=\"-0.5\">");
+  const std::size_t panto = html.find("<tr class=\"posture-rule\" data-ratio=\"1\">");
+  ASSERT_NE(curled, std::string::npos) << html;
+  ASSERT_NE(panto, std::string::npos) << html;
+  EXPECT_LT(curled, panto);  // rules in ascending λ
+  const std::string panto_row = html.substr(panto, html.find("</tr>", panto) - panto);
+  EXPECT_NE(panto_row.find("pantograph's shape"), std::string::npos) << panto_row;
+  EXPECT_NE(panto_row.find("data-reachable-fraction=\"0.25\">25 %"), std::string::npos) << panto_row;
+  EXPECT_NE(panto_row.find("data-reachable-fraction=\"0.0833\">8.33 %"), std::string::npos) << panto_row;
+  EXPECT_LT(panto_row.find("0.25"), panto_row.find("0.0833"));  // columns in ascending fold margin
+  EXPECT_NE(html.find("robot.min_fold_deg = 20"), std::string::npos);
+
+  RoundTable lengths = round;
+  lengths.x_key = "robot.links[2].length_m";
+  lengths.grid = parse_csv("omega_n_hz,xi,ks,rho,robot.links[2].length_m,robot.min_fold_deg,n_slip_ok,n_ok,reachable_fraction\n"
+                           "35,0.65,100,5,0.2,10,12,9,0.75\n",
+                           "round-rules.csv", {});
+  EXPECT_EQ(count(design_figure(lengths, 1), "posture-table"), 0u);
 }
 
 TEST(Report, DrawsEveryDataElementOfTheFiles) {

@@ -76,6 +76,12 @@ void write_results(const study::StudyResult& result, const std::filesystem::path
 // (disk full, read-only, ...) and removes the temporary.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
+// A leg-design round as the terminal shows it: its legs, the range of their reachable fractions (n_ok / samples)
+// and the leg that reaches most, how many legs the repeated round found a bound on; and when one axis is
+// robot.ankle_knee_ratio (the round compares posture rules: the coupled rule's λ, 1 being the pantograph's
+// shape) one line per rule with its reachable fraction at each value of the other axis. Lines end in '\n'.
+std::string design_round_summary(const study::RoundResult& round, const study::StudyResult& result);
+
 // Counts per status, the requirement statement, and the wall time; with `timings`, a table of every stage's
 // wall and CPU time and trials per second (result.timings).
 void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s, bool timings = false);

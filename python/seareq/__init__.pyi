@@ -69,16 +69,21 @@ class Config:
         """An independent copy."""
 
 class Trial:
-    """One gait sample through the stages; the reports are the members of `seareq trial`'s JSON."""
+    """One gait sample through the stages; the reports are the members of `seareq trial`'s JSON.
+
+    A two-segment leg (shank, thigh) has knee and hip only: its reports leave the ankle out and its arrays'
+    ankle column (phi_rad's foot column) is 0, as is tau_ankle_nm."""
     @property
     def slip(self) -> dict[str, Any]:
         """Shooting K: status, roots, k_opt [N/m], stance_time [s], r_min [m], ..."""
     @property
     def leg(self) -> dict[str, Any]:
-        """Ideal leg: status, r_reach_min [m], stance_time [s], peak/rms torque [N·m], speed [rad/s], power [W]."""
+        """Ideal leg: status, r_reach_min [m], stance_time [s], peak/rms torque [N·m], speed [rad/s], power [W]
+        per joint (ankle, knee, hip; knee and hip for a two-segment leg)."""
     @property
     def sea(self) -> Optional[dict[str, Any]]:
-        """SEA leg (None without sea=): bandwidth_hz [Hz], status, rmse_m [m], t_failed [s], peak_torque_nm."""
+        """SEA leg (None without sea=): bandwidth_hz [Hz], status, rmse_m [m], t_failed [s], peak_torque_nm
+        {ankle, knee} ({knee} for a two-segment leg)."""
     @property
     def json(self) -> dict[str, Any]:
         """{slip, leg, sea}: json.loads of `seareq trial`'s output."""
@@ -87,10 +92,11 @@ class Trial:
     @property
     def ideal_trajectory(self) -> Optional[dict[str, npt.NDArray[np.float64]]]:
         """t_s [s], hip_x_m, hip_y_m [m], phi_rad [rad] (n×3), joint_rate_rad_s [rad/s], torque_nm [N·m],
-        power_w [W] (n×3: ankle, knee, hip); None without a gait."""
+        power_w [W] (n×3: ankle, knee, hip; a two-segment leg's first column is 0); None without a gait."""
     @property
     def sea_trajectory(self) -> Optional[dict[str, npt.NDArray[np.float64]]]:
-        """t_s [s], hip_x_m, hip_y_m [m], tau_ankle_nm, tau_knee_nm [N·m]; None unless the SEA leg ran."""
+        """t_s [s], hip_x_m, hip_y_m [m], tau_ankle_nm (0 for a two-segment leg), tau_knee_nm [N·m]; None unless
+        the SEA leg ran."""
     def trajectory_csv(self) -> str:
         """What `seareq trial --trajectory FILE` writes."""
 

@@ -117,7 +117,12 @@ void bind_trial(py::module_& m) {
 
 The reports are the members of `seareq trial`'s JSON (units in their names or as there: k_opt [N/m],
 stance_time [s], r_min [m], peak_torque_nm [N·m], ...); to_json() is that JSON. The trajectories are
-read-only numpy arrays that view this object's data.)");
+read-only numpy arrays that view this object's data.
+
+A three-segment leg (foot, shin, thigh) has joints ankle, knee and hip, the ankle and knee SEAs. A two-segment
+leg (two [[robot.links]] or urdf_joints: shank, thigh) has only knee and hip, the knee the one SEA: its reports
+leave the ankle out (no "ankle" key), and its arrays keep three columns, the ankle's (and phi_rad's first, the
+foot it has not) 0, as is its tau_ankle_nm.)");
   t.def_property_readonly("slip", [](const Trial& x) { return to_python(x.report["slip"]); },
                           "Stage 2 (Shooting K): status, roots, and when ok k_opt [N/m], stance_time [s], r_min [m], "
                           "t_r_min [s], y_mid [m], vaulting, compressions, symmetry_error [-], liftoff "
@@ -125,14 +130,14 @@ read-only numpy arrays that view this object's data.)");
   t.def_property_readonly("leg", [](const Trial& x) { return to_python(x.report["leg"]); },
                           "Stage 3 (ideal leg): status ('not_run' without a gait), r_reach_min [m], and when ok "
                           "stance_time [s], peak_torque_nm and rms_torque_nm [N·m], peak_speed_rad_s [rad/s], "
-                          "peak_power_w [W] per joint.");
+                          "peak_power_w [W] per joint: ankle, knee, hip, or knee and hip for a two-segment leg.");
   t.def_property_readonly("sea",
                           [](const Trial& x) -> py::object {
                             return x.report.contains("sea") ? to_python(x.report["sea"]) : py::none();
                           },
                           "Stage 4 (SEA leg), None without sea=: bandwidth_hz [Hz] (−3 dB torque bandwidth), status "
                           "('not_run' unless the ideal leg is ok), rmse_m [m], t_failed [s] when it failed, "
-                          "peak_torque_nm {ankle, knee} [N·m].");
+                          "peak_torque_nm {ankle, knee} [N·m] ({knee} for a two-segment leg).");
   t.def_property_readonly("json", [](const Trial& x) { return to_python(x.report); },
                           "The whole report as a dict {slip, leg, sea}, equal to json.loads(`seareq trial` output).");
   t.def("to_json", [](const Trial& x, int indent) { return x.report.dump(indent); }, py::arg("indent") = 2,
@@ -146,7 +151,9 @@ read-only numpy arrays that view this object's data.)");
       },
       "The ideal leg at the N_pts output instants (empty arrays unless the leg is ok; None without a gait): t_s [s], "
       "hip_x_m and hip_y_m [m] (hip relative to the paw), phi_rad [rad] (n × 3: foot, shin, thigh from +x), "
-      "joint_rate_rad_s [rad/s], torque_nm [N·m] and power_w [W] (n × 3: ankle, knee, hip).");
+      "joint_rate_rad_s [rad/s], torque_nm [N·m] and power_w [W] (n × 3: ankle, knee, hip). A two-segment leg "
+      "fills phi_rad's shin and thigh columns with its shank and thigh, and the other arrays' knee and hip "
+      "columns; its first column (no foot, no ankle) is 0.");
   t.def_property_readonly(
       "sea_trajectory",
       [](py::object self) -> py::object {
@@ -155,7 +162,8 @@ read-only numpy arrays that view this object's data.)");
         return sea_trajectory(*x.run.sea, self);
       },
       "The SEA leg at the ideal leg's output instants (None unless it ran): t_s [s], hip_x_m and hip_y_m [m], "
-      "tau_ankle_nm and tau_knee_nm [N·m] (what the SEAs deliver).");
+      "tau_ankle_nm and tau_knee_nm [N·m] (what the SEAs deliver; a two-segment leg's tau_ankle_nm is 0, it has "
+      "no ankle).");
   t.def("trajectory_csv",
         [](const Trial& x) {
           std::ostringstream out;
@@ -177,7 +185,7 @@ tolerances of `config`.
 
 l0_m: SLIP rest leg length [m] (> 0); u_m_s, v_m_s: touchdown velocity [m/s] (forward, up positive);
 theta0_deg: leg angle from the vertical at touchdown [deg] (|theta0| < 90); sea: None, or the SEA of knee
-and ankle (Eq. 10) {"omega_n_hz": [Hz] > 0 ("wn_hz" is accepted too), "xi": [-] > 0, "ks": [N·m/rad] >= 0,
+and ankle (Eq. 10; of the knee alone for a two-segment leg) {"omega_n_hz": [Hz] > 0 ("wn_hz" is accepted too), "xi": [-] > 0, "ks": [N·m/rad] >= 0,
 "rho": [1/s] >= 0}, started as config["sea.initial"] says. Returns a Trial; raises seareq.InputError for a value that is not allowed.
 Releases the GIL while it runs.)");
 }

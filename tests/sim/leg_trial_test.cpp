@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "support/slip_comparison.hpp"
+
 namespace seareq::sim {
 namespace {
 
@@ -56,37 +58,10 @@ TEST(IdealLeg, AStricterFoldLimitMakesDesign4Unreachable) {
 
 // The first test of the whole chain (docs/method.md §4): with ideal actuators the shoulder follows the SLIP stance.
 TEST(IdealLeg, ShoulderFollowsTheSlipStanceOverThePaperBox) {
-  const std::uint64_t seed = 20261214;
-  SCOPED_TRACE("seed " + std::to_string(seed));
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> l0(0.35, 0.40), u(1.5, 3.0), v(-1.75, 0.5), theta(35.0, 45.0);
-  const LegSetup setup;
-  int compared = 0, drawn = 0;
-  while (compared < 50 && drawn < 2000) {
-    ++drawn;
-    const slip::SlipParams p{l0(rng), u(rng), v(rng), deg_to_rad(theta(rng))};
-    const slip::SlipRecord record = slip::shoot_k(p);
-    if (record.status != slip::SlipStatus::ok) continue;
-    const IdealLegTrial trial = run_ideal_leg(setup, p, record);
-    if (trial.status == LegStatus::unreachable) continue;
-    SCOPED_TRACE(testing::Message() << "sample " << drawn << ": l0=" << p.l0_m << " u=" << p.u_m_s
-                                    << " v=" << p.v_m_s << " theta0=" << rad_to_deg(p.theta0_rad));
-    ASSERT_EQ(trial.status, LegStatus::ok);
-    EXPECT_NEAR(trial.stance_time_s, record.stance_time_s, 1e-8);
-    std::vector<double> times;
-    for (const LegSample& s : trial.trajectory) times.push_back(s.t_s);
-    std::vector<slip::SlipState> slip_states;
-    slip::simulate_stance(p, record.k_opt_n_per_m, {}, false, times, &slip_states);
-    ASSERT_EQ(slip_states.size(), trial.trajectory.size());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < times.size(); ++i) {
-      worst = std::max(worst, std::hypot(trial.trajectory[i].hip_x_m - slip_states[i][0],
-                                         trial.trajectory[i].hip_y_m - slip_states[i][1]));
-    }
-    EXPECT_LT(worst, 1e-8);
-    ++compared;
-  }
-  EXPECT_EQ(compared, 50) << "only " << compared << " reachable samples in " << drawn << " draws";
+  const test::SlipComparison c = test::compare_with_slip(
+      LegSetup{}, 20261214, 50,
+      [](const slip::SlipRecord&, const IdealLegTrial& trial) { return trial.status == LegStatus::unreachable; });
+  EXPECT_EQ(c.compared, 50) << "only " << c.compared << " reachable samples in " << c.drawn << " draws";
 }
 
 // The coupled posture rule (issue 14): λ = 1 is the pantograph's trial; a curling leg (λ = −0.5) reaches the

@@ -12,6 +12,7 @@
 #include "seareq/leg/two_link.hpp"
 #include "seareq/sim/actuated_trial.hpp"
 #include "seareq/sim/leg_trial.hpp"
+#include "support/slip_comparison.hpp"
 
 namespace seareq::sim {
 namespace {
@@ -27,45 +28,25 @@ LegSetup two_segment(double link_mass_kg = 0.5) {
 }
 
 TEST(TwoSegmentLeg, ShoulderFollowsTheSlipStanceOverThePaperBox) {
-  const std::uint64_t seed = 20261221;
-  SCOPED_TRACE("seed " + std::to_string(seed));
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> l0(0.35, 0.40), u(1.5, 3.0), v(-1.75, 0.5), theta(35.0, 45.0);
   const LegSetup setup = two_segment();
   ASSERT_NE(setup.chain.two(), nullptr);
-  int compared = 0, drawn = 0;
-  while (compared < 30 && drawn < 2000) {
-    ++drawn;
-    const slip::SlipParams p{l0(rng), u(rng), v(rng), deg_to_rad(theta(rng))};
-    const slip::SlipRecord record = slip::shoot_k(p);
-    if (record.status != slip::SlipStatus::ok) continue;
-    const IdealLegTrial trial = run_ideal_leg(setup, p, record);
-    SCOPED_TRACE(testing::Message() << "sample " << drawn << ": l0=" << p.l0_m << " u=" << p.u_m_s
-                                    << " v=" << p.v_m_s << " theta0=" << rad_to_deg(p.theta0_rad));
-    // Two 0.25 m links fold to r = 0.5 sin 5° = 0.0436 m: only the box's deepest stances are out of reach.
-    if (trial.status == LegStatus::unreachable) {
-      EXPECT_LT(record.r_min_m, 0.5 * std::sin(deg_to_rad(5.0)));
-      continue;
-    }
-    ASSERT_EQ(trial.status, LegStatus::ok);
-    EXPECT_NEAR(trial.stance_time_s, record.stance_time_s, 1e-8);
-    std::vector<double> times;
-    for (const LegSample& s : trial.trajectory) times.push_back(s.t_s);
-    std::vector<slip::SlipState> slip_states;
-    slip::simulate_stance(p, record.k_opt_n_per_m, {}, false, times, &slip_states);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < times.size(); ++i) {
-      worst = std::max(worst, std::hypot(trial.trajectory[i].hip_x_m - slip_states[i][0],
-                                         trial.trajectory[i].hip_y_m - slip_states[i][1]));
-      EXPECT_EQ(trial.trajectory[i].torque_nm[0], 0.0);  // no ankle
-      EXPECT_EQ(trial.trajectory[i].phi_rad[0], 0.0);
-    }
-    EXPECT_LT(worst, 1e-8);
-    EXPECT_EQ(trial.envelope.peak_torque_nm[0], 0.0);
-    EXPECT_GT(trial.envelope.peak_torque_nm[1], 0.0);
-    ++compared;
-  }
-  EXPECT_EQ(compared, 30) << "only " << compared << " samples with a gait in " << drawn << " draws";
+  const test::SlipComparison c = test::compare_with_slip(
+      setup, 20261221, 30,
+      [](const slip::SlipRecord& record, const IdealLegTrial& trial) {
+        // Two 0.25 m links fold to r = 0.5 sin 5° = 0.0436 m: only the box's deepest stances are out of reach.
+        if (trial.status != LegStatus::unreachable) return false;
+        EXPECT_LT(record.r_min_m, 0.5 * std::sin(deg_to_rad(5.0)));
+        return true;
+      },
+      [](const IdealLegTrial& trial) {
+        for (const LegSample& s : trial.trajectory) {
+          EXPECT_EQ(s.torque_nm[0], 0.0);  // no ankle
+          EXPECT_EQ(s.phi_rad[0], 0.0);
+        }
+        EXPECT_EQ(trial.envelope.peak_torque_nm[0], 0.0);
+        EXPECT_GT(trial.envelope.peak_torque_nm[1], 0.0);
+      });
+  EXPECT_EQ(c.compared, 30) << "only " << c.compared << " samples with a gait in " << c.drawn << " draws";
 }
 
 TEST(TwoSegmentLeg, MasslessLegCarriesTheSpringForceAsStatics) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "seareq/io/config.hpp"
 #include "seareq/io/config_schema.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/study/envelope.hpp"
 #include "seareq/study/pipeline.hpp"
 
 namespace seareq::io {
@@ -201,6 +203,100 @@ TEST(RoundKeys, ALegDesignRoundAtThePapersLegReproducesTheStudy) {
   write_round_csv(csv, legs, r.config);
   EXPECT_NE(csv.str().find("reachable_fraction"), std::string::npos);
   EXPECT_EQ(study_status(r), "ok");  // a design round sets no requirement and is no failure
+}
+
+// A leg-design point takes the study's Shooting K result for a gait whose SLIP touchdown is the study's bit for bit
+// (RunOptions::slip_from): a point that changes only a segment reuses every gait, one that changes the body mass
+// (the SLIP's mass) none. Either way its stages 2–3 equal, to the bit, a run that searches every stiffness anew.
+TEST(RoundKeys, ALegDesignPointReusesShootingKOnlyForTheSameSlipBitForBit) {
+  const std::string text =
+      "[sampling]\nn = 12\n"
+      "[[rounds]]\nname = \"legs\"\nx = { param = \"robot.links[2].length_m\", min = 0.2, max = 0.3, points = 2 }\n"
+      "y = { param = \"robot.body_mass_kg\", min = 3.0, max = 4.0, points = 2 }\n";
+  const study::StudyConfig c = load_config_text(text, "t.toml");
+  ASSERT_EQ(c.leg.chain.body_mass_kg, 3.0);  // the y axis starts at the study's own body mass
+  const study::StudyResult r = study::run_study(c);
+  EXPECT_EQ(r.slip_reused, 0);  // the study itself has nothing to reuse
+  const study::RoundResult& legs = r.rounds[0];
+  ASSERT_EQ(legs.design_points.size(), 4u);
+  study::StudyConfig stages = c;
+  stages.rounds.clear();
+  for (std::size_t p = 0; p < 4; ++p) {
+    SCOPED_TRACE(p);
+    const study::StudyConfig leg = study::with_keys_at(stages, legs.grid[p].values);
+    study::RunOptions searched;
+    searched.samples = &r.samples;
+    const study::StudyResult fresh = study::run_study(leg, searched);
+    study::RunOptions reusing = searched;
+    reusing.slip_from = &r;
+    const study::StudyResult reused = study::run_study(leg, reusing);
+    const bool same_body = legs.grid[p].values[5] == 3.0;  // x-major: points 0 and 2 keep 3 kg
+    EXPECT_EQ(reused.slip_reused, same_body ? 12 : 0);
+    EXPECT_EQ(legs.design_points[p].slip_reused, reused.slip_reused);
+    EXPECT_EQ(fresh.slip_reused, 0);
+    for (std::size_t k = 0; k < fresh.outcomes.size(); ++k) {
+      const slip::SlipRecord &a = fresh.outcomes[k].slip, &b = reused.outcomes[k].slip;
+      EXPECT_EQ(a.status, b.status);
+      EXPECT_EQ(a.k_opt_n_per_m, b.k_opt_n_per_m);
+      EXPECT_EQ(a.stance_time_s, b.stance_time_s);
+      EXPECT_EQ(a.r_min_m, b.r_min_m);
+      EXPECT_EQ(a.liftoff.theta_rad, b.liftoff.theta_rad);
+      EXPECT_EQ(a.symmetry_error, b.symmetry_error);
+      EXPECT_EQ(fresh.outcomes[k].leg.status, reused.outcomes[k].leg.status);
+      EXPECT_EQ(fresh.outcomes[k].leg.envelope.peak_torque_nm, reused.outcomes[k].leg.envelope.peak_torque_nm);
+    }
+    // And the design round's own point is that run.
+    EXPECT_EQ(legs.design_points[p].n_slip_ok, fresh.slip_counts.contains("ok") ? fresh.slip_counts.at("ok") : 0);
+    EXPECT_EQ(legs.design_points[p].n_ok, static_cast<int>(fresh.ok_ids.size()));
+    EXPECT_EQ(legs.design_points[p].envelopes.max.peak_torque_nm, fresh.envelopes.max.peak_torque_nm);
+    EXPECT_EQ(legs.design_points[p].envelopes.max.peak_speed_rad_s, fresh.envelopes.max.peak_speed_rad_s);
+  }
+  // A heavier body changes the SLIP: its stiffness is searched again and differs.
+  study::RunOptions searched;
+  searched.samples = &r.samples;
+  const study::StudyResult heavier = study::run_study(study::with_keys_at(stages, legs.grid[1].values), searched);
+  const std::size_t first = static_cast<std::size_t>(r.ok_ids.at(0) - 1);
+  ASSERT_EQ(heavier.outcomes[first].slip.status, slip::SlipStatus::ok);
+  EXPECT_NE(heavier.outcomes[first].slip.k_opt_n_per_m, r.outcomes[first].slip.k_opt_n_per_m);
+}
+
+// A leg-design round over the coupled rule's λ compares posture rules: the terminal states each rule's
+// reachable fraction at each value of the other axis, and each equals a study run with that rule alone; λ = 1 is
+// the pantograph's shape, so its fraction is the pantograph study's.
+TEST(RoundKeys, ALegDesignRoundOverPostureRulesStatesEachRulesReachableFraction) {
+  const std::string rules =
+      "[sampling]\nn = 12\n[robot]\nposture = \"coupled\"\nankle_knee_ratio = 1.0\n"
+      "[[rounds]]\nname = \"rules\"\nx = { param = \"robot.ankle_knee_ratio\", min = -0.5, max = 1.0, points = 2 }\n"
+      "y = { param = \"robot.min_fold_deg\", min = 10.0, max = 20.0, points = 2 }\n";
+  const study::StudyResult r = study::run_study(load_config_text(rules, "t.toml"));
+  std::ostringstream summary;
+  print_summary(summary, r, 0.0);
+  const std::string text = summary.str();
+  EXPECT_EQ(text.find("threshold"), std::string::npos) << text;  // legs, not SEA points
+  EXPECT_NE(text.find("round rules (leg design): 2 x 2 legs over robot.ankle_knee_ratio and robot.min_fold_deg"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("reachable fraction per posture rule (coupled, θ_ankle = −λ θ_knee), at robot.min_fold_deg = 10, 20:"),
+            std::string::npos) << text;
+  // Each rule alone, as its own study on the same gaits.
+  const auto fraction_of = [](const std::string& robot) {
+    const study::StudyResult alone = study::run_study(load_config_text("[sampling]\nn = 12\n[robot]\n" + robot, "a.toml"));
+    return static_cast<double>(alone.ok_ids.size()) / 12.0;
+  };
+  const auto percent = [](double f) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g %%", 100.0 * f);
+    return std::string(b);
+  };
+  const double curled10 = fraction_of("posture = \"coupled\"\nankle_knee_ratio = -0.5\nmin_fold_deg = 10.0\n");
+  const double curled20 = fraction_of("posture = \"coupled\"\nankle_knee_ratio = -0.5\nmin_fold_deg = 20.0\n");
+  const double panto10 = fraction_of("posture = \"pantograph\"\nmin_fold_deg = 10.0\n");
+  const double panto20 = fraction_of("posture = \"pantograph\"\nmin_fold_deg = 20.0\n");
+  EXPECT_NE(text.find("    λ = -0.5: " + percent(curled10) + ", " + percent(curled20) + "\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("    λ = 1 (the pantograph's shape): " + percent(panto10) + ", " + percent(panto20) + "\n"),
+            std::string::npos) << text;
+  EXPECT_EQ(r.rounds[0].design_points[2].reachable_fraction, panto10);  // x-major: λ = 1, 10°
+  // The curled leg reaches shorter (docs/method.md: r_min 0.1518 m at λ = −0.5 against 0.2575 m): more gaits.
+  EXPECT_GT(curled10, panto10);
 }
 
 }  // namespace

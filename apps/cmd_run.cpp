@@ -82,8 +82,8 @@ void setup_run(CLI::App& root) {
                       io::journal_key(io::to_toml(study_alone), SEAREQ_VERSION, SEAREQ_GIT_REVISION), args->resume);
       if (journal->replaced_earlier())
         std::cerr << "seareq: warning: removed " << journal->path().string()
-                  << ", the journal of an earlier stopped run on this results directory (--resume would have "
-                     "continued it)\n";
+                  << ", the journal of an earlier stopped run on this results directory (--resume continues such a "
+                     "run when its config and build are this run's)\n";
     });
     const CancelOnSignal on_signal;
     study::RunOptions options;

@@ -55,8 +55,12 @@ std::string launch_refusal() {
     const std::string started =
         "started as one of " + std::to_string(count) + " processes (" + name + "=" + std::to_string(count) + "), but ";
 #ifdef SEAREQ_HAVE_MPI
-    return started + "MPI did not join them (the launcher passed no PMI: with srun use --mpi=pmix or --mpi=pmi2), "
-                     "so each would run the whole study; start them with MPI, or start one process";
+    // PMI_SIZE comes from a process manager this MPI did not use; the other two mean no PMI reached it.
+    const std::string why = std::string(name) == "PMI_SIZE"
+                                ? "this MPI could not use the launcher's process manager (an MPI built without "
+                                  "PMI-2/PMIx, or not the launcher's own MPI)"
+                                : "MPI did not join them (with srun, pass PMI: --mpi=pmix or --mpi=pmi2)";
+    return started + why + ", so each would run the whole study; start them with MPI, or start one process";
 #else
     return started + "this seareq was built without MPI (SEAREQ_MPI=OFF), so each would run the whole study; start "
                      "one process, or build with -DSEAREQ_MPI=ON";

@@ -10,6 +10,10 @@
 #include "command.hpp"
 #include "seareq/core/error.hpp"
 
+namespace {
+struct Parsed {};  // thrown once the command line is parsed and checked
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> words{"seareq"};
   std::string word;
@@ -28,10 +32,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   CLI::App root;
   seareq::app::setup_root(root);
-  // Parse only: the commands' callbacks would run studies.
-  for (CLI::App* command : root.get_subcommands({})) command->callback([] {});
+  // Parse only: the commands' callbacks would run studies. The root's parse-complete callback runs after every
+  // option's conversion and check, before any subcommand's callback, and stops there. (Replacing the commands'
+  // callbacks instead would free the argument structs their lambdas own while the options still point into
+  // them: a use-after-free of the harness, not of seareq.)
+  root.parse_complete_callback([] { throw Parsed{}; });
   try {
     root.parse(static_cast<int>(words.size()), argv.data());
+  } catch (const Parsed&) {
   } catch (const CLI::Error&) {
   } catch (const seareq::InputError&) {
   }

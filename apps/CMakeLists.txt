@@ -7,9 +7,9 @@ list(FILTER app_sources EXCLUDE REGEX "/main\\.cpp$")
 add_library(seareq_commands OBJECT ${app_sources})
 target_include_directories(seareq_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(seareq_commands PUBLIC seareq::report CLI11::CLI11)
-# Only the two files that print them see the version and revision, so a new revision recompiles two files, not
-# every command.
-set_source_files_properties(cli.cpp cmd_run.cpp PROPERTIES COMPILE_DEFINITIONS
+# Only the files that print them (or key the check's stage cache with them) see the version and revision, so a
+# new revision recompiles three files, not every command.
+set_source_files_properties(cli.cpp cmd_run.cpp cmd_check.cpp PROPERTIES COMPILE_DEFINITIONS
                             "SEAREQ_VERSION=\"${PROJECT_VERSION}\";SEAREQ_GIT_REVISION=\"${seareq_git_revision}\"")
 seareq_warnings(seareq_commands)
 

@@ -1,4 +1,5 @@
 // seareq check ACTUATOR.toml [CONFIG]: does this actuator do the study's task, gait by gait (docs/check.md).
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <numbers>
@@ -8,6 +9,8 @@
 #include "seareq/io/actuator_file.hpp"
 #include "seareq/io/check_results.hpp"
 #include "seareq/io/config.hpp"
+#include "seareq/io/results.hpp"
+#include "seareq/io/stage_cache.hpp"
 #include "seareq/report/check_page.hpp"
 #include "seareq/study/check.hpp"
 #include "seareq/study/ranks.hpp"
@@ -22,6 +25,8 @@ struct CheckArgs {
   std::string output_dir = "seareq-out/check";
   std::string study_dir;
   int threads = 0;
+  bool no_cache = false;
+  bool timings = false;
 };
 
 void setup_check(CLI::App& root) {
@@ -40,6 +45,10 @@ void setup_check(CLI::App& root) {
                   "results of a finished `seareq run`: its last round's threshold and the margins to its requirements");
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores); results do not depend on it")
       ->capture_default_str();
+  cmd->add_flag("--no-cache", args->no_cache,
+                "compute stages 1-3 and the threshold afresh instead of taking them from the stage cache "
+                "(SEAREQ_CACHE_DIR, else $XDG_CACHE_HOME/seareq or ~/.cache/seareq; docs/check.md); results are the same");
+  cmd->add_flag("--timings", args->timings, "print each part's wall and CPU time (stages 1-3, threshold, gaits)");
   cmd->callback([args] {
     // Everything is read and validated before anything runs or is written; under mpirun by every rank, which
     // agree on it first, and only rank 0 prints and writes (together.hpp).
@@ -47,6 +56,7 @@ void setup_check(CLI::App& root) {
     study::StudyConfig config;
     std::optional<io::StudyRequirements> study;
     study::CheckOptions options;
+    std::optional<io::StageCache> cache;  // rank 0's (the others get its chunks through the executor)
     set_up_together([&] {
       if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
       actuators = io::load_actuator_file(args->actuator_file);
@@ -59,8 +69,16 @@ void setup_check(CLI::App& root) {
         options.threshold_source = study->threshold_source;
         options.statistic = study->statistic;
       }
+      if (args->no_cache || !study::ranks::is_root()) return;
+      const std::filesystem::path dir = io::StageCache::default_dir();
+      const std::string key = io::stage_cache_key(config, SEAREQ_VERSION, SEAREQ_GIT_REVISION);
+      if (dir.empty() || key.empty()) return;
+      cache.emplace(dir, key);
+      if (cache->usable()) options.store = &*cache;
     });
+    const auto start = std::chrono::steady_clock::now();
     const study::CheckResult result = study::run_check(config, actuators, options);
+    if (cache && !cache->warning().empty()) std::cerr << "seareq: warning: " << cache->warning() << '\n';
     if (study::ranks::is_root()) {
       io::write_check(result, actuators, study, args->output_dir);
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
@@ -82,6 +100,13 @@ void setup_check(CLI::App& root) {
     out() << "threshold: " << result.threshold_source << '\n';
     out() << study::check_verdict(result) << '\n';
     out() << "results: " << args->output_dir << '\n';
+    if (args->timings) {
+      io::print_timings(out(), result.timings);
+      if (cache) out() << "stage cache: " << cache->found() << " chunks found, " << cache->stored() << " stored ("
+                       << cache->path().string() << ")\n";
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      out() << "wall time: " << format_number(wall) << " s (after reading the input)\n";
+    }
     // A failing actuator is a result: the files are written, the status says so (on every rank).
     if (!result.pass) throw ExitWith{1};
   });

@@ -1,9 +1,14 @@
 // The actuated leg (sim/actuated_trial.hpp) on the worked example of docs/method.md §4, against the parametric
 // SEA trial of sim_bench.cpp (issue 18 target: the physical model, continuous, ≤ 1.5× the parametric trial), and
-// `seareq check`'s computation over the paper's gaits (target: under 0.2 s wall). Counters: steps and the result.
+// `seareq check`'s computation over the paper's gaits (target: under 0.2 s wall), without and with the stage
+// cache. Counters: steps and the result.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "seareq/core/units.hpp"
+#include "seareq/io/stage_cache.hpp"
 #include "seareq/sim/actuated_trial.hpp"
 #include "seareq/slip/shooting.hpp"
 #include "seareq/study/check.hpp"
@@ -99,5 +104,31 @@ void BM_CheckPaperPoint(benchmark::State& state) {
   state.counters["rmse_mm"] = result.pooled_rmse_m * 1e3;
 }
 BENCHMARK(BM_CheckPaperPoint)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same with the stage cache warm (io/stage_cache.hpp: a check after the first): stages 1–3 and the
+// threshold read from it, the 81 checked trials run.
+void BM_CheckPaperPointCached(benchmark::State& state) {
+  const seareq::study::StudyConfig config = seareq::study::paper_study();
+  const sim::ActuatorSet set = sim::paper_actuators(kPaperPoint, kPaperPoint);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("seareq_bench_stage_cache_" + std::to_string(getpid()));
+  seareq::study::CheckResult result;
+  {
+    seareq::io::StageCache cache(dir, seareq::io::stage_cache_key(config, "bench", "bench"));
+    seareq::study::CheckOptions options;
+    options.threads = static_cast<int>(state.range(0));
+    options.store = &cache;
+    result = seareq::study::run_check(config, set, options);  // fills it
+    for (auto _ : state) {
+      result = seareq::study::run_check(config, set, options);
+      benchmark::DoNotOptimize(result);
+    }
+    state.counters["chunks_found"] = static_cast<double>(cache.found());
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["gaits"] = result.n_gaits;
+  state.counters["rmse_mm"] = result.pooled_rmse_m * 1e3;
+}
+BENCHMARK(BM_CheckPaperPointCached)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

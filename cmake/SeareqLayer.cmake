@@ -55,5 +55,7 @@ function(seareq_tests layer)
     add_dependencies(${target} seareq)  # tests of the command line run the built binary
   endif()
   seareq_warnings(${target})
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # `seareq check`'s stage cache in the build tree, not the user's home (io/stage_cache.hpp).
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "SEAREQ_CACHE_DIR=${CMAKE_BINARY_DIR}/test-stage-cache")
 endfunction()

@@ -517,6 +517,23 @@ void write_results(const study::StudyResult& result, const std::filesystem::path
   write_file_atomically(dir / "requirements.json", requirements_json(result).dump(2) + "\n");
 }
 
+void print_timings(std::ostream& out, const std::vector<study::StageTiming>& timings) {
+  out << "timings (CPU: all threads together):\n";
+  out << "  stage               wall s     CPU s    trials   trials/s   CPU us/trial\n";
+  for (const study::StageTiming& t : timings) {
+    std::string name = t.stage;
+    name.resize(std::max<std::size_t>(name.size(), 18), ' ');
+    char line[160];
+    if (t.trials > 0) {
+      std::snprintf(line, sizeof line, "  %s %9.3f %9.3f %9ld %10.0f %14.1f\n", name.c_str(), t.wall_s, t.cpu_s,
+                    t.trials, t.trials_per_s(), 1e6 * t.cpu_s / static_cast<double>(t.trials));
+    } else {
+      std::snprintf(line, sizeof line, "  %s %9.3f %9.3f\n", name.c_str(), t.wall_s, t.cpu_s);
+    }
+    out << line;
+  }
+}
+
 void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s, bool timings) {
   out << "samples: " << result.samples.n << '\n';
   out << "  slip:";
@@ -551,22 +568,7 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
   }
   out << summary_statement(result);
   out << "status: " << study_status(result) << '\n';
-  if (timings) {
-    out << "timings (CPU: all threads together):\n";
-    out << "  stage               wall s     CPU s    trials   trials/s   CPU us/trial\n";
-    for (const study::StageTiming& t : result.timings) {
-      std::string name = t.stage;
-      name.resize(std::max<std::size_t>(name.size(), 18), ' ');
-      char line[160];
-      if (t.trials > 0) {
-        std::snprintf(line, sizeof line, "  %s %9.3f %9.3f %9ld %10.0f %14.1f\n", name.c_str(), t.wall_s, t.cpu_s,
-                      t.trials, t.trials_per_s(), 1e6 * t.cpu_s / static_cast<double>(t.trials));
-      } else {
-        std::snprintf(line, sizeof line, "  %s %9.3f %9.3f\n", name.c_str(), t.wall_s, t.cpu_s);
-      }
-      out << line;
-    }
-  }
+  if (timings) print_timings(out, result.timings);
   out << "wall time: " << fixed_precision(wall_s, 3) << " s\n";
 }
 

@@ -29,7 +29,7 @@ std::string values_text(const StudyConfig& config, const PointValues& v) {
 // run with the study's actuators ([actuator.*]) as the round runs it, across the ranks. Throws Cancelled once
 // *cancel reads true (on any rank).
 double first_round_threshold(const StudyConfig& config, const StudyResult& stages, const std::vector<int>& ok,
-                             const std::atomic<bool>* cancel, std::string& source) {
+                             const std::atomic<bool>* cancel, ChunkStore* store, std::string& source) {
   if (config.rounds.empty()) {
     throw InputError("CONFIG", "a study without rounds", "a study with a round (its criterion is the threshold)");
   }
@@ -47,7 +47,7 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
   actuator::SeaParams{hz_to_rad_s(v[0]), v[1], v[2], v[3]}.validate(context);
   const PointTrials trials(config, v, context);  // the study's actuators at that point, as the round runs them
   std::vector<double> per_sample(ok.size());
-  const TrialExecutor executor({cancel, {}, nullptr});  // across the ranks; throws Cancelled
+  const TrialExecutor executor({cancel, {}, store});  // across the ranks; throws Cancelled
   executor.run(
       "threshold", static_cast<long>(ok.size()), kTrialChunk,
       [&](long s) {
@@ -97,6 +97,7 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
   RunOptions run_options;
   run_options.threads = options.threads;
   run_options.cancel = options.cancel;
+  run_options.journal = options.store;  // stages 1–3 depend on the config only: cached
   const StudyResult stages = run_study(stages_only, run_options);
   std::vector<int> ok;
   for (int k = 0; k < static_cast<int>(stages.outcomes.size()); ++k)
@@ -104,15 +105,20 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
       ok.push_back(k);
 
   CheckResult result;
+  result.timings = stages.timings;
   if (options.threshold_m) {
     result.threshold_m = *options.threshold_m;
     result.threshold_source = options.threshold_source;
     result.statistic = options.statistic;
   } else {
-    result.threshold_m = first_round_threshold(config, stages, ok, options.cancel, result.threshold_source);
+    const StageClock clock("threshold");
+    result.threshold_m =
+        first_round_threshold(config, stages, ok, options.cancel, options.store, result.threshold_source);
     result.statistic = config.rounds.front().criterion.statistic;
+    result.timings.push_back(clock.stop(static_cast<long>(ok.size())));
   }
 
+  const StageClock gaits_clock("gaits");
   result.gaits.resize(ok.size());
   const TrialExecutor executor({options.cancel, {}, nullptr});  // across the ranks; throws Cancelled
   executor.run(
@@ -148,6 +154,7 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
     g.stance_time_s = o.leg.stance_time_s;
     judge(actuators, result.threshold_m, g);
   }
+  result.timings.push_back(gaits_clock.stop(static_cast<long>(ok.size())));
 
   // Pooled in id order, as the study pools (fixed order, whatever the threads).
   std::vector<double> per_sample;

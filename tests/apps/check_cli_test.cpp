@@ -2,6 +2,7 @@
 // one-line verdict.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -89,6 +90,37 @@ TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("torque_loop_rate_hz"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(dir / "bad-out"));
+}
+
+// The stage cache (docs/check.md): the second check of a study takes stages 1–3 and the threshold from it and
+// writes the first's files byte for byte; --no-cache neither reads nor writes it.
+TEST(CheckCli, TheSecondCheckOfAStudyTakesItsStagesFromTheCache) {
+  const fs::path dir = scratch("cache");
+  const fs::path actuator = write(dir, "a.toml",
+                                  "[all]\nmodel = \"parametric\"\nomega_n_hz = 30\nxi = 0.7\nks_nm_per_rad = 100\n"
+                                  "rho_per_s = 5\npeak_torque_nm = 9\n");
+  const fs::path config = write(dir, "study.toml", kSmallStudy);
+  const auto check = [&](const std::string& out, const std::string& flags) {
+    return seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' --timings " + flags +
+                                    " -o '" + (dir / out).string() + "'");
+  };
+  ASSERT_EQ(setenv("SEAREQ_CACHE_DIR", (dir / "cache").c_str(), 1), 0);
+  const auto uncached = check("plain", "--no-cache");
+  EXPECT_FALSE(fs::exists(dir / "cache")) << "--no-cache wrote a cache";
+  EXPECT_EQ(uncached.out.find("stage cache:"), std::string::npos) << uncached.out;
+  const auto first = check("first", "");
+  const auto second = check("second", "");
+  unsetenv("SEAREQ_CACHE_DIR");
+  // 24 samples: one chunk each of the design, stages 2–3 and the threshold's trials.
+  EXPECT_NE(first.out.find("stage cache: 0 chunks found, 3 stored"), std::string::npos) << first.out << first.err;
+  EXPECT_NE(second.out.find("stage cache: 3 chunks found, 0 stored"), std::string::npos) << second.out << second.err;
+  EXPECT_NE(second.out.find("slip+ideal_leg"), std::string::npos) << second.out;
+  EXPECT_EQ(second.status, uncached.status);
+  EXPECT_TRUE(second.err.empty()) << second.err;
+  for (const char* file : {"check.json", "check.csv", "check.html"})
+    for (const char* run : {"first", "second"})
+      EXPECT_EQ(seareq::test::read_file(dir / run / file), seareq::test::read_file(dir / "plain" / file))
+          << run << " " << file;
 }
 
 TEST(CheckCli, BadInputIsStatusTwoAndWritesNothing) {

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `mpirun -n K seareq ...` (issue 16 item 1), run by ctest (tests/CMakeLists.txt) with the ranks oversubscribed
 # on any machine. Usage: ranks_test.sh SEAREQ EXAMPLES_DIR WORK_DIR CASE
-#   files    run with 1, 2 (× 2 threads) and 3 ranks, check with 3 and converge with 2 give every result file
-#            byte for byte as one process
+#   files    run with 1, 2 (× 2 threads) and 3 ranks, check with 3 (its stages computed, then taken from the
+#            stage cache rank 0 reads) and converge with 2 give every result file byte for byte as one process
 #   error    a config error: every rank exits 2, the message is printed once, nothing is written
 #   dies     a rank killed mid-run: the run fails, says which rank, and leaves no results directory
 #   resume   the ranks of a 2-rank run killed (SIGKILL) mid-run; --resume with 3 ranks ends with the files of
@@ -14,6 +14,7 @@ seareq=$1 examples=$2 work=$3 case=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 mpi=(mpirun --oversubscribe --bind-to none)
+export SEAREQ_CACHE_DIR="$work/cache"  # check's stage cache: this test's own
 source "$here/same_files.sh"
 
 case $case in
@@ -21,7 +22,7 @@ files)
   # The paper study (N = 300: two chunks of stages 2-3, two of round I, frontier lines).
   "$seareq" run --quiet --threads 1 -o out >/dev/null || fail "run alone"
   mv out alone
-  "$seareq" check "$examples/actuators/physical-paper-point.toml" --threads 1 -o check >/dev/null
+  "$seareq" check "$examples/actuators/physical-paper-point.toml" --threads 1 --no-cache -o check >/dev/null
   [ -f check/check.json ] || fail "check alone wrote no check.json"
   mv check check-alone
   "$seareq" converge --n 16,24 --replicates 2 --threads 1 -o conv >/dev/null || fail "converge alone"
@@ -34,9 +35,15 @@ files)
     same_files alone out && mv out ranks-$k
   done
   # check with 3 ranks (81 gaits: an uneven split), converge with 2 (four small studies, one after the other).
-  "${mpi[@]}" -n 3 "$seareq" check "$examples/actuators/physical-paper-point.toml" --threads 1 -o check >stdout.txt 2>&1
-  [ "$(grep -c '^threshold: ' stdout.txt)" = 1 ] || fail "check with 3 ranks: the verdict is not printed once: $(cat stdout.txt)"
-  same_files check-alone check
+  # The first fills the stage cache (rank 0's), the second takes stages 1-3 and the threshold from it.
+  for pass in computed cached; do
+    "${mpi[@]}" -n 3 "$seareq" check "$examples/actuators/physical-paper-point.toml" --threads 1 --timings -o check >stdout.txt 2>&1
+    [ "$(grep -c '^threshold: ' stdout.txt)" = 1 ] || fail "check with 3 ranks: the verdict is not printed once: $(cat stdout.txt)"
+    if [ $pass = cached ]; then
+      grep -q '^stage cache: 4 chunks found, 0 stored' stdout.txt || fail "check with 3 ranks: the cache was not read: $(cat stdout.txt)"
+    fi
+    same_files check-alone check && rm -rf check
+  done
   "${mpi[@]}" -n 2 "$seareq" converge --n 16,24 --replicates 2 --threads 1 -o conv >/dev/null 2>stderr.txt || fail "converge with 2 ranks: $(cat stderr.txt)"
   same_files conv-alone conv
   ;;

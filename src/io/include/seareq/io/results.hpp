@@ -80,4 +80,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // wall and CPU time and trials per second (result.timings).
 void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s, bool timings = false);
 
+// That table (`seareq run --timings`, `seareq check --timings`): per stage its wall and CPU time (all threads
+// together) and, for a stage that ran trials, trials per second and CPU microseconds per trial.
+void print_timings(std::ostream& out, const std::vector<study::StageTiming>& timings);
+
 }  // namespace seareq::io

@@ -26,6 +26,7 @@
 
 #include "seareq/sim/actuated_trial.hpp"
 #include "seareq/study/config.hpp"
+#include "seareq/study/pipeline.hpp"
 
 namespace seareq::study {
 
@@ -37,6 +38,11 @@ struct CheckOptions {
   // Polled before each trial (stages 1–3 and every gait, as RunOptions::cancel): once it reads true, run_check
   // throws study::Cancelled (pipeline.hpp) within one trial per thread. May be null.
   const std::atomic<bool>* cancel = nullptr;
+  // The stage cache (io/stage_cache.hpp), or none: what depends only on the study config — stages 1–3 and the
+  // first round's threshold trials — is taken from it when found there and stored in it otherwise; the gaits
+  // run with the given actuators always run. Its key must identify the config and the build that computed it.
+  // The result is the same bit for bit either way.
+  class ChunkStore* store = nullptr;
 };
 
 struct GaitCheck {
@@ -59,6 +65,9 @@ struct CheckResult {
   bool pass = false;
   std::map<std::string, int> reason_counts;  // gaits per reason token
   std::vector<GaitCheck> gaits;         // ascending id
+  // Wall and CPU time of each part: "sample" and "slip+ideal_leg" (stages 1–3, as run_study names them),
+  // "threshold" (the first round's reference trials; absent with CheckOptions::threshold_m), "gaits".
+  std::vector<StageTiming> timings;
 };
 
 // The envelope a motor is chosen by, per joint over the checked gaits whose run completed: the largest of each

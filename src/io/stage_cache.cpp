@@ -1,0 +1,116 @@
+#include "seareq/io/stage_cache.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <system_error>
+
+#include "seareq/core/error.hpp"
+#include "seareq/io/config.hpp"
+
+namespace seareq::io {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kPrefix = "check-";
+constexpr const char* kSuffix = ".sqlite";
+
+void remove_cache_file(const fs::path& path) {
+  std::error_code ec;
+  for (const char* extra : {"", "-wal", "-shm", "-journal"}) fs::remove(path.string() + extra, ec);
+}
+
+// Least recently used first out: a file's modification time is set when a check opens it.
+void keep_newest(const fs::path& dir, const fs::path& in_use) {
+  std::error_code ec;
+  std::vector<std::pair<fs::file_time_type, fs::path>> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(kPrefix, 0) != 0 || !name.ends_with(kSuffix) || e.path() == in_use) continue;
+    files.emplace_back(e.last_write_time(ec), e.path());
+  }
+  std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t k = StageCache::kKeptFiles - 1; k < files.size(); ++k) remove_cache_file(files[k].second);
+}
+
+}  // namespace
+
+fs::path StageCache::default_dir() {
+  const auto env = [](const char* name) -> std::string {
+    const char* v = std::getenv(name);
+    return v != nullptr ? v : "";
+  };
+  if (const std::string d = env("SEAREQ_CACHE_DIR"); !d.empty()) return d;
+  if (const std::string d = env("XDG_CACHE_HOME"); !d.empty()) return fs::path(d) / "seareq";
+  if (const std::string d = env("HOME"); !d.empty()) return fs::path(d) / ".cache" / "seareq";
+  return {};
+}
+
+StageCache::StageCache(const fs::path& dir, const std::string& key)
+    : path_(dir / (kPrefix + fnv1a64_hex(key) + kSuffix)) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    switch_off("cannot create " + dir.string() + ": " + ec.message());
+    return;
+  }
+  try {
+    try {
+      journal_.emplace(path_, key, true);  // the file of an earlier check of this config and build
+    } catch (const InputError&) {          // none yet, or another key under the same hash
+      journal_.emplace(path_, key, false);
+    } catch (const EnvironmentError&) {    // not a readable SQLite file: start it afresh
+      journal_.reset();
+      journal_.emplace(path_, key, false);
+    }
+  } catch (const EnvironmentError& e) {
+    journal_.reset();
+    switch_off(e.what());
+    return;
+  }
+  fs::last_write_time(path_, fs::file_time_type::clock::now(), ec);
+  keep_newest(dir, path_);
+}
+
+void StageCache::switch_off(const std::string& why) {
+  journal_.reset();
+  warning_ = "the stage cache is off (" + why + "): stages 1-3 are computed";
+}
+
+std::optional<std::vector<double>> StageCache::find(const std::string& stage, long begin, long end) {
+  if (!journal_) return std::nullopt;
+  try {
+    std::optional<std::vector<double>> data = journal_->find(stage, begin, end);
+    if (data) ++found_;
+    return data;
+  } catch (const EnvironmentError& e) {
+    switch_off(e.what());
+    return std::nullopt;
+  }
+}
+
+void StageCache::put(const std::string& stage, long begin, long end, const std::vector<double>& data) {
+  if (!journal_) return;
+  try {
+    journal_->put(stage, begin, end, data);
+    ++stored_;
+  } catch (const EnvironmentError& e) {
+    switch_off(e.what());
+  }
+}
+
+std::string stage_cache_key(const study::StudyConfig& config, const std::string& version, const std::string& revision) {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const std::uintmax_t size = fs::file_size(exe, ec);
+  if (ec) return "";
+  const auto modified = fs::last_write_time(exe, ec);
+  if (ec) return "";
+  study::StudyConfig alone = config;
+  alone.output_dir.clear();
+  return "check stages, config " + fnv1a64_hex(to_toml(alone)) + ", seareq " + version + " (" + revision + "), " +
+         exe.string() + " " + std::to_string(size) + " bytes, modified " +
+         std::to_string(modified.time_since_epoch().count());
+}
+
+}  // namespace seareq::io

@@ -17,10 +17,10 @@
 namespace seareq::io {
 namespace {
 
-// 6 gaits of the paper's box, a parametric SEA at ankle and knee, and one round sweeping the knee's torque
+// 24 gaits of the paper's box (8 ok at stage 3; 6 leave one), a parametric SEA at ankle and knee, and one round sweeping the knee's torque
 // limit (per-joint tables) against ωn at the paper's round I fixed values.
 std::string torque_study(const std::string& criterion, const std::string& torque_axis, const std::string& extra = "") {
-  return "[sampling]\nn = 6\n[frontier]\nbootstrap_resamples = 0\n"
+  return "[sampling]\nn = 24\n[frontier]\nbootstrap_resamples = 0\n"
          "[actuator.ankle]\nmodel = \"parametric\"\n[actuator.knee]\nmodel = \"parametric\"\n" +
          extra +
          "[[rounds]]\nname = \"T\"\n"
@@ -43,6 +43,35 @@ double pooled_rmse_at(const study::StudyResult& r, double torque_nm, double omeg
     sum += e * e;
   }
   return std::sqrt(sum / static_cast<double>(r.ok_ids.size()));
+}
+
+// The criterion "the pooled RMSE within threshold_m", written exactly.
+std::string rmse_criterion(double threshold_m) {
+  char text[96];
+  std::snprintf(text, sizeof text, "{ kind = \"rmse_m\", value = %.17g }", threshold_m);
+  return text;
+}
+
+// The first round's line along the swept key (v[4]) at ωn = 60 Hz; null when there is none.
+const study::FrontierLine* key_line_at_60_hz(const study::StudyResult& r) {
+  for (const study::FrontierLine& l : r.rounds[0].frontier)
+    if (l.param == study::RoundParam(4) && l.fixed_value == 60.0) return &l;
+  return nullptr;
+}
+
+// A scan in `step`s over the line's grid bracket, each point run directly (pooled_rmse_at): the last value that
+// fails the threshold and the first that holds (the pooled RMSE falls as the key rises in these studies).
+std::pair<double, double> scan_bracket(const study::StudyResult& r, const study::FrontierLine& line, double step,
+                                       double threshold_m) {
+  double fail = line.grid_failing, hold = line.grid_holding;
+  for (double value = line.grid_failing; value <= line.grid_holding; value += step) {
+    if (pooled_rmse_at(r, value, 60.0) <= threshold_m) {
+      hold = value;
+      break;
+    }
+    fail = value;
+  }
+  return {fail, hold};
 }
 
 TEST(RoundKeys, TheKeyIsResolvedOnceWithItsDirectionAndUnit) {
@@ -113,29 +142,17 @@ TEST(RoundKeys, TheTorqueCrossingAgreesWithAFineScanRunDirectly) {
   const study::StudyResult probe =
       study::run_study(load_config_text(torque_study("{ kind = \"rmse_m\", value = 0.5 }", axis), "t.toml"));
   const double weak = pooled_rmse_at(probe, 2.0, 60.0), strong = pooled_rmse_at(probe, 40.0, 60.0);
+  ASSERT_GE(probe.ok_ids.size(), 4u);
   ASSERT_GT(weak, 1.5 * strong) << "a 2 N·m knee must track worse than a 40 N·m one";
   const double threshold = std::sqrt(weak * strong);
-  char criterion[96];
-  std::snprintf(criterion, sizeof criterion, "{ kind = \"rmse_m\", value = %.17g }", threshold);
-  const study::StudyConfig c =
-      load_config_text(torque_study(criterion, axis), "t.toml");
-  const study::StudyResult r = study::run_study(c);
+  const study::StudyResult r = study::run_study(load_config_text(torque_study(rmse_criterion(threshold), axis), "t.toml"));
   const study::RoundResult& round = r.rounds[0];
-  const study::FrontierLine* line = nullptr;
-  for (const study::FrontierLine& l : round.frontier)
-    if (l.param == study::RoundParam(4) && l.fixed_value == 60.0) line = &l;
+  const study::FrontierLine* line = key_line_at_60_hz(r);
   ASSERT_NE(line, nullptr);
   ASSERT_TRUE(line->refined()) << study::to_string(line->status);
-  // A scan of 0.25 N·m steps over the bracket, each point run directly: the last step that fails and the
-  // first that holds enclose the refined crossing (the pooled RMSE falls as the limit rises here).
-  double fail = line->grid_failing, hold = line->grid_holding;
-  for (double t = line->grid_failing; t <= line->grid_holding; t += 0.25) {
-    if (pooled_rmse_at(r, t, 60.0) <= threshold) {
-      hold = t;
-      break;
-    }
-    fail = t;
-  }
+  // A scan of 0.25 N·m steps over the bracket: the last step that fails and the first that holds enclose the
+  // refined crossing.
+  const auto [fail, hold] = scan_bracket(r, *line, 0.25, threshold);
   EXPECT_GE(line->crossing, fail);
   EXPECT_LE(line->crossing, hold);
   // The statement and requirements.json read it as a requirement "≥" in the key's unit.
@@ -148,6 +165,61 @@ TEST(RoundKeys, TheTorqueCrossingAgreesWithAFineScanRunDirectly) {
   std::ostringstream csv;
   write_round_csv(csv, round, r.config);
   EXPECT_EQ(csv.str().rfind("omega_n_hz,xi,ks,rho,actuator.knee.peak_torque_nm,rmse_m,", 0), 0u) << csv.str();
+}
+
+// A control-rate requirement (issue 18 "Done means"): a round over the impedance controller's sample rate
+// (zero-order hold, perfect sensors) against ωn, on the same small study. The controller rate is read
+// through the same key table, so the torque-limit helpers above serve: v[4] is the rate here. ωn spans only
+// 58–60 Hz, so the least demanding point of the frontier is on a rate line and the round states the rate.
+std::string rate_study(const std::string& criterion, const std::string& rate_axis) {
+  std::string t = torque_study(criterion, rate_axis, "[controller]\nrate_hz = 1000.0\n");
+  const auto swap = [&t](const std::string& a, const std::string& b) { t.replace(t.find(a), a.size(), b); };
+  swap("actuator.knee.peak_torque_nm", "controller.rate_hz");
+  swap("min = 30.0, max = 60.0", "min = 58.0, max = 60.0");
+  return t;
+}
+
+TEST(RoundKeys, TheControlRateCrossingAgreesWithAScanRunDirectly) {
+  const std::string axis = "min = 250.0, max = 4000.0, points = 3";
+  const study::StudyResult probe =
+      study::run_study(load_config_text(rate_study("{ kind = \"rmse_m\", value = 0.5 }", axis), "t.toml"));
+  ASSERT_EQ(probe.config.key_params.size(), 1u);
+  EXPECT_EQ(probe.config.key_params[0].path, "controller.rate_hz");
+  EXPECT_EQ(probe.config.key_params[0].unit, "Hz");
+  EXPECT_EQ(probe.config.key_params[0].demanding, study::Demanding::higher);  // a faster controller
+  // The ends of the ωn = 60 Hz line, and the continuous controller the rate converges to (an independent run:
+  // rate 0 is the paper's continuous path, no sampling code at all).
+  const double slow = pooled_rmse_at(probe, 250.0, 60.0), fast = pooled_rmse_at(probe, 4000.0, 60.0);
+  const double continuous = pooled_rmse_at(probe, 0.0, 60.0);
+  ASSERT_GT(slow, 1.5 * fast) << "a 250 Hz controller must track worse than a 4 kHz one";
+  EXPECT_LT(std::abs(fast - continuous), 0.25 * (slow - continuous)) << "4 kHz must be near continuous";
+  const double threshold = std::sqrt(slow * fast);
+  const study::StudyResult r = study::run_study(load_config_text(rate_study(rmse_criterion(threshold), axis), "t.toml"));
+  const study::FrontierLine* line = key_line_at_60_hz(r);
+  ASSERT_NE(line, nullptr);
+  ASSERT_TRUE(line->refined()) << study::to_string(line->status);
+  // A scan of 10 Hz steps over the bracket: the last rate that fails and the first that holds enclose the
+  // refined crossing.
+  const auto [fail, hold] = scan_bracket(r, *line, 10.0, threshold);
+  EXPECT_GE(line->crossing, fail);
+  EXPECT_LE(line->crossing, hold);
+  EXPECT_LT(hold - fail, 10.0 + 1e-9) << "the scan found no holding rate in the bracket";
+  const std::string statement = requirement_statement(r);
+  EXPECT_EQ(statement.rfind("controller.rate_hz ≥ ", 0), 0u) << statement;
+  EXPECT_NE(statement.find(" Hz"), std::string::npos) << statement;
+  const nlohmann::json j = requirements_json(r);
+  ASSERT_TRUE(j["requirements"].contains("controller.rate_hz")) << j["requirements"].dump();
+  EXPECT_TRUE(j["requirements"]["controller.rate_hz"].contains("min"));
+}
+
+// examples/requirement-rounds.toml: a control-rate and a torque-limit round, each stated in its key's unit.
+TEST(RoundKeys, TheRequirementRoundsExampleSweepsTheRateAndTheTorque) {
+  const study::StudyConfig c = load_config_file(std::string(SEAREQ_TEST_DATA_DIR) + "/../../examples/requirement-rounds.toml");
+  ASSERT_EQ(c.rounds.size(), 2u);
+  ASSERT_EQ(c.key_params.size(), 2u);
+  EXPECT_EQ(study::key_of(c, c.rounds[0].x.param), "controller.rate_hz");
+  EXPECT_EQ(study::key_of(c, c.rounds[1].x.param), "actuator.knee.peak_torque_nm");
+  for (const study::KeyParam& k : c.key_params) EXPECT_EQ(k.demanding, study::Demanding::higher) << k.path;
 }
 
 TEST(RoundKeys, TheCacheNeverServesAPointRunAtAnotherKeyValue) {

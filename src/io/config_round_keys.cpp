@@ -14,30 +14,42 @@ namespace seareq::io {
 using study::Demanding;
 
 std::span<const SweepableKey> sweepable_keys() {
-  static const std::array<SweepableKey, 32> keys = [] {
-    std::array<SweepableKey, 32> k{};
+  static const std::array<SweepableKey, 60> keys = [] {
+    std::array<SweepableKey, 60> k{};
     std::size_t n = 0;
     // One entry per joint table: the same key of [actuator.all], [actuator.ankle], [actuator.knee], [actuator.hip].
-    static const std::array<std::string, 4 * 6> paths = [] {
-      std::array<std::string, 24> out;
+    // The physical model's directions follow its Eq. 10 equivalent (Eqs. 6–9: ωn² = Ks Kp Ka / Jm,
+    // ξ = Ks Kd Ka / (2 ωn Jm), Jm = N² Jr), as the SEA parameters' do. Not swept: a parametric table's Eq. 10
+    // values (the round's own SEA parameters) and a physical Ks (the SEA parameter Ks is "lower is harder", yet a
+    // physical Ks raises ωn and ξ together: no one direction holds for both).
+    static constexpr std::array<const char*, 13> leaves{
+        "peak_torque_nm", "no_load_speed_rad_s", "max_deflection_rad", "rotor_inertia_kg_m2", "rotor_damping_nms_per_rad",
+        "derivative_filter_hz", "gear_ratio", "kp", "kd", "ka", "torque_loop_rate_hz", "deflection_counts_per_rev",
+        "torque_noise_nm"};
+    static constexpr std::array<SweepableKey, leaves.size()> kind{{
+        {"", Demanding::higher, false, true, "a stronger motor (0: no limit, the most capable, so an axis stays above 0)"},
+        {"", Demanding::higher, false, true, "a faster motor (0: no limit)"},
+        {"", Demanding::higher, false, true, "more spring travel (0: no limit)"},
+        {"", Demanding::lower, false, false, "a lighter rotor"},
+        {"", Demanding::lower, false, false, "less friction"},
+        {"", Demanding::higher, false, false, "a faster torque loop (a wider derivative filter)"},
+        {"", Demanding::lower, false, false, "a rotor reflected less (Jm = N² Jr: ωn and ξ fall as 1/N; the limits are joint-side)"},
+        {"", Demanding::higher, false, false, "a stiffer torque loop (ωn grows as √Kp, Eq. 6; ξ falls as 1/√Kp)"},
+        {"", Demanding::higher, false, false, "more derivative action (ξ grows with Kd, Eq. 8)"},
+        {"", Demanding::higher, false, false, "more amplifier gain (ωn and ξ grow as √Ka, Eqs. 6 and 8)"},
+        {"", Demanding::higher, false, true, "a faster torque loop (0: continuous, so an axis stays above 0)"},
+        {"", Demanding::higher, false, true, "a finer spring-deflection sensor (0: infinite)"},
+        {"", Demanding::lower, false, true, "a quieter torque sensor (0: none, so an axis stays above 0)"},
+    }};
+    static const std::array<std::string, 4 * leaves.size()> paths = [] {
+      std::array<std::string, 4 * leaves.size()> out;
       std::size_t m = 0;
       for (const char* table : {"all", "ankle", "knee", "hip"})
-        for (const char* leaf : {"peak_torque_nm", "no_load_speed_rad_s", "max_deflection_rad", "rotor_inertia_kg_m2",
-                                 "rotor_damping_nms_per_rad", "derivative_filter_hz"})
-          out[m++] = std::string("actuator.") + table + "." + leaf;
+        for (const char* leaf : leaves) out[m++] = std::string("actuator.") + table + "." + leaf;
       return out;
     }();
     for (std::size_t j = 0; j < paths.size(); ++j) {
-      const std::size_t leaf = j % 6;
-      static constexpr std::array<SweepableKey, 6> kind{{
-          {"", Demanding::higher, false, true, "a stronger motor (0: no limit, the most capable, so an axis stays above 0)"},
-          {"", Demanding::higher, false, true, "a faster motor (0: no limit)"},
-          {"", Demanding::higher, false, true, "more spring travel (0: no limit)"},
-          {"", Demanding::lower, false, false, "a lighter rotor"},
-          {"", Demanding::lower, false, false, "less friction"},
-          {"", Demanding::higher, false, false, "a faster torque loop (a wider derivative filter)"},
-      }};
-      k[n] = kind[leaf];
+      k[n] = kind[j % leaves.size()];
       k[n++].table_path = paths[j];
     }
     k[n++] = {"controller.rate_hz", Demanding::higher, false, true, "a faster controller (0: continuous, so an axis stays above 0)"};

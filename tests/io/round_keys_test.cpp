@@ -212,6 +212,62 @@ TEST(RoundKeys, TheControlRateCrossingAgreesWithAScanRunDirectly) {
   EXPECT_TRUE(j["requirements"]["controller.rate_hz"].contains("min"));
 }
 
+// The physical SEA's torque-loop keys are round axes too, each with its direction, and a swept value reaches the
+// trial: at the config's own value the point runs as the unswept config bit for bit, at another it differs.
+// Without noise (its stream is keyed by every value of the point, so it differs between the two configs); the
+// torque noise's own value is then its "none", 0.
+TEST(RoundKeys, APhysicalSeasTorqueLoopKeysAreSweptWithTheirDirections) {
+  const std::string physical =
+      "[sampling]\nn = 24\n[frontier]\nbootstrap_resamples = 0\n"
+      "[actuator.all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100.0\n"
+      "rotor_damping_nms_per_rad = 5e-5\nks_nm_per_rad = 100.0\nkp = 48.36106156533785\nkd = 0.2858849314766712\n"
+      "ka = 1.0\nderivative_filter_hz = 2000.0\ntorque_loop_rate_hz = 4000.0\ndeflection_counts_per_rev = 65536.0\n";
+  struct Case {
+    const char* leaf;
+    study::Demanding demanding;
+    double other;  // a value the trial must feel
+  };
+  const std::vector<Case> cases{{"gear_ratio", study::Demanding::lower, 50.0},
+                                {"kp", study::Demanding::higher, 10.0},
+                                {"kd", study::Demanding::higher, 0.1},
+                                {"ka", study::Demanding::higher, 3.0},
+                                {"torque_loop_rate_hz", study::Demanding::higher, 1000.0},
+                                {"deflection_counts_per_rev", study::Demanding::higher, 512.0},
+                                {"torque_noise_nm", study::Demanding::lower, 1.0}};
+  const study::StudyResult base =
+      study::run_study(load_config_text(physical + "[[rounds]]\nname = \"I\"\n"
+                                        "x = { param = \"omega_n_hz\", min = 30.0, max = 60.0, points = 2 }\n"
+                                        "y = { param = \"xi\", min = 0.5, max = 1.0, points = 2 }\n"
+                                        "fixed = { ks = 100.0, rho = 5.0 }\ncriterion = { kind = \"rmse_m\", value = 0.5 }\n",
+                                        "base.toml"));
+  ASSERT_GE(base.ok_ids.size(), 4u);
+  const study::SampleOutcome* gait = nullptr;
+  for (const study::SampleOutcome& o : base.outcomes)
+    if (o.slip.status == slip::SlipStatus::ok && o.leg.status == sim::LegStatus::ok && gait == nullptr) gait = &o;
+  const double unswept =
+      study::PointTrials(base.config, study::point_values(base.config, {30.0, 0.5, 100.0, 5.0}))
+          .run(gait->id, gait->params, gait->slip, gait->leg).rmse_m;
+  for (const Case& k : cases) {
+    const std::string path = std::string("actuator.all.") + k.leaf;
+    const study::StudyConfig c = load_config_text(
+        physical + "[[rounds]]\nname = \"K\"\nx = { param = \"" + path + "\", min = 0.01, max = 100.0, points = 2 }\n"
+                   "y = { param = \"omega_n_hz\", min = 30.0, max = 60.0, points = 2 }\n"
+                   "fixed = { xi = 0.5, ks = 100.0, rho = 5.0 }\ncriterion = { kind = \"rmse_m\", value = 0.5 }\n",
+        "k.toml");
+    ASSERT_EQ(c.key_params.size(), 1u) << path;
+    EXPECT_EQ(c.key_params[0].demanding, k.demanding) << path;
+    const double own = c.key_params[0].get(c);
+    study::PointValues v = study::point_values(c, {30.0, 0.5, 100.0, 5.0});
+    ASSERT_EQ(v[4], own) << path;
+    const auto rmse_at = [&](double value) {
+      v[4] = value;
+      return study::PointTrials(c, v).run(gait->id, gait->params, gait->slip, gait->leg).rmse_m;
+    };
+    EXPECT_EQ(rmse_at(own), unswept) << path;
+    EXPECT_NE(rmse_at(k.other), unswept) << path << " = " << k.other;
+  }
+}
+
 // examples/requirement-rounds.toml: a control-rate and a torque-limit round, each stated in its key's unit.
 TEST(RoundKeys, TheRequirementRoundsExampleSweepsTheRateAndTheTorque) {
   const study::StudyConfig c = load_config_file(std::string(SEAREQ_TEST_DATA_DIR) + "/../../examples/requirement-rounds.toml");

@@ -1,5 +1,6 @@
 // seareq check ACTUATOR.toml [CONFIG]: does this actuator do the study's task, gait by gait (docs/check.md).
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <numbers>
@@ -105,7 +106,9 @@ void setup_check(CLI::App& root) {
       if (cache) out() << "stage cache: " << cache->found() << " chunks found, " << cache->stored() << " stored ("
                        << cache->path().string() << ")\n";
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      out() << "wall time: " << format_number(wall) << " s (after reading the input)\n";
+      char line[64];
+      std::snprintf(line, sizeof line, "wall time: %.3f s (after reading the input)\n", wall);
+      out() << line;
     }
     // A failing actuator is a result: the files are written, the status says so (on every rank).
     if (!result.pass) throw ExitWith{1};

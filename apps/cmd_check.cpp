@@ -72,7 +72,7 @@ void setup_check(CLI::App& root) {
       }
       if (args->no_cache || !study::ranks::is_root()) return;
       const std::filesystem::path dir = io::StageCache::default_dir();
-      const std::string key = io::stage_cache_key(config, SEAREQ_VERSION, SEAREQ_GIT_REVISION);
+      const std::string key = io::stage_cache_key(config, SEAREQ_VERSION, SEAREQ_GIT_REVISION, io::running_executable());
       if (dir.empty() || key.empty()) return;
       cache.emplace(dir, key);
       if (cache->usable()) options.store = &*cache;

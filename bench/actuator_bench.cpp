@@ -114,7 +114,7 @@ void BM_CheckPaperPointCached(benchmark::State& state) {
       std::filesystem::temp_directory_path() / ("seareq_bench_stage_cache_" + std::to_string(getpid()));
   seareq::study::CheckResult result;
   {
-    seareq::io::StageCache cache(dir, seareq::io::stage_cache_key(config, "bench", "bench"));
+    seareq::io::StageCache cache(dir, seareq::io::stage_cache_key(config, "bench", "bench", seareq::io::running_executable()));
     seareq::study::CheckOptions options;
     options.threads = static_cast<int>(state.range(0));
     options.store = &cache;

@@ -105,7 +105,7 @@ class Check:
         return f"<seareq.Check: {self.verdict}>"
 
 
-def check(actuator, config=None, study=None, threads=None):
+def check(actuator, config=None, study=None, threads=None, cache=True):
     """Checks an actuator against the study's task, as `seareq check ACTUATOR [CONFIG] [--study DIR]` does:
     every gait that is ok at stage 3 of the study is run with the actuators and judged against the study's
     criterion (docs/check.md). Returns a Check.
@@ -117,6 +117,9 @@ def check(actuator, config=None, study=None, threads=None):
     study:    None, or the results directory of a finished study (`seareq run -o DIR` or Study.write(DIR)):
               its last round's threshold [m], and the margins of the actuator to its requirements in .json.
     threads:  worker threads, None for all cores (the results do not depend on it).
+    cache:    take stages 1-3 and the threshold from `seareq check`'s stage cache when this study was checked
+              before by this build (SEAREQ_CACHE_DIR, else $XDG_CACHE_HOME/seareq or ~/.cache/seareq; docs/check.md),
+              and keep them there otherwise; False computes everything. The results are the same either way.
     Raises seareq.InputError with the command line's message for an actuator, study or value not allowed.
     The simulation runs with the GIL released; Ctrl-C stops it within a second and raises KeyboardInterrupt.
     """
@@ -124,4 +127,5 @@ def check(actuator, config=None, study=None, threads=None):
         text, is_text = _actuator_toml(actuator), True
     else:
         text, is_text = os.fspath(actuator), False
-    return Check(_seareq.check(text, is_text, config, None if study is None else os.fspath(study), threads))
+    return Check(_seareq.check(text, is_text, config, None if study is None else os.fspath(study), threads,
+                               bool(cache)))

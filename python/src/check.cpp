@@ -2,6 +2,8 @@
 // layer over the actuator layer's public functions, exactly as apps/cmd_check.cpp calls them; the result
 // files are io::write_check's and report::write_check_page's own bytes (written into a private temporary directory and read back), so what
 // Python holds and writes is what the command line writes, whatever that writer grows to contain.
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -14,6 +16,7 @@
 #include "seareq/core/error.hpp"
 #include "seareq/io/actuator_file.hpp"
 #include "seareq/io/check_results.hpp"
+#include "seareq/io/stage_cache.hpp"
 #include "seareq/report/check_page.hpp"
 #include "seareq/study/check.hpp"
 
@@ -58,9 +61,18 @@ class TemporaryDirectory {
   fs::path path_;
 };
 
+// The extension module's own file: the build the stage cache is keyed by (the interpreter is not it).
+fs::path this_module() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&this_module), &info) == 0 || info.dli_fname == nullptr) return {};
+  std::error_code ec;
+  const fs::path path = fs::canonical(info.dli_fname, ec);
+  return ec ? fs::path{} : path;
+}
+
 // `actuator`: the actuator file's path, or (from Python's dict form) its TOML text when `is_text`.
 std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const std::optional<study::StudyConfig>& config,
-                              const std::optional<fs::path>& study_dir, std::optional<int> threads) {
+                              const std::optional<fs::path>& study_dir, std::optional<int> threads, bool cache) {
   if (threads && *threads < 1)
     throw InputError("threads", std::to_string(*threads), "None (all cores) or a number of threads >= 1");
   // Everything is read and validated before anything runs, as `seareq check` does.
@@ -81,13 +93,23 @@ std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const s
     options.threshold_source = requirements->threshold_source;
     options.statistic = requirements->statistic;
   }
+  // The stage cache of `seareq check` (io/stage_cache.hpp), the same directory, keyed by this module's build.
+  const study::StudyConfig& study_config = config ? *config : study::paper_study();
+  std::optional<io::StageCache> stages;
+  const fs::path cache_dir = cache ? io::StageCache::default_dir() : fs::path{};
+  const std::string key =
+      cache_dir.empty() ? "" : io::stage_cache_key(study_config, SEAREQ_VERSION, SEAREQ_GIT_REVISION, this_module());
+  if (!key.empty()) {
+    stages.emplace(cache_dir, key);
+    if (stages->usable()) options.store = &*stages;
+  }
   auto out = std::make_unique<CheckRun>();
   Channel channel;
   run_watched(
       [&](const std::atomic<bool>& stop) {
         study::CheckOptions watched = options;
         watched.cancel = &stop;
-        const study::CheckResult result = study::run_check(config ? *config : study::paper_study(), actuators, watched);
+        const study::CheckResult result = study::run_check(study_config, actuators, watched);
         const TemporaryDirectory dir;
         io::write_check(result, actuators, requirements, dir.path());
         report::CheckSources sources{is_text ? "(text)" : actuator, "", {}};
@@ -109,7 +131,7 @@ void bind_check(py::module_& m) {
   c.def_readonly("csv_text", &CheckRun::csv_text, "check.csv as `seareq check` writes it.");
   c.def_readonly("html_text", &CheckRun::html_text, "check.html as `seareq check` writes it.");
   m.def("check", &run, py::arg("actuator"), py::arg("is_text"), py::arg("config"), py::arg("study"),
-        py::arg("threads"));
+        py::arg("threads"), py::arg("cache"));
 }
 
 }  // namespace seareq::python

@@ -98,19 +98,25 @@ void StageCache::put(const std::string& stage, long begin, long end, const std::
   }
 }
 
-std::string stage_cache_key(const study::StudyConfig& config, const std::string& version, const std::string& revision) {
+std::string stage_cache_key(const study::StudyConfig& config, const std::string& version, const std::string& revision,
+                            const fs::path& build_file) {
+  if (build_file.empty()) return "";
   std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const std::uintmax_t size = fs::file_size(build_file, ec);
   if (ec) return "";
-  const std::uintmax_t size = fs::file_size(exe, ec);
-  if (ec) return "";
-  const auto modified = fs::last_write_time(exe, ec);
+  const auto modified = fs::last_write_time(build_file, ec);
   if (ec) return "";
   study::StudyConfig alone = config;
   alone.output_dir.clear();
   return "check stages, config " + fnv1a64_hex(to_toml(alone)) + ", seareq " + version + " (" + revision + "), " +
-         exe.string() + " " + std::to_string(size) + " bytes, modified " +
+         build_file.string() + " " + std::to_string(size) + " bytes, modified " +
          std::to_string(modified.time_since_epoch().count());
+}
+
+fs::path running_executable() {
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path{} : exe;
 }
 
 }  // namespace seareq::io

@@ -41,7 +41,9 @@ sim::ActuatorSet slow_actuators(const study::StudyConfig& config) {
   return set;
 }
 
-std::string key_of(const study::StudyConfig& config) { return stage_cache_key(config, "test", "rev"); }
+std::string key_of(const study::StudyConfig& config) {
+  return stage_cache_key(config, "test", "rev", running_executable());
+}
 
 void expect_same(const study::CheckResult& a, const study::CheckResult& b) {
   EXPECT_EQ(a.threshold_m, b.threshold_m);
@@ -107,7 +109,14 @@ TEST_F(StageCacheTest, TheKeyFollowsTheConfigAndTheBuildNotTheOutputDirectory) {
   study::StudyConfig stricter = config;
   stricter.rounds.front().criterion.value = 0.95;  // the threshold's chunk depends on it
   EXPECT_NE(key_of(stricter), key);
-  EXPECT_NE(stage_cache_key(config, "test", "other"), key);
+  EXPECT_NE(stage_cache_key(config, "test", "other", running_executable()), key);
+  // Another binary (a stand-in file), or none that can be found.
+  std::ofstream(dir_ / "other binary") << "another build";
+  const std::string other_build = stage_cache_key(config, "test", "rev", dir_ / "other binary");
+  EXPECT_FALSE(other_build.empty());
+  EXPECT_NE(other_build, key);
+  EXPECT_EQ(stage_cache_key(config, "test", "rev", dir_ / "no such binary"), "");
+  EXPECT_EQ(stage_cache_key(config, "test", "rev", {}), "");
 
   // Another config's check finds nothing of this one's.
   {

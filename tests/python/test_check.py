@@ -106,3 +106,19 @@ def test_bad_input_raises_the_command_lines_messages(cli, tmp_path, study_toml):
         seareq.check(PAPER_POINT, threads=0)
     with pytest.raises(TypeError):
         seareq.check({"all": {"model": None}})
+
+
+def test_the_stage_cache_gives_the_same_check(tmp_path, monkeypatch, study_toml):
+    config = seareq.Config.load(study_toml)
+    uncached = seareq.check(PAPER_POINT, config=config, cache=False)
+    monkeypatch.setenv("SEAREQ_CACHE_DIR", str(tmp_path / "cache"))
+    assert not (tmp_path / "cache").exists()
+    seareq.check(PAPER_POINT, config=config, cache=False)
+    assert not (tmp_path / "cache").exists(), "cache=False wrote a cache"
+    first = seareq.check(PAPER_POINT, config=config)
+    files = sorted(p.name for p in (tmp_path / "cache").iterdir() if p.suffix == ".sqlite")
+    assert len(files) == 1 and files[0].startswith("check-"), files
+    second = seareq.check(PAPER_POINT, config=config)  # its stages from the cache
+    for check in (first, second):
+        assert check.json == uncached.json
+        pd.testing.assert_frame_equal(check.gaits, uncached.gaits, check_exact=True)

@@ -7,8 +7,8 @@
 // bytes as an uncached one.
 //
 // The key is the config's hash with the build's identity: seareq's version and revision, and the size and
-// modification time of the running executable (as ccache identifies a compiler), so a rebuilt binary never
-// reads what another build computed. Files live in default_dir(); the most recently used kKeptFiles are kept.
+// modification time of the binary the code runs from (as ccache identifies a compiler), so a rebuilt binary
+// never reads what another build computed. Files live in default_dir(); the most recently used kKeptFiles are kept.
 // A cache that cannot be opened, read or written is switched off with a warning: a check never fails for it.
 
 #include <filesystem>
@@ -52,8 +52,13 @@ class StageCache final : public study::ChunkStore {
 };
 
 // The key of a check's cache: the config (without its output directory, which changes no result) and the
-// build (version, revision and the running executable's size and modification time). Empty when the
-// executable cannot be identified (no /proc/self/exe): then no cache is safe, and none is used.
-std::string stage_cache_key(const study::StudyConfig& config, const std::string& version, const std::string& revision);
+// build: version, revision and the size and modification time of `build_file`, the binary the code runs from
+// (running_executable() for the command line, the extension module for Python). Empty when that file cannot be
+// identified: then no cache is safe, and none is used.
+std::string stage_cache_key(const study::StudyConfig& config, const std::string& version, const std::string& revision,
+                            const std::filesystem::path& build_file);
+
+// The running executable (/proc/self/exe); empty where it cannot be read.
+std::filesystem::path running_executable();
 
 }  // namespace seareq::io

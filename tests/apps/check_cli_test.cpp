@@ -104,13 +104,16 @@ TEST(CheckCli, TheSecondCheckOfAStudyTakesItsStagesFromTheCache) {
     return seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' --timings " + flags +
                                     " -o '" + (dir / out).string() + "'");
   };
+  const char* before = std::getenv("SEAREQ_CACHE_DIR");  // ctest's build-tree cache (cmake/SeareqLayer.cmake)
+  const std::string previous = before != nullptr ? before : "";
   ASSERT_EQ(setenv("SEAREQ_CACHE_DIR", (dir / "cache").c_str(), 1), 0);
   const auto uncached = check("plain", "--no-cache");
   EXPECT_FALSE(fs::exists(dir / "cache")) << "--no-cache wrote a cache";
   EXPECT_EQ(uncached.out.find("stage cache:"), std::string::npos) << uncached.out;
   const auto first = check("first", "");
   const auto second = check("second", "");
-  unsetenv("SEAREQ_CACHE_DIR");
+  if (before != nullptr) setenv("SEAREQ_CACHE_DIR", previous.c_str(), 1);
+  else unsetenv("SEAREQ_CACHE_DIR");
   // 24 samples: one chunk each of the design, stages 2–3 and the threshold's trials.
   EXPECT_NE(first.out.find("stage cache: 0 chunks found, 3 stored"), std::string::npos) << first.out << first.err;
   EXPECT_NE(second.out.find("stage cache: 3 chunks found, 0 stored"), std::string::npos) << second.out << second.err;

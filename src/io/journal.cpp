@@ -14,12 +14,23 @@ namespace {
 
 std::string quoted(const fs::path& p) { return std::string(1, '\'').append(p.string()).append(1, '\''); }
 
+// The error of db's last call, as the exception its primary result code calls for (journal.hpp).
+[[noreturn]] void throw_sqlite(sqlite3* db, const std::string& message) {
+  switch (db != nullptr ? sqlite3_errcode(db) & 0xff : SQLITE_NOMEM) {
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED: throw JournalBusy(message);
+    case SQLITE_NOTADB:
+    case SQLITE_CORRUPT: throw JournalDamaged(message);
+    default: throw EnvironmentError(message);
+  }
+}
+
 // A prepared statement, finalized on every path out.
 class Statement {
  public:
   Statement(sqlite3* db, const char* sql) : db_(db) {
     if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK)
-      throw EnvironmentError(std::string("journal: ") + sqlite3_errmsg(db));
+      throw_sqlite(db, std::string("journal: ") + sqlite3_errmsg(db));
   }
   ~Statement() { sqlite3_finalize(stmt_); }
   Statement(const Statement&) = delete;
@@ -34,12 +45,12 @@ class Statement {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw EnvironmentError(std::string("journal: ") + sqlite3_errmsg(db_));
+    throw_sqlite(db_, std::string("journal: ") + sqlite3_errmsg(db_));
   }
 
  private:
   void check(int rc) {
-    if (rc != SQLITE_OK) throw EnvironmentError(std::string("journal: ") + sqlite3_errmsg(db_));
+    if (rc != SQLITE_OK) throw_sqlite(db_, std::string("journal: ") + sqlite3_errmsg(db_));
   }
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
@@ -69,18 +80,8 @@ Journal::Journal(const fs::path& path, const std::string& key, bool resume) : pa
                      "the journal of a stopped run on this results directory; there is none (the run finished, or "
                      "never started: run without --resume)");
   if (!resume) remove_files(path);
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw EnvironmentError("cannot open the journal " + path.string() + ": " + why);
-  }
+  open(2000);
   try {
-    sqlite3_busy_timeout(db_, 2000);
-    // WAL: a commit appends to the log and is atomic against a killed process; NORMAL syncs at checkpoints
-    // only (a power cut may lose the last chunks, never corrupt the file).
-    exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA synchronous=NORMAL");
     exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
     exec("CREATE TABLE IF NOT EXISTS chunks(stage TEXT NOT NULL, begin INTEGER NOT NULL, end INTEGER NOT NULL, "
          "data BLOB NOT NULL, PRIMARY KEY(stage, begin))");
@@ -103,6 +104,57 @@ Journal::Journal(const fs::path& path, const std::string& key, bool resume) : pa
   }
 }
 
+// The cache's writers wait for each other: a chunk's write is short, a check writes a few.
+Journal::Journal(const fs::path& path, const std::string& key, Shared) : path_(path) {
+  open(5000);
+  try {
+    // IMMEDIATE: the write lock from the start, so two first opens of an empty file do not both create it.
+    exec("BEGIN IMMEDIATE");
+    exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+    exec("CREATE TABLE IF NOT EXISTS chunks(stage TEXT NOT NULL, begin INTEGER NOT NULL, end INTEGER NOT NULL, "
+         "data BLOB NOT NULL, PRIMARY KEY(stage, begin))");
+    Statement insert(db_, "INSERT OR IGNORE INTO meta(key, value) VALUES('run', ?1)");
+    insert.text(1, key);
+    insert.step();
+    std::string stored;
+    {
+      Statement read(db_, "SELECT value FROM meta WHERE key = 'run'");
+      if (read.step()) stored = reinterpret_cast<const char*>(sqlite3_column_text(read.get(), 0));
+    }
+    if (stored != key) {  // written for another key under the same hash
+      exec("DELETE FROM chunks");
+      Statement update(db_, "UPDATE meta SET value = ?1 WHERE key = 'run'");
+      update.text(1, key);
+      update.step();
+    }
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_close(db_);  // rolls back an open transaction
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void Journal::open(int busy_timeout_ms) {
+  if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw EnvironmentError("cannot open the journal " + path_.string() + ": " + why);
+  }
+  try {
+    sqlite3_busy_timeout(db_, busy_timeout_ms);
+    // WAL: a commit appends to the log and is atomic against a killed process; NORMAL syncs at checkpoints
+    // only (a power cut may lose the last chunks, never corrupt the file).
+    exec("PRAGMA journal_mode=WAL");
+    exec("PRAGMA synchronous=NORMAL");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
 Journal::~Journal() { sqlite3_close(db_); }
 
 void Journal::exec(const char* sql) {
@@ -110,7 +162,7 @@ void Journal::exec(const char* sql) {
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
     const std::string why = message != nullptr ? message : sqlite3_errmsg(db_);
     sqlite3_free(message);
-    throw EnvironmentError("cannot write the journal " + path_.string() + ": " + why);
+    throw_sqlite(db_, "cannot write the journal " + path_.string() + ": " + why);
   }
 }
 
@@ -136,7 +188,7 @@ void Journal::put(const std::string& stage, long begin, long end, const std::vec
   try {
     s.step();  // one statement: its own transaction, committed when it returns
   } catch (const EnvironmentError&) {  // as any write that fails (disk full, read-only, I/O error)
-    throw EnvironmentError("cannot write the journal " + path_.string() + ": " + sqlite3_errmsg(db_));
+    throw_sqlite(db_, "cannot write the journal " + path_.string() + ": " + sqlite3_errmsg(db_));
   }
 }
 

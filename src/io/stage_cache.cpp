@@ -53,14 +53,15 @@ StageCache::StageCache(const fs::path& dir, const std::string& key)
     switch_off("cannot create " + dir.string() + ": " + ec.message());
     return;
   }
+  // Never removes the file while another check may hold it open: the shared open creates it or reuses it, and
+  // empties it when another key wrote it (journal.hpp).
   try {
     try {
-      journal_.emplace(path_, key, true);  // the file of an earlier check of this config and build
-    } catch (const InputError&) {          // none yet, or another key under the same hash
-      journal_.emplace(path_, key, false);
-    } catch (const EnvironmentError&) {    // not a readable SQLite file: start it afresh
+      journal_.emplace(path_, key, Journal::Shared{});
+    } catch (const JournalDamaged&) {  // not a readable SQLite file: start it afresh
       journal_.reset();
-      journal_.emplace(path_, key, false);
+      remove_cache_file(path_);
+      journal_.emplace(path_, key, Journal::Shared{});
     }
   } catch (const EnvironmentError& e) {
     journal_.reset();

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -92,38 +94,83 @@ TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
   EXPECT_FALSE(fs::exists(dir / "bad-out"));
 }
 
+// Checks of a small study with a stage cache of their own (SEAREQ_CACHE_DIR = DIR/cache, not ctest's, which
+// cmake/SeareqLayer.cmake sets and this restores).
+class CachedChecks {
+ public:
+  explicit CachedChecks(const std::string& name)
+      : dir_(scratch(name)),
+        actuator_(write(dir_, "a.toml",
+                        "[all]\nmodel = \"parametric\"\nomega_n_hz = 30\nxi = 0.7\nks_nm_per_rad = 100\n"
+                        "rho_per_s = 5\npeak_torque_nm = 9\n")),
+        config_(write(dir_, "study.toml", kSmallStudy)) {
+    const char* before = std::getenv("SEAREQ_CACHE_DIR");
+    had_before_ = before != nullptr;
+    if (had_before_) before_ = before;
+    setenv("SEAREQ_CACHE_DIR", (dir_ / "cache").c_str(), 1);
+  }
+  ~CachedChecks() {
+    if (had_before_) setenv("SEAREQ_CACHE_DIR", before_.c_str(), 1);
+    else unsetenv("SEAREQ_CACHE_DIR");
+  }
+  CachedChecks(const CachedChecks&) = delete;
+  CachedChecks& operator=(const CachedChecks&) = delete;
+
+  seareq::test::RunResult check(const std::string& out, const std::string& flags) const {
+    return seareq::test::run_seareq("check '" + actuator_.string() + "' '" + config_.string() + "' " + flags +
+                                    " -o '" + (dir_ / out).string() + "'");
+  }
+  // The files of check `out` are those of check `reference`.
+  void expect_same_files(const std::string& out, const std::string& reference) const {
+    for (const char* file : {"check.json", "check.csv", "check.html"})
+      EXPECT_EQ(seareq::test::read_file(dir_ / out / file), seareq::test::read_file(dir_ / reference / file))
+          << out << " " << file;
+  }
+  const fs::path& dir() const { return dir_; }
+
+ private:
+  fs::path dir_, actuator_, config_;
+  bool had_before_ = false;
+  std::string before_;
+};
+
 // The stage cache (docs/check.md): the second check of a study takes stages 1–3 and the threshold from it and
 // writes the first's files byte for byte; --no-cache neither reads nor writes it.
 TEST(CheckCli, TheSecondCheckOfAStudyTakesItsStagesFromTheCache) {
-  const fs::path dir = scratch("cache");
-  const fs::path actuator = write(dir, "a.toml",
-                                  "[all]\nmodel = \"parametric\"\nomega_n_hz = 30\nxi = 0.7\nks_nm_per_rad = 100\n"
-                                  "rho_per_s = 5\npeak_torque_nm = 9\n");
-  const fs::path config = write(dir, "study.toml", kSmallStudy);
-  const auto check = [&](const std::string& out, const std::string& flags) {
-    return seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' --timings " + flags +
-                                    " -o '" + (dir / out).string() + "'");
-  };
-  const char* before = std::getenv("SEAREQ_CACHE_DIR");  // ctest's build-tree cache (cmake/SeareqLayer.cmake)
-  const std::string previous = before != nullptr ? before : "";
-  ASSERT_EQ(setenv("SEAREQ_CACHE_DIR", (dir / "cache").c_str(), 1), 0);
-  const auto uncached = check("plain", "--no-cache");
-  EXPECT_FALSE(fs::exists(dir / "cache")) << "--no-cache wrote a cache";
+  const CachedChecks checks("cache");
+  const auto uncached = checks.check("plain", "--timings --no-cache");
+  EXPECT_FALSE(fs::exists(checks.dir() / "cache")) << "--no-cache wrote a cache";
   EXPECT_EQ(uncached.out.find("stage cache:"), std::string::npos) << uncached.out;
-  const auto first = check("first", "");
-  const auto second = check("second", "");
-  if (before != nullptr) setenv("SEAREQ_CACHE_DIR", previous.c_str(), 1);
-  else unsetenv("SEAREQ_CACHE_DIR");
+  const auto first = checks.check("first", "--timings");
+  const auto second = checks.check("second", "--timings");
   // 24 samples: one chunk each of the design, stages 2–3 and the threshold's trials.
   EXPECT_NE(first.out.find("stage cache: 0 chunks found, 3 stored"), std::string::npos) << first.out << first.err;
   EXPECT_NE(second.out.find("stage cache: 3 chunks found, 0 stored"), std::string::npos) << second.out << second.err;
   EXPECT_NE(second.out.find("slip+ideal_leg"), std::string::npos) << second.out;
   EXPECT_EQ(second.status, uncached.status);
   EXPECT_TRUE(second.err.empty()) << second.err;
-  for (const char* file : {"check.json", "check.csv", "check.html"})
-    for (const char* run : {"first", "second"})
-      EXPECT_EQ(seareq::test::read_file(dir / run / file), seareq::test::read_file(dir / "plain" / file))
-          << run << " " << file;
+  checks.expect_same_files("first", "plain");
+  checks.expect_same_files("second", "plain");
+}
+
+// Checks started together on an empty cache share it: none deletes the files another has open (which SQLite
+// reported as "disk I/O error" warnings), none warns, and all write the uncached check's files byte for byte.
+TEST(CheckCli, ChecksStartedTogetherShareAnEmptyCache) {
+  const CachedChecks checks("cache_together");
+  const auto uncached = checks.check("plain", "--no-cache");
+  constexpr int kChecks = 8;
+  std::vector<seareq::test::RunResult> results(kChecks);
+  {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < kChecks; ++k)
+      threads.emplace_back([&, k] { results[k] = checks.check("run" + std::to_string(k), ""); });
+    for (std::thread& t : threads) t.join();
+  }
+  for (int k = 0; k < kChecks; ++k) {
+    EXPECT_EQ(results[k].status, uncached.status) << k;
+    EXPECT_TRUE(results[k].err.empty()) << "check " << k << ": " << results[k].err;
+    checks.expect_same_files("run" + std::to_string(k), "plain");
+  }
 }
 
 TEST(CheckCli, BadInputIsStatusTwoAndWritesNothing) {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "seareq/core/units.hpp"
 #include "seareq/io/check_results.hpp"
@@ -154,6 +155,34 @@ TEST_F(StageCacheTest, ADamagedFileIsStartedAfreshAndABadDirectoryOnlySwitchesTh
   const StageCache off(dir_ / "in_the_way" / "cache", key_of(config));
   EXPECT_FALSE(off.usable());
   EXPECT_NE(off.warning().find("cannot create"), std::string::npos) << off.warning();
+}
+
+// Caches opened together on one empty file (as checks started together) share it: none removes the file the
+// others have open, so every chunk each of them stores is in the file afterwards, and none warns.
+TEST_F(StageCacheTest, CachesOpenedTogetherShareOneFile) {
+  constexpr int kRounds = 20;
+  constexpr int kCaches = 8;
+  for (int round = 0; round < kRounds; ++round) {
+    const fs::path dir = dir_ / ("round" + std::to_string(round));
+    std::vector<std::string> warnings(kCaches);
+    {
+      std::vector<std::thread> threads;
+      for (int k = 0; k < kCaches; ++k)
+        threads.emplace_back([&, k] {
+          StageCache cache(dir, "a key");
+          cache.put("stage", k, k + 1, {static_cast<double>(k)});
+          warnings[k] = cache.warning();
+        });
+      for (std::thread& t : threads) t.join();
+    }
+    for (int k = 0; k < kCaches; ++k) EXPECT_EQ(warnings[k], "") << "round " << round << ", cache " << k;
+    StageCache cache(dir, "a key");
+    for (int k = 0; k < kCaches; ++k) {
+      const std::optional<std::vector<double>> chunk = cache.find("stage", k, k + 1);
+      ASSERT_TRUE(chunk.has_value()) << "round " << round << ": cache " << k << "'s chunk is lost";
+      EXPECT_EQ(*chunk, std::vector<double>{static_cast<double>(k)});
+    }
+  }
 }
 
 TEST_F(StageCacheTest, OnlyTheMostRecentlyUsedFilesAreKept) {

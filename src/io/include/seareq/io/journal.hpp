@@ -17,11 +17,24 @@
 #include <string>
 #include <vector>
 
+#include "seareq/core/error.hpp"
 #include "seareq/study/executor.hpp"
 
 struct sqlite3;
 
 namespace seareq::io {
+
+// The SQLite failures a caller may handle apart from any other EnvironmentError: another connection held the
+// file's lock past the busy timeout (SQLITE_BUSY, SQLITE_LOCKED), or the file is not (or no longer) an SQLite
+// database (SQLITE_NOTADB, SQLITE_CORRUPT).
+class JournalBusy : public EnvironmentError {
+ public:
+  using EnvironmentError::EnvironmentError;
+};
+class JournalDamaged : public EnvironmentError {
+ public:
+  using EnvironmentError::EnvironmentError;
+};
 
 class Journal final : public study::ChunkStore {
  public:
@@ -32,6 +45,12 @@ class Journal final : public study::ChunkStore {
   // the existing journal; InputError (key '--resume') when there is none or its key differs. EnvironmentError
   // when SQLite cannot open or write it.
   Journal(const std::filesystem::path& path, const std::string& key, bool resume);
+
+  // The stage cache's open (stage_cache.hpp), safe while other processes use the same file: never removes a
+  // file; creates it when absent; in one BEGIN IMMEDIATE transaction creates the tables, stores key when the
+  // file has none, and empties it when it holds another key. JournalBusy / JournalDamaged / EnvironmentError.
+  struct Shared {};
+  Journal(const std::filesystem::path& path, const std::string& key, Shared);
   ~Journal() override;
   Journal(const Journal&) = delete;
   Journal& operator=(const Journal&) = delete;
@@ -46,6 +65,7 @@ class Journal final : public study::ChunkStore {
   void remove();
 
  private:
+  void open(int busy_timeout_ms);
   void exec(const char* sql);
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;

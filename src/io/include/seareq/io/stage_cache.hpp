@@ -29,8 +29,9 @@ class StageCache final : public study::ChunkStore {
   // SEAREQ_CACHE_DIR, else $XDG_CACHE_HOME/seareq, else $HOME/.cache/seareq; empty when none of them is set.
   static std::filesystem::path default_dir();
 
-  // Opens dir/check-<hash of key>.sqlite, created (with dir) when absent, started afresh when it was written for
-  // another key or cannot be read; removes all but the kKeptFiles most recently used. Never throws for the
+  // Opens dir/check-<hash of key>.sqlite, created (with dir) when absent, emptied when it was written for another
+  // key, started afresh when it is not an SQLite database; never removes a file other checks may have open
+  // (checks started together share it); removes all but the kKeptFiles most recently used. Never throws for the
   // file system: a failure leaves the cache off (usable() false, warning() says why).
   StageCache(const std::filesystem::path& dir, const std::string& key);
 

@@ -63,8 +63,10 @@ StageCache::StageCache(const fs::path& dir, const std::string& key)
       remove_cache_file(path_);
       journal_.emplace(path_, key, Journal::Shared{});
     }
+  } catch (const JournalBusy& e) {  // locked by another process past the busy timeout: not damaged, left alone
+    switch_off(std::string(e.what()) + "; another process holds the file locked");
+    return;
   } catch (const EnvironmentError& e) {
-    journal_.reset();
     switch_off(e.what());
     return;
   }

@@ -4,6 +4,8 @@
 #include "seareq/io/stage_cache.hpp"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -183,6 +185,38 @@ TEST_F(StageCacheTest, CachesOpenedTogetherShareOneFile) {
       EXPECT_EQ(*chunk, std::vector<double>{static_cast<double>(k)});
     }
   }
+}
+
+// A file another process holds locked (here an sqlite3 connection's exclusive transaction) is busy, not
+// damaged: the cache is switched off with a warning and the file is left as it is (same inode, same bytes).
+TEST_F(StageCacheTest, ALockedFileSwitchesTheCacheOffAndIsLeftAlone) {
+  fs::path file;
+  {
+    StageCache cache(dir_, "a key");
+    cache.put("stage", 0, 1, {1.5});
+    file = cache.path();
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  struct stat before {};
+  ASSERT_EQ(stat(file.c_str(), &before), 0);
+  const std::string bytes = test::read_file(file);
+  {
+    const StageCache locked(dir_, "a key");
+    EXPECT_FALSE(locked.usable());
+    EXPECT_NE(locked.warning().find("the stage cache is off"), std::string::npos) << locked.warning();
+    EXPECT_NE(locked.warning().find("locked"), std::string::npos) << locked.warning();
+  }
+  struct stat after {};
+  ASSERT_EQ(stat(file.c_str(), &after), 0);
+  EXPECT_EQ(after.st_ino, before.st_ino) << "the locked file was replaced";
+  EXPECT_EQ(test::read_file(file), bytes);
+  sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  StageCache cache(dir_, "a key");
+  ASSERT_TRUE(cache.usable()) << cache.warning();
+  EXPECT_EQ(cache.find("stage", 0, 1), std::vector<double>{1.5}) << "the chunk stored before the lock is kept";
 }
 
 TEST_F(StageCacheTest, OnlyTheMostRecentlyUsedFilesAreKept) {

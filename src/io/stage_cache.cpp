@@ -1,5 +1,10 @@
 #include "seareq/io/stage_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <system_error>
@@ -14,9 +19,46 @@ namespace {
 constexpr const char* kPrefix = "check-";
 constexpr const char* kSuffix = ".sqlite";
 
+// Which cache files are in use: a check holds a shared flock on FILE.lock beside its FILE while it has FILE
+// open (a separate file, because closing any descriptor of the database itself would drop SQLite's own POSIX
+// locks of this process). Eviction removes a file only under an exclusive lock taken without waiting, and
+// removes the lock file before letting go, so an opener that locked it meanwhile sees a stale file and retries.
+fs::path lock_path(const fs::path& file) { return file.string() + ".lock"; }
+
+bool same_file(int fd, const fs::path& path) {
+  struct stat opened {}, named {};
+  return fstat(fd, &opened) == 0 && stat(path.c_str(), &named) == 0 && opened.st_ino == named.st_ino &&
+         opened.st_dev == named.st_dev;
+}
+
+// The shared lock of `file` in use; -1 when the lock file cannot be made (then eviction may remove it).
+int lock_in_use(const fs::path& file) {
+  const fs::path lock = lock_path(file);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const int fd = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) return -1;
+    if (flock(fd, LOCK_SH) == 0 && same_file(fd, lock)) return fd;
+    close(fd);  // removed by an eviction between open and flock: take the new one
+  }
+  return -1;
+}
+
 void remove_cache_file(const fs::path& path) {
   std::error_code ec;
   for (const char* extra : {"", "-wal", "-shm", "-journal"}) fs::remove(path.string() + extra, ec);
+}
+
+// Removes `file` unless a check has it open.
+void evict_unless_in_use(const fs::path& file) {
+  const fs::path lock = lock_path(file);
+  const int fd = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return;
+  if (flock(fd, LOCK_EX | LOCK_NB) == 0 && same_file(fd, lock)) {
+    remove_cache_file(file);
+    std::error_code ec;
+    fs::remove(lock, ec);
+  }
+  close(fd);
 }
 
 // Least recently used first out: a file's modification time is set when a check opens it.
@@ -29,7 +71,7 @@ void keep_newest(const fs::path& dir, const fs::path& in_use) {
     files.emplace_back(e.last_write_time(ec), e.path());
   }
   std::sort(files.begin(), files.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (std::size_t k = StageCache::kKeptFiles - 1; k < files.size(); ++k) remove_cache_file(files[k].second);
+  for (std::size_t k = StageCache::kKeptFiles - 1; k < files.size(); ++k) evict_unless_in_use(files[k].second);
 }
 
 }  // namespace
@@ -53,6 +95,11 @@ StageCache::StageCache(const fs::path& dir, const std::string& key)
     switch_off("cannot create " + dir.string() + ": " + ec.message());
     return;
   }
+  lock_fd_ = lock_in_use(path_);
+  if (lock_fd_ < 0) {
+    switch_off("cannot lock " + lock_path(path_).string());
+    return;
+  }
   // Never removes the file while another check may hold it open: the shared open creates it or reuses it, and
   // empties it when another key wrote it (journal.hpp).
   try {
@@ -72,6 +119,11 @@ StageCache::StageCache(const fs::path& dir, const std::string& key)
   }
   fs::last_write_time(path_, fs::file_time_type::clock::now(), ec);
   keep_newest(dir, path_);
+}
+
+StageCache::~StageCache() {
+  journal_.reset();  // the database closed before its lock goes
+  if (lock_fd_ >= 0) close(lock_fd_);
 }
 
 void StageCache::switch_off(const std::string& why) {

@@ -239,5 +239,27 @@ TEST_F(StageCacheTest, OnlyTheMostRecentlyUsedFilesAreKept) {
   EXPECT_TRUE(fs::exists(dir_ / "unrelated.txt"));
 }
 
+// A file another check has open is not evicted, however old (docs/check.md: concurrent checks share the cache).
+TEST_F(StageCacheTest, EvictionLeavesAFileInUseAlone) {
+  StageCache busy(dir_, "another check's key");
+  ASSERT_TRUE(busy.usable()) << busy.warning();
+  busy.put("stage", 0, 1, {2.5});
+  const auto now = fs::file_time_type::clock::now();
+  fs::last_write_time(busy.path(), now - std::chrono::hours(24 * 100));  // the oldest of all
+  for (int k = 0; k < 12; ++k) {
+    const fs::path old = dir_ / ("check-old" + std::to_string(k) + ".sqlite");
+    std::ofstream(old) << "x";
+    fs::last_write_time(old, now - std::chrono::hours(24 * (k + 1)));
+  }
+  const StageCache cache(dir_, "a key");
+  ASSERT_TRUE(cache.usable()) << cache.warning();
+  EXPECT_TRUE(fs::exists(busy.path())) << "a file in use was evicted";
+  EXPECT_EQ(busy.find("stage", 0, 1), std::vector<double>{2.5});
+  EXPECT_TRUE(busy.warning().empty()) << busy.warning();
+  EXPECT_FALSE(fs::exists(dir_ / "check-old11.sqlite"));  // the oldest not in use still goes, with its lock file
+  EXPECT_FALSE(fs::exists(dir_ / "check-old11.sqlite.lock"));
+  EXPECT_TRUE(fs::exists(dir_ / "check-old0.sqlite"));
+}
+
 }  // namespace
 }  // namespace seareq::io

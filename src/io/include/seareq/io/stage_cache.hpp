@@ -34,6 +34,9 @@ class StageCache final : public study::ChunkStore {
   // (checks started together share it); removes all but the kKeptFiles most recently used. Never throws for the
   // file system: a failure leaves the cache off (usable() false, warning() says why).
   StageCache(const std::filesystem::path& dir, const std::string& key);
+  ~StageCache() override;
+  StageCache(const StageCache&) = delete;
+  StageCache& operator=(const StageCache&) = delete;
 
   std::optional<std::vector<double>> find(const std::string& stage, long begin, long end) override;
   void put(const std::string& stage, long begin, long end, const std::vector<double>& data) override;
@@ -48,6 +51,7 @@ class StageCache final : public study::ChunkStore {
   void switch_off(const std::string& why);
   std::filesystem::path path_;
   std::optional<Journal> journal_;
+  int lock_fd_ = -1;  // the shared flock of path_.lock while the file is open: eviction leaves it alone
   std::string warning_;
   long found_ = 0, stored_ = 0;
 };

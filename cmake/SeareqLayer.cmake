@@ -46,7 +46,7 @@ function(seareq_tests layer)
     return()
   endif()
   set(target seareq_${layer}_tests)
-  add_executable(${target} ${sources})
+  add_executable(${target} ${sources} "${CMAKE_CURRENT_SOURCE_DIR}/support/cache_dir_per_test.cpp")
   target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${target} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE SEAREQ_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -55,7 +55,9 @@ function(seareq_tests layer)
     add_dependencies(${target} seareq)  # tests of the command line run the built binary
   endif()
   seareq_warnings(${target})
-  # `seareq check`'s stage cache in the build tree, not the user's home (io/stage_cache.hpp).
+  # `seareq check`'s stage cache in the build tree, not the user's home (io/stage_cache.hpp): one directory per
+  # test (tests/support/cache_dir_per_test.cpp makes the subdirectory), so parallel ctest jobs never share one.
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600 ENVIRONMENT "SEAREQ_CACHE_DIR=${CMAKE_BINARY_DIR}/test-stage-cache")
+                       PROPERTIES TIMEOUT 600
+                                  ENVIRONMENT "SEAREQ_CACHE_DIR=${CMAKE_BINARY_DIR}/test-stage-cache/${target}")
 endfunction()

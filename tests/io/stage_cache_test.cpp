@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -259,6 +260,15 @@ TEST_F(StageCacheTest, EvictionLeavesAFileInUseAlone) {
   EXPECT_FALSE(fs::exists(dir_ / "check-old11.sqlite"));  // the oldest not in use still goes, with its lock file
   EXPECT_FALSE(fs::exists(dir_ / "check-old11.sqlite.lock"));
   EXPECT_TRUE(fs::exists(dir_ / "check-old0.sqlite"));
+}
+
+// Under ctest each test has its own cache directory (tests/support/cache_dir_per_test.cpp), named by the test,
+// so tests that ctest -j runs side by side never share one.
+TEST(CacheDirPerTest, EachTestHasItsOwnCacheDirectory) {
+  const char* dir = std::getenv("SEAREQ_CACHE_DIR");
+  if (dir == nullptr) GTEST_SKIP() << "not run by ctest: SEAREQ_CACHE_DIR is unset";
+  EXPECT_EQ(fs::path(dir).filename(), "CacheDirPerTest.EachTestHasItsOwnCacheDirectory");
+  EXPECT_EQ(fs::path(dir).parent_path().filename(), "seareq_io_tests");
 }
 
 }  // namespace

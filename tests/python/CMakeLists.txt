@@ -8,6 +8,6 @@ foreach(file IN LISTS test_files)
            COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${file}"
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(python.${name} PROPERTIES
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SEAREQ_BINARY=$<TARGET_FILE:seareq>;PYTHONDONTWRITEBYTECODE=1;SEAREQ_BUILD_DIR=${CMAKE_BINARY_DIR};SEAREQ_CMAKE=${CMAKE_COMMAND};SEAREQ_CACHE_DIR=${CMAKE_BINARY_DIR}/test-stage-cache"
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SEAREQ_BINARY=$<TARGET_FILE:seareq>;PYTHONDONTWRITEBYTECODE=1;SEAREQ_BUILD_DIR=${CMAKE_BINARY_DIR};SEAREQ_CMAKE=${CMAKE_COMMAND};SEAREQ_CACHE_DIR=${CMAKE_BINARY_DIR}/test-stage-cache/python.${name}"
                        TIMEOUT 300)
 endforeach()

@@ -58,6 +58,7 @@ void setup_check(CLI::App& root) {
     std::optional<io::StudyRequirements> study;
     study::CheckOptions options;
     std::optional<io::StageCache> cache;  // rank 0's (the others get its chunks through the executor)
+    std::string cache_off;                // why there is no cache at all ("" when there is one, or --no-cache)
     set_up_together([&] {
       if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
       actuators = io::load_actuator_file(args->actuator_file);
@@ -73,13 +74,17 @@ void setup_check(CLI::App& root) {
       if (args->no_cache || !study::ranks::is_root()) return;
       const std::filesystem::path dir = io::StageCache::default_dir();
       const std::string key = io::stage_cache_key(config, SEAREQ_VERSION, SEAREQ_GIT_REVISION, io::running_executable());
-      if (dir.empty() || key.empty()) return;
+      if (dir.empty()) cache_off = "no cache directory: none of SEAREQ_CACHE_DIR, XDG_CACHE_HOME, HOME is set";
+      else if (key.empty()) cache_off = "the running binary cannot be identified";
+      if (!cache_off.empty()) return;
       cache.emplace(dir, key);
       if (cache->usable()) options.store = &*cache;
     });
     const auto start = std::chrono::steady_clock::now();
     const study::CheckResult result = study::run_check(config, actuators, options);
     if (cache && !cache->warning().empty()) std::cerr << "seareq: warning: " << cache->warning() << '\n';
+    if (!cache_off.empty())
+      std::cerr << "seareq: warning: the stage cache is off (" << cache_off << "): stages 1-3 are computed\n";
     if (study::ranks::is_root()) {
       io::write_check(result, actuators, study, args->output_dir);
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
@@ -103,7 +108,7 @@ void setup_check(CLI::App& root) {
     out() << "results: " << args->output_dir << '\n';
     if (args->timings) {
       io::print_timings(out(), result.timings);
-      if (cache) out() << "stage cache: " << cache->found() << " chunks found, " << cache->stored() << " stored ("
+      if (cache && cache->warning().empty()) out() << "stage cache: " << cache->found() << " chunks found, " << cache->stored() << " stored ("
                        << cache->path().string() << ")\n";
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       char line[64];

@@ -94,8 +94,29 @@ TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
   EXPECT_FALSE(fs::exists(dir / "bad-out"));
 }
 
-// Checks of a small study with a stage cache of their own (SEAREQ_CACHE_DIR = DIR/cache, not ctest's, which
-// cmake/SeareqLayer.cmake sets and this restores).
+// An environment variable as this test found it, restored when it ends (ctest sets SEAREQ_CACHE_DIR for each test:
+// cmake/SeareqLayer.cmake).
+class SavedEnv {
+ public:
+  explicit SavedEnv(const char* name) : name_(name) {
+    const char* value = std::getenv(name);
+    had_ = value != nullptr;
+    if (had_) value_ = value;
+  }
+  ~SavedEnv() {
+    if (had_) setenv(name_, value_.c_str(), 1);
+    else unsetenv(name_);
+  }
+  SavedEnv(const SavedEnv&) = delete;
+  SavedEnv& operator=(const SavedEnv&) = delete;
+
+ private:
+  const char* name_;
+  bool had_ = false;
+  std::string value_;
+};
+
+// Checks of a small study with a stage cache of their own (SEAREQ_CACHE_DIR = DIR/cache).
 class CachedChecks {
  public:
   explicit CachedChecks(const std::string& name)
@@ -104,14 +125,7 @@ class CachedChecks {
                         "[all]\nmodel = \"parametric\"\nomega_n_hz = 30\nxi = 0.7\nks_nm_per_rad = 100\n"
                         "rho_per_s = 5\npeak_torque_nm = 9\n")),
         config_(write(dir_, "study.toml", kSmallStudy)) {
-    const char* before = std::getenv("SEAREQ_CACHE_DIR");
-    had_before_ = before != nullptr;
-    if (had_before_) before_ = before;
     setenv("SEAREQ_CACHE_DIR", (dir_ / "cache").c_str(), 1);
-  }
-  ~CachedChecks() {
-    if (had_before_) setenv("SEAREQ_CACHE_DIR", before_.c_str(), 1);
-    else unsetenv("SEAREQ_CACHE_DIR");
   }
   CachedChecks(const CachedChecks&) = delete;
   CachedChecks& operator=(const CachedChecks&) = delete;
@@ -129,9 +143,8 @@ class CachedChecks {
   const fs::path& dir() const { return dir_; }
 
  private:
+  SavedEnv saved_{"SEAREQ_CACHE_DIR"};
   fs::path dir_, actuator_, config_;
-  bool had_before_ = false;
-  std::string before_;
 };
 
 // The stage cache (docs/check.md): the second check of a study takes stages 1–3 and the threshold from it and
@@ -171,6 +184,30 @@ TEST(CheckCli, ChecksStartedTogetherShareAnEmptyCache) {
     EXPECT_TRUE(results[k].err.empty()) << "check " << k << ": " << results[k].err;
     checks.expect_same_files("run" + std::to_string(k), "plain");
   }
+}
+
+// A cache that is off says so on stderr, also when no directory for it can be found, and --timings then prints
+// no "stage cache:" line; the check still writes the uncached check's files.
+TEST(CheckCli, ACacheThatIsOffWarnsAndPrintsNoCacheLine) {
+  const CachedChecks checks("cache_off");
+  const auto uncached = checks.check("plain", "--no-cache");
+  std::ofstream(checks.dir() / "in_the_way") << "x";
+  setenv("SEAREQ_CACHE_DIR", (checks.dir() / "in_the_way" / "cache").c_str(), 1);
+  const auto blocked = checks.check("blocked", "--timings");
+  EXPECT_NE(blocked.err.find("warning: the stage cache is off (cannot create"), std::string::npos) << blocked.err;
+  EXPECT_EQ(blocked.out.find("stage cache:"), std::string::npos) << blocked.out;
+  checks.expect_same_files("blocked", "plain");
+
+  const SavedEnv home("HOME"), xdg("XDG_CACHE_HOME");
+  unsetenv("SEAREQ_CACHE_DIR");
+  unsetenv("XDG_CACHE_HOME");
+  unsetenv("HOME");
+  const auto nowhere = checks.check("nowhere", "--timings");
+  EXPECT_EQ(nowhere.status, uncached.status);
+  EXPECT_NE(nowhere.err.find("warning: the stage cache is off (no cache directory"), std::string::npos)
+      << nowhere.err;
+  EXPECT_EQ(nowhere.out.find("stage cache:"), std::string::npos) << nowhere.out;
+  checks.expect_same_files("nowhere", "plain");
 }
 
 TEST(CheckCli, BadInputIsStatusTwoAndWritesNothing) {

@@ -524,7 +524,9 @@ void print_timings(std::ostream& out, const std::vector<study::StageTiming>& tim
     std::string name = t.stage;
     name.resize(std::max<std::size_t>(name.size(), 18), ' ');
     char line[160];
-    if (t.trials > 0) {
+    if (t.trials > 0 && t.from_store) {  // read, not run: a rate would measure the cache
+      std::snprintf(line, sizeof line, "  %s %9.3f %9.3f %9ld   (stored)\n", name.c_str(), t.wall_s, t.cpu_s, t.trials);
+    } else if (t.trials > 0) {
       std::snprintf(line, sizeof line, "  %s %9.3f %9.3f %9ld %10.0f %14.1f\n", name.c_str(), t.wall_s, t.cpu_s,
                     t.trials, t.trials_per_s(), 1e6 * t.cpu_s / static_cast<double>(t.trials));
     } else {

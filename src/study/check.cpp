@@ -29,7 +29,8 @@ std::string values_text(const StudyConfig& config, const PointValues& v) {
 // run with the study's actuators ([actuator.*]) as the round runs it, across the ranks. Throws Cancelled once
 // *cancel reads true (on any rank).
 double first_round_threshold(const StudyConfig& config, const StudyResult& stages, const std::vector<int>& ok,
-                             const std::atomic<bool>* cancel, ChunkStore* store, std::string& source) {
+                             const std::atomic<bool>* cancel, ChunkStore* store, std::string& source,
+                             bool& from_store) {
   if (config.rounds.empty()) {
     throw InputError("CONFIG", "a study without rounds", "a study with a round (its criterion is the threshold)");
   }
@@ -55,6 +56,7 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
         per_sample[s] = trials.run(o.id, o.params, o.slip, o.leg).rmse_m;
       },
       [&](long s, Packer& p) { p.put(per_sample[s]); }, [&](long s, Unpacker& u) { per_sample[s] = u.get(); });
+  from_store = executor.reused_chunks() > 0;
   const double threshold = criterion_threshold(criterion, per_sample);
   char text[96];
   std::snprintf(text, sizeof text, "%.4g mm", statistic_of(criterion.statistic, per_sample) * 1e3);
@@ -112,10 +114,12 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
     result.statistic = options.statistic;
   } else {
     const StageClock clock("threshold");
-    result.threshold_m =
-        first_round_threshold(config, stages, ok, options.cancel, options.store, result.threshold_source);
+    bool from_store = false;
+    result.threshold_m = first_round_threshold(config, stages, ok, options.cancel, options.store,
+                                               result.threshold_source, from_store);
     result.statistic = config.rounds.front().criterion.statistic;
     result.timings.push_back(clock.stop(static_cast<long>(ok.size())));
+    result.timings.back().from_store = from_store;
   }
 
   const StageClock gaits_clock("gaits");

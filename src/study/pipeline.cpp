@@ -552,6 +552,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
 
   // Stage 1: the sampling design (one task: on rank 0, or from the journal; no progress line, as ever).
   StageClock sample_clock("sample");
+  bool sample_from_store = false;
   if (options.samples != nullptr) {
     result.samples = *options.samples;  // a leg-design round's inner run: the study's own design, already drawn
   } else {
@@ -561,12 +562,15 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
         [&](long) { result.samples = sampling::draw_samples(config.sampling, config.box, false, options.cancel); },
         [&](long, Packer& p) { pack_samples(p, result.samples); },
         [&](long, Unpacker& u) { unpack_samples(u, result.samples); });
+    sample_from_store = design_executor.reused_chunks() > 0;
   }
   if (ranks::any(options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed))) throw Cancelled();
   result.timings.push_back(sample_clock.stop(result.samples.n));
+  result.timings.back().from_store = sample_from_store;
 
   // Stages 2 and 3: Shooting K and the ideal leg, once per sample.
   StageClock leg_clock("slip+ideal_leg");
+  const long reused_before_leg = executor.reused_chunks();
   const int n = result.samples.n;
   result.outcomes.resize(n);
   executor.run(
@@ -581,6 +585,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       [&](long k, Packer& p) { pack_outcome(p, result.outcomes[k]); },
       [&](long k, Unpacker& u) { unpack_outcome(u, result.outcomes[k]); });
   result.timings.push_back(leg_clock.stop(n));
+  result.timings.back().from_store = executor.reused_chunks() > reused_before_leg;
 
   std::vector<int> ok;  // indices of the samples that are ok at stage 3
   for (int k = 0; k < n; ++k) {

@@ -160,6 +160,14 @@ TEST(CheckCli, TheSecondCheckOfAStudyTakesItsStagesFromTheCache) {
   EXPECT_NE(first.out.find("stage cache: 0 chunks found, 3 stored"), std::string::npos) << first.out << first.err;
   EXPECT_NE(second.out.find("stage cache: 3 chunks found, 0 stored"), std::string::npos) << second.out << second.err;
   EXPECT_NE(second.out.find("slip+ideal_leg"), std::string::npos) << second.out;
+  // Chunks read from the cache get no trials/s rate (it would measure the cache); computed ones do.
+  EXPECT_EQ(first.out.find("(stored)"), std::string::npos) << first.out;
+  for (const char* stage : {"sample", "slip+ideal_leg", "threshold"}) {
+    const std::size_t at = second.out.find(std::string("  ") + stage + " ");
+    ASSERT_NE(at, std::string::npos) << stage << "\n" << second.out;
+    const std::string line = second.out.substr(at, second.out.find('\n', at) - at);
+    EXPECT_NE(line.find("(stored)"), std::string::npos) << line;
+  }
   EXPECT_EQ(second.status, uncached.status);
   EXPECT_TRUE(second.err.empty()) << second.err;
   checks.expect_same_files("first", "plain");

@@ -2,9 +2,12 @@
 // one-line verdict.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -89,6 +92,130 @@ TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("torque_loop_rate_hz"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(dir / "bad-out"));
+}
+
+// An environment variable as this test found it, restored when it ends (ctest sets SEAREQ_CACHE_DIR for each test:
+// cmake/SeareqLayer.cmake).
+class SavedEnv {
+ public:
+  explicit SavedEnv(const char* name) : name_(name) {
+    const char* value = std::getenv(name);
+    had_ = value != nullptr;
+    if (had_) value_ = value;
+  }
+  ~SavedEnv() {
+    if (had_) setenv(name_, value_.c_str(), 1);
+    else unsetenv(name_);
+  }
+  SavedEnv(const SavedEnv&) = delete;
+  SavedEnv& operator=(const SavedEnv&) = delete;
+
+ private:
+  const char* name_;
+  bool had_ = false;
+  std::string value_;
+};
+
+// Checks of a small study with a stage cache of their own (SEAREQ_CACHE_DIR = DIR/cache).
+class CachedChecks {
+ public:
+  explicit CachedChecks(const std::string& name)
+      : dir_(scratch(name)),
+        actuator_(write(dir_, "a.toml",
+                        "[all]\nmodel = \"parametric\"\nomega_n_hz = 30\nxi = 0.7\nks_nm_per_rad = 100\n"
+                        "rho_per_s = 5\npeak_torque_nm = 9\n")),
+        config_(write(dir_, "study.toml", kSmallStudy)) {
+    setenv("SEAREQ_CACHE_DIR", (dir_ / "cache").c_str(), 1);
+  }
+  CachedChecks(const CachedChecks&) = delete;
+  CachedChecks& operator=(const CachedChecks&) = delete;
+
+  seareq::test::RunResult check(const std::string& out, const std::string& flags) const {
+    return seareq::test::run_seareq("check '" + actuator_.string() + "' '" + config_.string() + "' " + flags +
+                                    " -o '" + (dir_ / out).string() + "'");
+  }
+  // The files of check `out` are those of check `reference`.
+  void expect_same_files(const std::string& out, const std::string& reference) const {
+    for (const char* file : {"check.json", "check.csv", "check.html"})
+      EXPECT_EQ(seareq::test::read_file(dir_ / out / file), seareq::test::read_file(dir_ / reference / file))
+          << out << " " << file;
+  }
+  const fs::path& dir() const { return dir_; }
+
+ private:
+  SavedEnv saved_{"SEAREQ_CACHE_DIR"};
+  fs::path dir_, actuator_, config_;
+};
+
+// The stage cache (docs/check.md): the second check of a study takes stages 1–3 and the threshold from it and
+// writes the first's files byte for byte; --no-cache neither reads nor writes it.
+TEST(CheckCli, TheSecondCheckOfAStudyTakesItsStagesFromTheCache) {
+  const CachedChecks checks("cache");
+  const auto uncached = checks.check("plain", "--timings --no-cache");
+  EXPECT_FALSE(fs::exists(checks.dir() / "cache")) << "--no-cache wrote a cache";
+  EXPECT_EQ(uncached.out.find("stage cache:"), std::string::npos) << uncached.out;
+  const auto first = checks.check("first", "--timings");
+  const auto second = checks.check("second", "--timings");
+  // 24 samples: one chunk each of the design, stages 2–3 and the threshold's trials.
+  EXPECT_NE(first.out.find("stage cache: 0 chunks found, 3 stored"), std::string::npos) << first.out << first.err;
+  EXPECT_NE(second.out.find("stage cache: 3 chunks found, 0 stored"), std::string::npos) << second.out << second.err;
+  EXPECT_NE(second.out.find("slip+ideal_leg"), std::string::npos) << second.out;
+  // Chunks read from the cache get no trials/s rate (it would measure the cache); computed ones do.
+  EXPECT_EQ(first.out.find("(stored)"), std::string::npos) << first.out;
+  for (const char* stage : {"sample", "slip+ideal_leg", "threshold"}) {
+    const std::size_t at = second.out.find(std::string("  ") + stage + " ");
+    ASSERT_NE(at, std::string::npos) << stage << "\n" << second.out;
+    const std::string line = second.out.substr(at, second.out.find('\n', at) - at);
+    EXPECT_NE(line.find("(stored)"), std::string::npos) << line;
+  }
+  EXPECT_EQ(second.status, uncached.status);
+  EXPECT_TRUE(second.err.empty()) << second.err;
+  checks.expect_same_files("first", "plain");
+  checks.expect_same_files("second", "plain");
+}
+
+// Checks started together on an empty cache share it: none deletes the files another has open (which SQLite
+// reported as "disk I/O error" warnings), none warns, and all write the uncached check's files byte for byte.
+TEST(CheckCli, ChecksStartedTogetherShareAnEmptyCache) {
+  const CachedChecks checks("cache_together");
+  const auto uncached = checks.check("plain", "--no-cache");
+  constexpr int kChecks = 8;
+  std::vector<seareq::test::RunResult> results(kChecks);
+  {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < kChecks; ++k)
+      threads.emplace_back([&, k] { results[k] = checks.check("run" + std::to_string(k), ""); });
+    for (std::thread& t : threads) t.join();
+  }
+  for (int k = 0; k < kChecks; ++k) {
+    EXPECT_EQ(results[k].status, uncached.status) << k;
+    EXPECT_TRUE(results[k].err.empty()) << "check " << k << ": " << results[k].err;
+    checks.expect_same_files("run" + std::to_string(k), "plain");
+  }
+}
+
+// A cache that is off says so on stderr, also when no directory for it can be found, and --timings then prints
+// no "stage cache:" line; the check still writes the uncached check's files.
+TEST(CheckCli, ACacheThatIsOffWarnsAndPrintsNoCacheLine) {
+  const CachedChecks checks("cache_off");
+  const auto uncached = checks.check("plain", "--no-cache");
+  std::ofstream(checks.dir() / "in_the_way") << "x";
+  setenv("SEAREQ_CACHE_DIR", (checks.dir() / "in_the_way" / "cache").c_str(), 1);
+  const auto blocked = checks.check("blocked", "--timings");
+  EXPECT_NE(blocked.err.find("warning: the stage cache is off (cannot create"), std::string::npos) << blocked.err;
+  EXPECT_EQ(blocked.out.find("stage cache:"), std::string::npos) << blocked.out;
+  checks.expect_same_files("blocked", "plain");
+
+  const SavedEnv home("HOME"), xdg("XDG_CACHE_HOME");
+  unsetenv("SEAREQ_CACHE_DIR");
+  unsetenv("XDG_CACHE_HOME");
+  unsetenv("HOME");
+  const auto nowhere = checks.check("nowhere", "--timings");
+  EXPECT_EQ(nowhere.status, uncached.status);
+  EXPECT_NE(nowhere.err.find("warning: the stage cache is off (no cache directory"), std::string::npos)
+      << nowhere.err;
+  EXPECT_EQ(nowhere.out.find("stage cache:"), std::string::npos) << nowhere.out;
+  checks.expect_same_files("nowhere", "plain");
 }
 
 TEST(CheckCli, BadInputIsStatusTwoAndWritesNothing) {

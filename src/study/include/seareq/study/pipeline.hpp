@@ -21,6 +21,7 @@
 #include "seareq/study/envelope.hpp"
 #include "seareq/study/frontier.hpp"
 #include "seareq/study/requirements.hpp"
+#include "seareq/study/stage_timing.hpp"
 
 namespace seareq::study {
 
@@ -85,13 +86,6 @@ struct RoundResult {
   std::vector<double> bootstrap_thresholds_m;  // per resample (the relative threshold recomputed)
   bool design = false;                 // a leg-design round: design_points instead of SEA runs and frontier
   std::vector<DesignPoint> design_points;  // x-major, as grid (grid[p].values holds the point's keys)
-};
-
-struct StageTiming {
-  std::string stage;
-  double wall_s = 0.0, cpu_s = 0.0;  // cpu_s: the process's CPU time, all threads together
-  long trials = 0;                   // samples or SEA trials the stage ran; 0 for the writing stages
-  double trials_per_s() const { return wall_s > 0.0 ? static_cast<double>(trials) / wall_s : 0.0; }
 };
 
 // Measures one stage from construction to stop().

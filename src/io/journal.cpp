@@ -2,8 +2,10 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
 #include <cstring>
 #include <system_error>
+#include <thread>
 
 #include "seareq/core/error.hpp"
 #include "seareq/io/config.hpp"
@@ -108,7 +110,23 @@ Journal::Journal(const fs::path& path, const std::string& key, bool resume) : pa
 }
 
 // The cache's writers wait for each other: a chunk's write is short, a check writes a few.
+// SQLite can answer SQLITE_BUSY at once, without the busy handler, while another process turns the same new file
+// into a WAL database (seen with 8 checks started together on an empty cache): the open is retried for up to 5 s,
+// the busy timeout's own bound, before JournalBusy reaches the caller.
 Journal::Journal(const fs::path& path, const std::string& key, Shared) : path_(path) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  for (;;) {
+    try {
+      open_shared_once(key);
+      return;
+    } catch (const JournalBusy&) {
+      if (std::chrono::steady_clock::now() >= give_up) throw;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+}
+
+void Journal::open_shared_once(const std::string& key) {
   open(5000);
   try {
     // IMMEDIATE: the write lock from the start, so two first opens of an empty file do not both create it.

@@ -6,10 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <system_error>
-#include <thread>
 
 #include "seareq/core/error.hpp"
 #include "seareq/io/config.hpp"
@@ -89,23 +87,6 @@ fs::path StageCache::default_dir() {
   return {};
 }
 
-// SQLite can answer SQLITE_BUSY at once, without its busy handler, while another process is turning the same new
-// file into a WAL database (seen with 8 checks started together on an empty cache): such an open is retried for
-// up to 5 s (the busy timeout's own bound) before the cache is switched off.
-void StageCache::open_shared(const std::string& key) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  for (;;) {
-    try {
-      journal_.emplace(path_, key, Journal::Shared{});
-      return;
-    } catch (const JournalBusy&) {
-      journal_.reset();
-      if (std::chrono::steady_clock::now() >= give_up) throw;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  }
-}
-
 StageCache::StageCache(const fs::path& dir, const std::string& key)
     : path_(dir / (kPrefix + fnv1a64_hex(key) + kSuffix)) {
   std::error_code ec;
@@ -123,11 +104,11 @@ StageCache::StageCache(const fs::path& dir, const std::string& key)
   // empties it when another key wrote it (journal.hpp).
   try {
     try {
-      open_shared(key);
+      journal_.emplace(path_, key, Journal::Shared{});
     } catch (const JournalDamaged&) {  // not a readable SQLite file: start it afresh
       journal_.reset();
       remove_cache_file(path_);
-      open_shared(key);
+      journal_.emplace(path_, key, Journal::Shared{});
     }
   } catch (const JournalBusy& e) {  // locked by another process past the busy timeout: not damaged, left alone
     switch_off(std::string(e.what()) + "; another process holds the file locked");

@@ -68,6 +68,7 @@ class Journal final : public study::ChunkStore {
 
  private:
   void open(int busy_timeout_ms);
+  void open_shared_once(const std::string& key);  // the shared open's one attempt (Journal(…, Shared))
   void exec(const char* sql);
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;

@@ -48,7 +48,6 @@ class StageCache final : public study::ChunkStore {
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  void open_shared(const std::string& key);  // Journal's shared open, retried while SQLite answers busy at once
   void switch_off(const std::string& why);
   std::filesystem::path path_;
   std::optional<Journal> journal_;

@@ -13,6 +13,18 @@ option(SEAREQ_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(SEAREQ_PYTHON "AUTO" CACHE STRING
     "Build the Python module (python/): ON, OFF, or AUTO (when Python 3 and pybind11 are found)")
 set_property(CACHE SEAREQ_PYTHON PROPERTY STRINGS AUTO ON OFF)
+# Unity builds: each target's sources compiled in batches of UNITY_BUILD_BATCH_SIZE (8) files, so the headers
+# every file includes (Eigen, Boost.Odeint, CLI11, nlohmann-json, GoogleTest) are parsed, instantiated and
+# optimised once per batch instead of once per file. A clean build takes a fraction of the CPU (the commands
+# of apps/: 253 s of clang asan CPU as single files, 63 s as one batch). An edit then recompiles its batch,
+# which ccache users feel more than they gain, so the default is off when ccache is the compiler launcher.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(seareq_unity_default OFF)
+else()
+  set(seareq_unity_default ON)
+endif()
+option(SEAREQ_UNITY "Compile each target's sources in batches (CMake unity builds)" ${seareq_unity_default})
+set(CMAKE_UNITY_BUILD ${SEAREQ_UNITY})
 option(SEAREQ_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -12,14 +12,14 @@ namespace {
 
 namespace sim = seareq::sim;
 
-const seareq::slip::SlipParams kWorkedExample{0.363, 1.95, 0.08, seareq::deg_to_rad(35.9)};
+const seareq::slip::SlipParams kWorkedGait{0.363, 1.95, 0.08, seareq::deg_to_rad(35.9)};
 
 void BM_IdealLegStance_WorkedExample(benchmark::State& state) {
   const sim::LegSetup setup;
-  const seareq::slip::SlipRecord record = seareq::slip::shoot_k(kWorkedExample);
+  const seareq::slip::SlipRecord record = seareq::slip::shoot_k(kWorkedGait);
   sim::IdealLegTrial trial;
   for (auto _ : state) {
-    trial = sim::run_ideal_leg(setup, kWorkedExample, record);
+    trial = sim::run_ideal_leg(setup, kWorkedGait, record);
     benchmark::DoNotOptimize(trial);
   }
   if (trial.status != sim::LegStatus::ok) state.SkipWithError("the worked example's ideal leg is not ok");
@@ -30,13 +30,13 @@ BENCHMARK(BM_IdealLegStance_WorkedExample)->Unit(benchmark::kMicrosecond);
 
 void BM_SeaLegTrial_WorkedExample(benchmark::State& state) {
   const sim::LegSetup setup;
-  const seareq::slip::SlipRecord record = seareq::slip::shoot_k(kWorkedExample);
-  const sim::IdealLegTrial ideal = sim::run_ideal_leg(setup, kWorkedExample, record);
+  const seareq::slip::SlipRecord record = seareq::slip::shoot_k(kWorkedGait);
+  const sim::IdealLegTrial ideal = sim::run_ideal_leg(setup, kWorkedGait, record);
   const seareq::actuator::SeaParams sea{seareq::hz_to_rad_s(35.0), 0.65, 100.0, 5.0};
   const sim::SeaConfig config{sea, sea, seareq::actuator::SeaInitial::steady};
   sim::SeaLegTrial trial;
   for (auto _ : state) {
-    trial = sim::run_sea_leg(setup, config, kWorkedExample, record, ideal);
+    trial = sim::run_sea_leg(setup, config, kWorkedGait, record, ideal);
     benchmark::DoNotOptimize(trial);
   }
   if (trial.status != sim::SeaStatus::ok) state.SkipWithError("the worked example's SEA leg is not ok");

@@ -20,7 +20,7 @@ long sea_trials(const study::StudyResult& result) {
   return trials;
 }
 
-void run(benchmark::State& state, const study::StudyConfig& config) {
+void run_study_bench(benchmark::State& state, const study::StudyConfig& config) {
   study::StudyResult result;
   for (auto _ : state) {
     result = study::run_study(config, {static_cast<int>(state.range(0)), {}});
@@ -33,7 +33,7 @@ void run(benchmark::State& state, const study::StudyConfig& config) {
       benchmark::Counter(static_cast<double>(sea_trials(result) * state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_DefaultStudy(benchmark::State& state) { run(state, study::paper_study()); }
+void BM_DefaultStudy(benchmark::State& state) { run_study_bench(state, study::paper_study()); }
 // MeasureProcessCPUTime: the CPU column is every thread's (on a shared machine the figure to compare).
 BENCHMARK(BM_DefaultStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(5);
 
@@ -41,7 +41,7 @@ void BM_FineRoundIStudy(benchmark::State& state) {
   study::StudyConfig config = study::paper_study();
   config.rounds.front().x.points = 21;  // ωn 10…60 Hz in steps of 2.5 Hz
   config.rounds.front().y.points = 15;  // ξ 0.3…1.0 in steps of 0.05
-  run(state, config);
+  run_study_bench(state, config);
 }
 BENCHMARK(BM_FineRoundIStudy)->Arg(0)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(3);
 
@@ -49,7 +49,7 @@ BENCHMARK(BM_FineRoundIStudy)->Arg(0)->Unit(benchmark::kMillisecond)->MeasurePro
 void BM_StudyN3000(benchmark::State& state) {
   study::StudyConfig config = study::paper_study();
   config.sampling.n = 3000;
-  run(state, config);
+  run_study_bench(state, config);
 }
 BENCHMARK(BM_StudyN3000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(1);
 

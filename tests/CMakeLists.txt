@@ -35,6 +35,8 @@ if(SEAREQ_MUJOCO_INCLUDE_DIR AND SEAREQ_MUJOCO_LIBRARY)
   target_include_directories(seareq_mujoco_oracle SYSTEM INTERFACE "${SEAREQ_MUJOCO_INCLUDE_DIR}")
   target_link_libraries(seareq_mujoco_oracle INTERFACE "${SEAREQ_MUJOCO_LIBRARY}")
   seareq_tests(mujoco DEPS seareq::io seareq_mujoco_oracle)
+  # As one batch, GCC 12 inlines Eigen deeply enough to warn (-Warray-bounds) inside emmintrin.h, wrongly.
+  set_target_properties(seareq_mujoco_tests PROPERTIES UNITY_BUILD OFF)
 else()
   message(STATUS "MuJoCo not found: the MuJoCo oracle tests (tests/mujoco) are not built")
 endif()
@@ -53,9 +55,15 @@ if(SEAREQ_MPI)
 endif()
 
 # seareq run --resume (issue 16 item 2): kills, signals and refusals; resume_test.sh says what each case checks.
+# Under the sanitizers (the asan preset) it runs a smaller study: SEAREQ_TEST_SANITIZED.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set(seareq_sanitized_env "SEAREQ_TEST_SANITIZED=1")
+else()
+  set(seareq_sanitized_env "")
+endif()
 foreach(case kill9 signals refused keys legs replaced)
   add_test(NAME resume.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                    ${CMAKE_CURRENT_BINARY_DIR}/resume-${case} ${case})
-  set_tests_properties(resume.${case} PROPERTIES TIMEOUT 600)
+  set_tests_properties(resume.${case} PROPERTIES TIMEOUT 600 ENVIRONMENT "${seareq_sanitized_env}")
 endforeach()

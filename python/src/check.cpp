@@ -71,7 +71,7 @@ fs::path this_module() {
 }
 
 // `actuator`: the actuator file's path, or (from Python's dict form) its TOML text when `is_text`.
-std::unique_ptr<CheckRun> run(const std::string& actuator, bool is_text, const std::optional<study::StudyConfig>& config,
+std::unique_ptr<CheckRun> run_check(const std::string& actuator, bool is_text, const std::optional<study::StudyConfig>& config,
                               const std::optional<fs::path>& study_dir, std::optional<int> threads, bool cache) {
   if (threads && *threads < 1)
     throw InputError("threads", std::to_string(*threads), "None (all cores) or a number of threads >= 1");
@@ -130,7 +130,7 @@ void bind_check(py::module_& m) {
   c.def_readonly("json_text", &CheckRun::json_text, "check.json as `seareq check` writes it.");
   c.def_readonly("csv_text", &CheckRun::csv_text, "check.csv as `seareq check` writes it.");
   c.def_readonly("html_text", &CheckRun::html_text, "check.html as `seareq check` writes it.");
-  m.def("check", &run, py::arg("actuator"), py::arg("is_text"), py::arg("config"), py::arg("study"),
+  m.def("check", &run_check, py::arg("actuator"), py::arg("is_text"), py::arg("config"), py::arg("study"),
         py::arg("threads"), py::arg("cache"));
 }
 

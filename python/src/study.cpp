@@ -28,7 +28,7 @@ struct StudyRun {
   io::RunInfo info;  // version, revision, start and end of the study, threads (end_utc set again by write)
 };
 
-std::unique_ptr<StudyRun> run(const study::StudyConfig& config, std::optional<int> threads, py::object progress) {
+std::unique_ptr<StudyRun> run_study_py(const study::StudyConfig& config, std::optional<int> threads, py::object progress) {
   if (threads && *threads < 1)
     throw InputError("threads", std::to_string(*threads), "None (all cores) or a number of threads >= 1");
   auto run = std::make_unique<StudyRun>();
@@ -109,7 +109,7 @@ void bind_study(py::module_& m) {
     report::write_run_files(x.result, info, transaction.staging(), dir);
     transaction.commit();
   }, py::arg("dir"));
-  m.def("run", &run, py::arg("config"), py::arg("threads") = py::none(), py::arg("progress") = py::none());
+  m.def("run", &run_study_py, py::arg("config"), py::arg("threads") = py::none(), py::arg("progress") = py::none());
 }
 
 }  // namespace seareq::python

@@ -14,8 +14,6 @@
 namespace seareq::io {
 namespace {
 
-std::string num(double v) { return format_number(v); }
-
 actuator::SeaParams sea_params(const std::array<double, 4>& v) { return {hz_to_rad_s(v[0]), v[1], v[2], v[3]}; }
 
 sim::SeaLegTrial run_at(const study::StudyResult& result, const study::SampleOutcome& o,
@@ -108,10 +106,10 @@ void write_trajectories_csv(std::ostream& out, const study::StudyResult& result,
     const std::vector<sim::SeaLegSample>& sea = runs[k].trajectory;
     std::string prefix = std::to_string(o.id);
     prefix.append(",").append(shown[k / plan.points.size()].first);
-    for (double p : v) prefix.append(",").append(num(p));
+    for (double p : v) prefix.append(",").append(format_number(p));
     prefix.append(",").append(plan.basis).append(",").append(sim::to_string(runs[k].status));
     for (std::size_t n = 0; n < ideal.size() && n < sea.size(); ++n)
-      out << prefix << ',' << num(ideal[n].t_s) << ',' << num(ideal[n].hip_y_m) << ',' << num(sea[n].hip_y_m) << '\n';
+      out << prefix << ',' << format_number(ideal[n].t_s) << ',' << format_number(ideal[n].hip_y_m) << ',' << format_number(sea[n].hip_y_m) << '\n';
   }
 }
 
@@ -126,13 +124,13 @@ void write_joints_csv(std::ostream& out, const study::StudyResult& result, int s
     const std::vector<sim::LegSample>& tr = o.leg.trajectory;
     for (std::size_t n = 0; n < tr.size(); ++n) {
       if (n % step != 0 && n + 1 != tr.size()) continue;
-      out << o.id << ',' << num(tr[n].t_s);
+      out << o.id << ',' << format_number(tr[n].t_s);
       for (int k = 0; k < 3; ++k) {
         if (!sim::has_joint(links, k)) {  // a two-link leg's ankle: empty cells
           out << ",,";
           continue;
         }
-        out << ',' << num(tr[n].joint_rate_rad_s[k]) << ',' << num(tr[n].torque_nm[k]);
+        out << ',' << format_number(tr[n].joint_rate_rad_s[k]) << ',' << format_number(tr[n].torque_nm[k]);
       }
       out << '\n';
     }

@@ -16,7 +16,7 @@
 namespace seareq::actuator {
 namespace {
 
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNotANumber = std::numeric_limits<double>::quiet_NaN();
 
 // Robinson's transfer functions (paper Eq. 4), exact, at s = jω: [Td → Ts, Θl → Ts].
 std::array<std::complex<double>, 2> eq4_response(const PhysicalSea& m, double omega) {
@@ -27,7 +27,7 @@ std::array<std::complex<double>, 2> eq4_response(const PhysicalSea& m, double om
   return {(m.ka * m.kd * s + m.ka * m.kp) / den, -(m.jm_kg_m2 * s * s + m.bm_nms_per_rad * s) / den};
 }
 
-const std::vector<SeaParams> kParamSets = {
+const std::vector<SeaParams> kEq10Points = {
     {hz_to_rad_s(35.0), 0.65, 100.0, 5.0},
     {hz_to_rad_s(10.0), 0.3, 100.0, 5.0},
     {hz_to_rad_s(60.0), 1.0, 500.0, 10.0},
@@ -42,7 +42,7 @@ void expect_params_near(const SeaParams& actual, const SeaParams& expected) {
 }
 
 TEST(PhysicalSea, RoundTripParametricToPhysicalToParametric) {
-  for (const SeaParams& p : kParamSets) {
+  for (const SeaParams& p : kEq10Points) {
     for (double jm : {1e-4, 0.02, 3.0}) {
       for (double ka : {0.1, 1.0, 25.0}) {
         const PhysicalSea physical = to_physical(p, jm, ka);
@@ -73,7 +73,7 @@ TEST(PhysicalSea, EquationsSixEightNine) {
 }
 
 TEST(PhysicalSea, EquationTenIsEquationFourWhenTheApproximationsHold) {
-  for (const SeaParams& p : kParamSets) {
+  for (const SeaParams& p : kEq10Points) {
     // Kp·Ka = ωn² Jm/Ks ≫ 1 needs a large Jm; Ks·Kd·Ka/bm = 2ξωn/ρ ≫ 1 needs a small ρ.
     SeaParams tiny_rho = p;
     tiny_rho.rho_per_s = 1e-6;
@@ -155,7 +155,7 @@ TEST(PhysicalSea, RejectsInvalidInput) {
   bad.bm_nms_per_rad = -1.0;
   expect_key([&] { to_parametric(bad); }, "physical_sea.bm_nms_per_rad");
   bad = good;
-  bad.kd = kNan;
+  bad.kd = kNotANumber;
   expect_key([&] { to_parametric(bad); }, "physical_sea.kd");
   bad = good;
   bad.ks_nm_per_rad = 0.0;

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/run_binary.hpp"
+#include "support/sanitized.hpp"
 
 namespace {
 
@@ -36,7 +37,9 @@ fs::path examples_copy(const std::string& name, const std::string& extra) {
   return dir;
 }
 
-const char* kSmall = "\n[sampling]\nn = 24\n";
+// 24 samples (12 under the sanitizers, which make a whole study ~20 times slower).
+const int kSamples = seareq::test::case_count(24, 12);
+const std::string kSmall = "\n[sampling]\nn = " + std::to_string(kSamples) + "\n";
 
 bool names_ankle(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -124,7 +127,7 @@ TEST(ExampleLegs, EachExampleRunsTheWholeStudy) {
     const std::string leg = entry.path().stem().string();
     SCOPED_TRACE(leg);
     const nlohmann::json j = run_example(dir, leg);
-    EXPECT_EQ(j.at("counts").at("samples").get<int>(), 24);
+    EXPECT_EQ(j.at("counts").at("samples").get<int>(), kSamples);
     EXPECT_GT(j.at("counts").at("leg_ok_fraction").get<double>(), 0.0) << j.at("counts").dump();
     EXPECT_TRUE(j.at("joint_envelopes").contains("knee"));
     EXPECT_TRUE(fs::exists(dir / ("out-" + leg) / "report.html"));

@@ -15,7 +15,10 @@ set -uo pipefail
 seareq=$1 examples=$2 work=$3 case=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-config=$examples/fine-round-I.toml  # N = 300 with a 21 × 15 round I: ~3 s of CPU on one thread, 30 chunks
+# N = 300 with a 21 × 15 round I: ~3 s of CPU on one thread, 30 chunks. A sanitized build (the asan preset) runs
+# the code ~20 times slower and takes the paper's study instead (5 × 5 rounds, ~1 s of CPU in release).
+config=$examples/fine-round-I.toml
+[ -z "${SEAREQ_TEST_SANITIZED:-}" ] || config=$examples/paper.toml
 run=("$seareq" run "$config" --quiet --threads 1 -o out)
 source "$here/same_files.sh"
 

@@ -13,7 +13,7 @@ namespace seareq::io {
 namespace {
 
 // The message of the InputError the text raises ("" when it loads).
-std::string error_of(const std::string& text) {
+std::string actuator_file_error(const std::string& text) {
   try {
     load_actuator_text(text, "act.toml");
   } catch (const InputError& e) {
@@ -80,43 +80,43 @@ TEST(ActuatorFile, ControllerTableSetsTheSampledController) {
   EXPECT_EQ(set.controller.sensors.encoder_counts_per_rev, 4096.0);
   EXPECT_EQ(set.controller.sensors.angle_noise_rad, 1e-4);
   EXPECT_EQ(set.controller.sensors.velocity_filter_hz, 200.0);
-  EXPECT_EQ(error_of(all + "[controller]\nangle_noise_rad = 1e-4\n"),
+  EXPECT_EQ(actuator_file_error(all + "[controller]\nangle_noise_rad = 1e-4\n"),
             "act.toml:3:1: key 'controller.rate_hz': 0 is not allowed; expected a rate > 0 when sensors or a delay "
             "are given");
-  EXPECT_NE(error_of(all + "[controller]\nrate_hz = 1000\ndelay_samples = 1.5\n").find("controller.delay_samples"),
+  EXPECT_NE(actuator_file_error(all + "[controller]\nrate_hz = 1000\ndelay_samples = 1.5\n").find("controller.delay_samples"),
             std::string::npos);
 }
 
 TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
-  EXPECT_EQ(error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = -1\nks_nm_per_rad = 100\nrho_per_s = 5\n"),
+  EXPECT_EQ(actuator_file_error("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = -1\nks_nm_per_rad = 100\nrho_per_s = 5\n"),
             "act.toml:4:6: key 'all.xi': -1 is out of range; expected a finite number > 0 and <= 10");
-  EXPECT_EQ(error_of("[knee]\nmodel = \"motor\"\n[ankle]\nmodel = \"ideal\"\n"),
+  EXPECT_EQ(actuator_file_error("[knee]\nmodel = \"motor\"\n[ankle]\nmodel = \"ideal\"\n"),
             "act.toml:2:9: key 'knee.model': unknown model \"motor\"; expected \"ideal\", \"parametric\" or \"physical\"");
-  const std::string missing = error_of("[knee]\nmodel = \"ideal\"\n");
+  const std::string missing = actuator_file_error("[knee]\nmodel = \"ideal\"\n");
   EXPECT_NE(missing.find("key 'ankle': missing"), std::string::npos) << missing;
-  const std::string unknown = error_of("[all]\nmodel = \"ideal\"\nxi = 1\n");
+  const std::string unknown = actuator_file_error("[all]\nmodel = \"ideal\"\nxi = 1\n");
   EXPECT_NE(unknown.find("act.toml:3:6: key 'all.xi': unknown key for this model; expected one of model"),
             std::string::npos) << unknown;
-  const std::string both = error_of("[all]\nmodel = \"ideal\"\n[knee]\nmodel = \"ideal\"\n");
+  const std::string both = actuator_file_error("[all]\nmodel = \"ideal\"\n[knee]\nmodel = \"ideal\"\n");
   EXPECT_NE(both.find("key 'knee': given with [all]"), std::string::npos) << both;
-  const std::string gains = error_of("[all]\nmodel = \"ideal\"\n[controller]\nkp_per_s2 = 10\n");
+  const std::string gains = actuator_file_error("[all]\nmodel = \"ideal\"\n[controller]\nkp_per_s2 = 10\n");
   EXPECT_NE(gains.find("act.toml:4:1: key 'controller.kp_per_s2': unknown key in an actuator file"), std::string::npos)
       << gains;
-  const std::string table = error_of("[all]\nmodel = \"ideal\"\n[motor]\nx = 1\n");
+  const std::string table = actuator_file_error("[all]\nmodel = \"ideal\"\n[motor]\nx = 1\n");
   EXPECT_NE(table.find("key 'motor': unknown table"), std::string::npos) << table;
-  const std::string wn = error_of("[all]\nmodel = \"parametric\"\nxi = 1\nks_nm_per_rad = 1\nrho_per_s = 1\n");
+  const std::string wn = actuator_file_error("[all]\nmodel = \"parametric\"\nxi = 1\nks_nm_per_rad = 1\nrho_per_s = 1\n");
   EXPECT_NE(wn.find("'all.omega_n_hz': missing; expected exactly one of omega_n_hz and bandwidth_hz"), std::string::npos)
       << wn;
-  const std::string limited = error_of(
+  const std::string limited = actuator_file_error(
       "[all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100\nrotor_damping_nms_per_rad = 0\n"
       "ks_nm_per_rad = 100\nkp = 48\nkd = 0.28\nka = 1\npeak_torque_nm = 10\n");
   EXPECT_NE(limited.find("key 'all.derivative_filter_hz'"), std::string::npos) << limited;
-  const std::string line = error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = 0.65\nks_nm_per_rad = 100\n"
+  const std::string line = actuator_file_error("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = 0.65\nks_nm_per_rad = 100\n"
                                     "rho_per_s = 5\nno_load_speed_rad_s = 10\n");
   EXPECT_NE(line.find("act.toml:7:23: key 'all.no_load_speed_rad_s'"), std::string::npos) << line;
-  EXPECT_NE(error_of("[all\n").find("act.toml:1:"), std::string::npos);
+  EXPECT_NE(actuator_file_error("[all\n").find("act.toml:1:"), std::string::npos);
   // Every problem at once, one per line.
-  const std::string several = error_of("[all]\nmodel = \"parametric\"\nomega_n_hz = -3\nxi = 0\nks_nm_per_rad = 1\nrho_per_s = 1\n");
+  const std::string several = actuator_file_error("[all]\nmodel = \"parametric\"\nomega_n_hz = -3\nxi = 0\nks_nm_per_rad = 1\nrho_per_s = 1\n");
   EXPECT_NE(several.find('\n'), std::string::npos) << several;
 }
 

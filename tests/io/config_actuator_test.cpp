@@ -15,7 +15,7 @@
 namespace seareq::io {
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string actuator_config_error(const std::string& text) {
   try {
     load_config_text(text, "s.toml");
   } catch (const InputError& e) {
@@ -76,26 +76,26 @@ TEST(ConfigActuators, AGivenEq10ValueStaysWhateverTheRound) {
 }
 
 TEST(ConfigActuators, ErrorsNameTheKeyAndWhatIsAllowed) {
-  EXPECT_EQ(error_of("[actuator.all]\nmodel = \"ideal\"\nxi = 1\n"),
+  EXPECT_EQ(actuator_config_error("[actuator.all]\nmodel = \"ideal\"\nxi = 1\n"),
             "s.toml:3:6: key 'actuator.all.xi': unknown key for this model; expected one of model");
-  EXPECT_EQ(error_of("[actuator.knee]\nmodel = \"ideal\"\n"),
+  EXPECT_EQ(actuator_config_error("[actuator.knee]\nmodel = \"ideal\"\n"),
             "s.toml:1:1: key 'actuator.ankle': missing; expected a table [actuator.ankle] (or one [actuator.all])");
-  EXPECT_NE(error_of("[actuator.all]\nmodel = \"ideal\"\n[actuator.knee]\nmodel = \"ideal\"\n")
+  EXPECT_NE(actuator_config_error("[actuator.all]\nmodel = \"ideal\"\n[actuator.knee]\nmodel = \"ideal\"\n")
                 .find("key 'actuator.knee': given with [actuator.all]"),
             std::string::npos);
-  EXPECT_NE(error_of("[actuator.all]\nxi = 0.5\n").find("key 'actuator.all.model': missing"), std::string::npos);
-  const std::string physical = error_of("[actuator.all]\nmodel = \"physical\"\nkp = 1\n");
+  EXPECT_NE(actuator_config_error("[actuator.all]\nxi = 0.5\n").find("key 'actuator.all.model': missing"), std::string::npos);
+  const std::string physical = actuator_config_error("[actuator.all]\nmodel = \"physical\"\nkp = 1\n");
   EXPECT_NE(physical.find("key 'actuator.all.gear_ratio': missing; expected a value for the physical model"),
             std::string::npos) << physical;
-  EXPECT_EQ(error_of("[controller]\nangle_noise_rad = 1e-4\n"),
+  EXPECT_EQ(actuator_config_error("[controller]\nangle_noise_rad = 1e-4\n"),
             "s.toml:1:1: key 'controller.rate_hz': 0 is not allowed; expected a rate > 0 when sensors or a delay "
             "are given");
-  EXPECT_EQ(error_of("[controller]\nrate_hz = -1\n"),
+  EXPECT_EQ(actuator_config_error("[controller]\nrate_hz = -1\n"),
             "s.toml:2:11: key 'controller.rate_hz': -1 is out of range; expected a finite number >= 0 and <= 1e+05");
-  EXPECT_NE(error_of("[actuator.all]\nmodel = \"parametric\"\nno_load_speed_rad_s = 10\n")
+  EXPECT_NE(actuator_config_error("[actuator.all]\nmodel = \"parametric\"\nno_load_speed_rad_s = 10\n")
                 .find("key 'actuator.all.no_load_speed_rad_s': 10 is not allowed; expected 0 unless peak_torque_nm"),
             std::string::npos);
-  EXPECT_NE(error_of("[actuator.all]\nmodel = \"physical\"\nderivative_filter_hz = -inf\n")
+  EXPECT_NE(actuator_config_error("[actuator.all]\nmodel = \"physical\"\nderivative_filter_hz = -inf\n")
                 .find("key 'actuator.all.derivative_filter_hz': -inf is out of range; expected a number > 0, or inf"),
             std::string::npos);
 }

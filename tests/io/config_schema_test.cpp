@@ -18,6 +18,13 @@
 namespace seareq::io {
 namespace {
 
+// A key path with its "[]" made element k ("rounds[].name" → "rounds[2].name"). Built by appending: GCC 12 warns
+// wrongly (-Wrestrict, its bug 105329) on `"[" + std::to_string(k)` once inlined deeply enough, as in a unity build.
+std::string element_path(const std::string& path, int k) {
+  const std::size_t at = path.find("[]");
+  return path.substr(0, at).append("[").append(std::to_string(k)).append("]").append(path.substr(at + 2));
+}
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
@@ -55,7 +62,7 @@ TEST(ConfigSchema, PaperStudyIsWithinEveryRange) {
     const int count = !element ? 1 : key.path.starts_with("rounds") ? 3 : 3;
     for (int k = 0; k < count; ++k) {
       std::string path = key.path;
-      if (element) path.replace(path.find("[]"), 2, "[" + std::to_string(k) + "]");
+      if (element) path = element_path(path, k);
       const ConfigValue v = get(c, path);
       if (std::holds_alternative<std::monostate>(v)) continue;
       EXPECT_NO_THROW(set(c, path, v)) << path;
@@ -273,8 +280,9 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
   std::mt19937_64 rng(seed);
   int accepted = 0;
   // Each config costs ~50 ms (~170 set() calls, each re-checking every key as a loaded file is checked): 200 in
-  // release, 40 under the sanitizers.
-  const int trials = test::case_count(200, 40);
+  // release, 30 under the sanitizers (2.3 s each there at load 7: every refused draw throws, and exceptions are
+  // slow under the sanitizers).
+  const int trials = test::case_count(200, 30);
   for (int trial = 0; trial < trials; ++trial) {
     study::StudyConfig c = study::paper_study();
     for (const ConfigKey& key : config_keys()) {
@@ -282,7 +290,7 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
       const bool element = key.path.find("[]") != std::string::npos;
       const int k = !element ? -1 : static_cast<int>(rng() % 3);
       std::string path = key.path;
-      if (element) path.replace(path.find("[]"), 2, "[" + std::to_string(k) + "]");
+      if (element) path = element_path(path, k);
       try {
         set(c, path, draw_value(key, c, path, rng));
         ++accepted;
@@ -300,7 +308,7 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
       const bool element = key.path.find("[]") != std::string::npos;
       for (int k = 0; k < (element ? 3 : 1); ++k) {
         std::string path = key.path;
-        if (element) path.replace(path.find("[]"), 2, "[" + std::to_string(k) + "]");
+        if (element) path = element_path(path, k);
         const ConfigValue a = get(c, path), b = get(back, path);
         if (const auto* d = std::get_if<double>(&a)) {
           ASSERT_TRUE(std::holds_alternative<double>(b)) << path;
@@ -315,7 +323,7 @@ TEST(ConfigProperty, RandomConfigsRoundTripExactly) {
     EXPECT_EQ(back.leg.chain.three()->coupling, c.leg.chain.three()->coupling);
     EXPECT_EQ(back.output_dir, c.output_dir);
   }
-  EXPECT_GT(accepted, 200 * 20);  // most draws are valid: the test explores the space, not the defaults
+  EXPECT_GT(accepted, trials * 20);  // most draws are valid: the test explores the space, not the defaults
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ namespace {
 
 const std::filesystem::path kExamples = std::filesystem::path(SEAREQ_TEST_DATA_DIR) / ".." / ".." / "examples";
 
-std::string error_of(const std::string& text, const std::filesystem::path& base = kExamples) {
+std::string urdf_config_error(const std::string& text, const std::filesystem::path& base = kExamples) {
   try {
     load_config_text(text, "t.toml", base);
   } catch (const InputError& e) {
@@ -144,42 +144,42 @@ TEST(ConfigUrdf, ComBoundsAreTheChainsPlausibilityBox) {
     return "[[robot.links]]\nlength_m = 0.2\nmass_kg = 0.4\n" + field +
            "\n[[robot.links]]\nlength_m = 0.25\nmass_kg = 0.5\n[[robot.links]]\nlength_m = 0.25\nmass_kg = 0.5\n";
   };
-  EXPECT_EQ(error_of(link("com_offset_m = 0.4")), "");  // 2 L
-  EXPECT_EQ(error_of(link("com_offset_m = -0.2")), "");  // −L
-  EXPECT_EQ(error_of(link("com_offset_m = 0.41")),
+  EXPECT_EQ(urdf_config_error(link("com_offset_m = 0.4")), "");  // 2 L
+  EXPECT_EQ(urdf_config_error(link("com_offset_m = -0.2")), "");  // −L
+  EXPECT_EQ(urdf_config_error(link("com_offset_m = 0.41")),
             "t.toml:4:16: key 'robot.links[0].com_offset_m': 0.41 is out of range; expected a number in "
             "[-length_m, 2 length_m] with length_m = 0.2");
-  EXPECT_EQ(error_of(link("com_lateral_m = -0.21")),
+  EXPECT_EQ(urdf_config_error(link("com_lateral_m = -0.21")),
             "t.toml:4:17: key 'robot.links[0].com_lateral_m': -0.21 is out of range; expected a number in "
             "[-length_m, length_m] with length_m = 0.2");
-  EXPECT_NE(error_of(link("com_lateral_m = \"left\"")).find("key 'robot.links[0].com_lateral_m': a string is not a number"),
+  EXPECT_NE(urdf_config_error(link("com_lateral_m = \"left\"")).find("key 'robot.links[0].com_lateral_m': a string is not a number"),
             std::string::npos);
 }
 
 TEST(ConfigUrdf, ErrorsNameTheKeyAndTheUrdfElement) {
-  EXPECT_EQ(error_of("[robot]\nurdf_tip = \"foot_tip\"\n"),
+  EXPECT_EQ(urdf_config_error("[robot]\nurdf_tip = \"foot_tip\"\n"),
             "t.toml:2:12: key 'robot.urdf_tip': given without robot.urdf; expected robot.urdf = \"<file>\" as well, "
             "or neither");
-  EXPECT_EQ(error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_tip = \"foot_tip\"\n"),
+  EXPECT_EQ(urdf_config_error("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_tip = \"foot_tip\"\n"),
             "t.toml:1:1: key 'robot.urdf_joints': missing (robot.urdf is given); expected 2 or 3 joint names from the "
             "body down, e.g. [\"hip\", \"knee\", \"ankle\"]");
-  EXPECT_EQ(error_of(kUrdfRobot + "mass_model = \"uniform_rod\"\n"),
+  EXPECT_EQ(urdf_config_error(kUrdfRobot + "mass_model = \"uniform_rod\"\n"),
             "t.toml:5:14: key 'robot.mass_model': given with robot.urdf; expected either robot.urdf or "
             "[[robot.links]] and mass_model (the URDF gives every link's mass, COM and inertia)");
-  EXPECT_NE(error_of(kUrdfRobot + "[[robot.links]]\nlength_m = 0.2\n").find("key 'robot.links': given with robot.urdf"),
+  EXPECT_NE(urdf_config_error(kUrdfRobot + "[[robot.links]]\nlength_m = 0.2\n").find("key 'robot.links': given with robot.urdf"),
             std::string::npos);
-  EXPECT_EQ(error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", \"knee\", \"ankle\", \"toe\"]\n"
+  EXPECT_EQ(urdf_config_error("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", \"knee\", \"ankle\", \"toe\"]\n"
                      "urdf_tip = \"foot_tip\"\n"),
             "t.toml:3:15: key 'robot.urdf_joints': 4 names; expected 2 or 3 joint names from the body down, e.g. "
             "[\"hip\", \"knee\", \"ankle\"]");
-  EXPECT_EQ(error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", 1, \"ankle\"]\nurdf_tip = \"foot_tip\"\n"),
+  EXPECT_EQ(urdf_config_error("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", 1, \"ankle\"]\nurdf_tip = \"foot_tip\"\n"),
             "t.toml:3:15: key 'robot.urdf_joints': an array is not an array of strings; expected 2 or 3 joint "
             "names from the body down, e.g. [\"hip\", \"knee\", \"ankle\"]");
-  const std::string missing = error_of(kUrdfRobot, "/nonexistent");
+  const std::string missing = urdf_config_error(kUrdfRobot, "/nonexistent");
   EXPECT_EQ(missing, "t.toml:2:8: key 'robot.urdf': cannot read \"/nonexistent/paper-leg.urdf\"; expected a readable "
                      "URDF file of at most 16 MiB, its path relative to the config file");
   const std::string unknown_joint =
-      error_of("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", \"knie\", \"ankle\"]\nurdf_tip = \"foot_tip\"\n");
+      urdf_config_error("[robot]\nurdf = \"paper-leg.urdf\"\nurdf_joints = [\"hip\", \"knie\", \"ankle\"]\nurdf_tip = \"foot_tip\"\n");
   EXPECT_NE(unknown_joint.find("t.toml:2:8: key 'robot.urdf': "), std::string::npos) << unknown_joint;
   EXPECT_NE(unknown_joint.find("paper-leg.urdf: <joint name=\"knie\">: not found; expected a joint of the URDF"),
             std::string::npos)
@@ -201,7 +201,7 @@ TEST(ConfigUrdf, TwoJointsImportATwoSegmentLeg) {
   ASSERT_NE(again.leg.chain.two(), nullptr);
   EXPECT_EQ(again.leg.chain.two()->coupling, c.leg.chain.two()->coupling);
   EXPECT_EQ(again.leg.chain.two()->gravity_coefficient, c.leg.chain.two()->gravity_coefficient);
-  EXPECT_EQ(error_of(robot + "posture = \"pantograph\"\n"),
+  EXPECT_EQ(urdf_config_error(robot + "posture = \"pantograph\"\n"),
             "t.toml:6:11: key 'robot.posture': given for a two-segment leg; expected no posture rule with two "
             "links (a two-segment leg has no redundancy; robot.knee picks its knee branch)");
 }
@@ -213,7 +213,7 @@ TEST(ConfigUrdf, TwoTomlLinksAreATwoSegmentLeg) {
   ASSERT_NE(c.leg.chain.two(), nullptr);
   EXPECT_EQ(c.leg.chain.two()->links[1].length_m, 0.22);
   EXPECT_EQ(c.leg.chain.total_mass_kg(), 3.0 + 0.1 + 0.6);
-  EXPECT_NE(error_of("[[robot.links]]\nlength_m = 0.2\n").find("key 'robot.links': 1 entries"), std::string::npos);
+  EXPECT_NE(urdf_config_error("[[robot.links]]\nlength_m = 0.2\n").find("key 'robot.links': 1 entries"), std::string::npos);
 }
 
 TEST(ConfigUrdf, KeyPathSetRefusesTheUrdfKeys) {

@@ -39,7 +39,7 @@ UrdfLeg import_text(const std::string& xml, const std::vector<std::string>& join
   return import_urdf_leg_text(xml, "t.urdf", joints, tip);
 }
 
-std::string error_of(const std::string& xml, const std::vector<std::string>& joints = {"hip", "knee"},
+std::string urdf_error(const std::string& xml, const std::vector<std::string>& joints = {"hip", "knee"},
                      const std::string& tip = "foot") {
   try {
     import_text(xml, joints, tip);
@@ -161,46 +161,46 @@ TEST(UrdfTest, MiniCheetahLegFromItsPublicDescription) {
 }
 
 TEST(UrdfTest, ErrorsNameTheUrdfElement) {
-  EXPECT_NE(error_of(leg_urdf(), {"hip", "kne"}).find("t.urdf: <joint name=\"kne\">: not found"), std::string::npos);
-  EXPECT_NE(error_of(leg_urdf(), {"hip", "knee"}, "toe").find("<link name=\"toe\">: not found"), std::string::npos);
-  EXPECT_NE(error_of(leg_urdf("0 1 0", "0 0 1", "prismatic")).find("<joint name=\"knee\">: is of type prismatic; "
+  EXPECT_NE(urdf_error(leg_urdf(), {"hip", "kne"}).find("t.urdf: <joint name=\"kne\">: not found"), std::string::npos);
+  EXPECT_NE(urdf_error(leg_urdf(), {"hip", "knee"}, "toe").find("<link name=\"toe\">: not found"), std::string::npos);
+  EXPECT_NE(urdf_error(leg_urdf("0 1 0", "0 0 1", "prismatic")).find("<joint name=\"knee\">: is of type prismatic; "
                                                                    "expected revolute or continuous"),
             std::string::npos);
-  EXPECT_NE(error_of(leg_urdf(), {"hip", "foot_mount"}).find("<joint name=\"foot_mount\">: is of type fixed"),
+  EXPECT_NE(urdf_error(leg_urdf(), {"hip", "foot_mount"}).find("<joint name=\"foot_mount\">: is of type fixed"),
             std::string::npos);
-  EXPECT_NE(error_of(leg_urdf("0 1 0", "0.01 1 0")).find("<joint name=\"knee\">: axis is"), std::string::npos);
-  EXPECT_NE(error_of(leg_urdf("0 1 0", "1 0 0")).find("a leg out of one plane"), std::string::npos);
-  EXPECT_NE(error_of(leg_urdf("0 0 1", "0 0 1")).find("<joint name=\"hip\">: axis is not horizontal"),
+  EXPECT_NE(urdf_error(leg_urdf("0 1 0", "0.01 1 0")).find("<joint name=\"knee\">: axis is"), std::string::npos);
+  EXPECT_NE(urdf_error(leg_urdf("0 1 0", "1 0 0")).find("a leg out of one plane"), std::string::npos);
+  EXPECT_NE(urdf_error(leg_urdf("0 0 1", "0 0 1")).find("<joint name=\"hip\">: axis is not horizontal"),
             std::string::npos);
-  EXPECT_NE(error_of(leg_urdf(), {"knee", "hip"}).find("<joint name=\"hip\">: does not hang from the link joint "
+  EXPECT_NE(urdf_error(leg_urdf(), {"knee", "hip"}).find("<joint name=\"hip\">: does not hang from the link joint "
                                                        "'knee' moves"),
             std::string::npos);
-  EXPECT_NE(error_of(leg_urdf(), {"hip"}).find("<link name=\"foot\">: is not fixed below the last joint 'hip'"),
+  EXPECT_NE(urdf_error(leg_urdf(), {"hip"}).find("<link name=\"foot\">: is not fixed below the last joint 'hip'"),
             std::string::npos);
-  EXPECT_NE(error_of(leg_urdf(), {"hip", "knee"}, "shank").find("<link name=\"shank\">: lies on the axis of the "
+  EXPECT_NE(urdf_error(leg_urdf(), {"hip", "knee"}, "shank").find("<link name=\"shank\">: lies on the axis of the "
                                                                 "last joint 'knee'"),
             std::string::npos);
-  EXPECT_NE(error_of(leg_urdf(), {"hip", "knee"}, "thigh").find("<link name=\"thigh\">: is not fixed below"),
+  EXPECT_NE(urdf_error(leg_urdf(), {"hip", "knee"}, "thigh").find("<link name=\"thigh\">: is not fixed below"),
             std::string::npos);
   std::string no_inertial = leg_urdf();
   const std::size_t from = no_inertial.find("<link name=\"shank\">");
   no_inertial.replace(from, no_inertial.find("</link>", from) + 7 - from, "<link name=\"shank\"/>");
-  EXPECT_NE(error_of(no_inertial).find("<link name=\"shank\">: has no <inertial> but joint 'knee' moves it"),
+  EXPECT_NE(urdf_error(no_inertial).find("<link name=\"shank\">: has no <inertial> but joint 'knee' moves it"),
             std::string::npos);
   const std::string toe = "<joint name=\"toe\" type=\"revolute\"><parent link=\"foot\"/><child link=\"toe_link\"/>"
                           "<axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
                           "<link name=\"toe_link\"/>";
-  EXPECT_NE(error_of(leg_urdf("0 1 0", "0 1 0", "revolute", toe))
+  EXPECT_NE(urdf_error(leg_urdf("0 1 0", "0 1 0", "revolute", toe))
                 .find("<joint name=\"toe\">: moves a link hanging from the leg but is not in urdf_joints"),
             std::string::npos);
-  EXPECT_NE(error_of("<robot name=\"t\"><link name=\"a\"></robot>").find("t.urdf: not a valid URDF"),
+  EXPECT_NE(urdf_error("<robot name=\"t\"><link name=\"a\"></robot>").find("t.urdf: not a valid URDF"),
             std::string::npos);
   EXPECT_THROW(import_urdf_leg("/nonexistent/leg.urdf", {"hip"}, "foot"), InputError);
   // The chain's own checks, named by the URDF link: a 5 m COM on a 0.25 m shank.
   std::string far = leg_urdf();
   far.replace(far.find("0.02 0 -0.1"), 11, "5.0 0 -0.1");
-  EXPECT_NE(error_of(far).find("<link name=\"shank\">: as a segment, links[0].com_lateral_m"), std::string::npos)
-      << error_of(far);
+  EXPECT_NE(urdf_error(far).find("<link name=\"shank\">: as a segment, links[0].com_lateral_m"), std::string::npos)
+      << urdf_error(far);
   EXPECT_THROW(make_urdf_chain<3>(import_text(leg_urdf()), 3.0, 9.81), InputError);
 }
 

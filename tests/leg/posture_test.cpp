@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-double uniform(std::mt19937_64& rng, double lo, double hi) {
+double uniform_in(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
@@ -119,8 +119,8 @@ TEST(PantographTest, InverseOfForwardKinematicsRoundTrip) {
       const Pantograph rule = make_pantograph(knee, deg_to_rad(10.0));
       const double side = knee == KneeBranch::forward ? 1.0 : -1.0;
       for (int c = 0; c < 200; ++c) {
-        const double fold = uniform(rng, rule.min_fold_rad, kPi - 1e-3);  // interior angle at ankle and knee
-        const double phi1 = uniform(rng, -kPi, kPi);
+        const double fold = uniform_in(rng, rule.min_fold_rad, kPi - 1e-3);  // interior angle at ankle and knee
+        const double phi1 = uniform_in(rng, -kPi, kPi);
         const Vec<3> phi(phi1, phi1 - side * (kPi - fold), phi1);
         const auto back = rule.inverse_kinematics(model, hip_position(model, phi));
         ASSERT_TRUE(back.has_value()) << "fold = " << fold;
@@ -141,8 +141,8 @@ TEST(PantographTest, ForwardOfInverseKinematicsRoundTrip) {
       const Pantograph rule = make_pantograph(knee, deg_to_rad(15.0));
       const Reach reach = rule.reach(model);
       for (int c = 0; c < 200; ++c) {
-        const double r = uniform(rng, reach.r_min_m, reach.r_max_m);
-        const double beta = uniform(rng, -kPi, kPi);
+        const double r = uniform_in(rng, reach.r_min_m, reach.r_max_m);
+        const double beta = uniform_in(rng, -kPi, kPi);
         const Eigen::Vector2d hip = r * Eigen::Vector2d(std::cos(beta), std::sin(beta));
         const auto phi = inverse_kinematics(PostureRule{rule}, model, hip);
         ASSERT_TRUE(phi.has_value());
@@ -225,8 +225,8 @@ TEST(CoupledAnkleTest, RatioOneIsThePantograph) {
       EXPECT_LT(relative_tolerance(a.r_max_m, b.r_max_m), 1e-15);
       std::mt19937_64 rng(7u + static_cast<unsigned>(knee));
       for (int c = 0; c < 100; ++c) {
-        const double r = uniform(rng, a.r_min_m, a.r_max_m * (1.0 - 1e-6));
-        const double beta = uniform(rng, -kPi, kPi);
+        const double r = uniform_in(rng, a.r_min_m, a.r_max_m * (1.0 - 1e-6));
+        const double beta = uniform_in(rng, -kPi, kPi);
         const Eigen::Vector2d hip = r * Eigen::Vector2d(std::cos(beta), std::sin(beta));
         const auto p = pantograph.inverse_kinematics(model, hip), q = coupled.inverse_kinematics(model, hip);
         ASSERT_TRUE(p && q);
@@ -294,8 +294,8 @@ TEST(CoupledAnkleTest, ForwardOfInverseKinematicsRoundTrip) {
         const Reach reach = rule.reach(model);
         for (int c = 0; c < 100; ++c) {
           // Inside the reach, away from its ends where the Jacobian loses rank.
-          const double r = uniform(rng, reach.r_min_m + 1e-3, reach.r_max_m - 1e-3);
-          const double beta = uniform(rng, -kPi, kPi);
+          const double r = uniform_in(rng, reach.r_min_m + 1e-3, reach.r_max_m - 1e-3);
+          const double beta = uniform_in(rng, -kPi, kPi);
           const Eigen::Vector2d hip = r * Eigen::Vector2d(std::cos(beta), std::sin(beta));
           const auto phi = inverse_kinematics(PostureRule{rule}, model, hip);
           ASSERT_TRUE(phi.has_value());

@@ -6,16 +6,13 @@
 
 #include "seareq/core/units.hpp"
 #include "seareq/report/svg.hpp"
+#include "support/files.hpp"
 #include "support/small_study.hpp"
 
 namespace seareq::report {
 namespace {
 
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
-}
+using test::count_of;
 
 struct Checked {
   sim::ActuatorSet set;
@@ -39,10 +36,10 @@ TEST(CheckPage, HoldsEveryGaitReasonAndLimit) {
   ASSERT_LT(c.result.n_pass, c.result.n_gaits) << "the limits should fail some gaits";
   const std::string html = check_html(c.result, c.set, std::nullopt, {"knee.toml", "", {}});
   const auto n = static_cast<std::size_t>(c.result.n_gaits);
-  EXPECT_EQ(count(html, "<circle class=\"gait "), n);
-  EXPECT_EQ(count(html, "<tr class=\"gait"), n);
-  EXPECT_EQ(count(html, "<tr class=\"gait fail\""), n - static_cast<std::size_t>(c.result.n_pass));
-  EXPECT_EQ(count(html, "<tr class=\"reason\""), c.result.reason_counts.size());
+  EXPECT_EQ(count_of(html, "<circle class=\"gait "), n);
+  EXPECT_EQ(count_of(html, "<tr class=\"gait"), n);
+  EXPECT_EQ(count_of(html, "<tr class=\"gait fail\""), n - static_cast<std::size_t>(c.result.n_pass));
+  EXPECT_EQ(count_of(html, "<tr class=\"reason\""), c.result.reason_counts.size());
   for (const auto& [reason, gaits] : c.result.reason_counts)
     EXPECT_NE(html.find("data-reason=\"" + reason + "\" data-count=\"" + std::to_string(gaits) + "\""), std::string::npos)
         << reason;
@@ -54,8 +51,8 @@ TEST(CheckPage, HoldsEveryGaitReasonAndLimit) {
                       attr(env.max[1].peak_motor_torque_nm) + "\" data-limit=\"6\""),
             std::string::npos);
   EXPECT_NE(html.find("id=\"no-margin\""), std::string::npos);
-  EXPECT_EQ(count(html, "<script"), 0u);
-  EXPECT_EQ(count(html, "<link"), 0u);
+  EXPECT_EQ(count_of(html, "<script"), 0u);
+  EXPECT_EQ(count_of(html, "<link"), 0u);
 }
 
 TEST(CheckPage, AStudyAddsTheMarginsAndEverythingUserSuppliedIsEscaped) {
@@ -78,7 +75,7 @@ TEST(CheckPage, AStudyAddsTheMarginsAndEverythingUserSuppliedIsEscaped) {
   EXPECT_NE(html.find("c&amp;d&quot;.toml"), std::string::npos);
   EXPECT_EQ(html.find("<img"), std::string::npos);
   // ωn 35 Hz against ≥ 30 (margin 35/30), Ks 100 against ≤ 200 (margin 2), for ankle and knee.
-  EXPECT_EQ(count(html, "<tr class=\"margin\""), 4u);
+  EXPECT_EQ(count_of(html, "<tr class=\"margin\""), 4u);
   EXPECT_NE(html.find("data-joint=\"knee\" data-param=\"omega_n_hz\" data-margin=\"1.16666"), std::string::npos);
   EXPECT_NE(html.find("data-joint=\"ankle\" data-param=\"ks\" data-margin=\"2\""), std::string::npos);
 }

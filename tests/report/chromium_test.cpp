@@ -33,13 +33,9 @@ namespace {
 namespace fs = std::filesystem;
 constexpr const char* kChromium = "/usr/bin/chromium";
 
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
-}
+using test::count_of;
 
-std::size_t data_rows(const fs::path& csv) { return count(test::read_file(csv), "\n") - 1; }
+std::size_t data_rows(const fs::path& csv) { return count_of(test::read_file(csv), "\n") - 1; }
 
 // The paper's study made tiny: N = 20 samples, 3 × 3 grids, with the resolved config as `seareq run` writes it.
 // `terminal` receives what `seareq run` prints at the end (io::print_summary).
@@ -364,14 +360,14 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
     chosen += r.at("chosen").is_null() ? 0 : 1;
     pareto += r.at("pareto").size();
   }
-  EXPECT_EQ(count(dom, "class=\"chosen\""), chosen);
-  EXPECT_EQ(count(dom, "class=\"pareto\""), pareto);
+  EXPECT_EQ(count_of(dom, "class=\"chosen\""), chosen);
+  EXPECT_EQ(count_of(dom, "class=\"pareto\""), pareto);
 
   // Coverage: six panels, each one point per row of samples.csv.
   const std::size_t samples = data_rows(dir / "samples.csv");
   EXPECT_EQ(samples, 20u);
   EXPECT_NE(dom.find("id=\"coverage\""), std::string::npos);
-  EXPECT_EQ(count(dom, "class=\"sample\""), 6 * samples);
+  EXPECT_EQ(count_of(dom, "class=\"sample\""), 6 * samples);
   // Every status its own colour and its own marker shape (legible in greyscale).
   {
     const std::vector<std::string> fills = attribute_values(dom, "class=\"legend-swatch\"", "fill");
@@ -387,15 +383,15 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
 
   // Trajectories: an ideal and several SEA polylines for the typical and the worst sample.
   EXPECT_NE(dom.find("id=\"trajectories\""), std::string::npos);
-  const std::size_t sea = count(dom, "class=\"trajectory sea\"");
-  EXPECT_EQ(count(dom, "class=\"trajectory ideal\""), 2u);
+  const std::size_t sea = count_of(dom, "class=\"trajectory sea\"");
+  EXPECT_EQ(count_of(dom, "class=\"trajectory ideal\""), 2u);
   EXPECT_EQ(sea, 2u * 3u);  // three ωn of the 3 × 3 round I, per sample
   // Tracking error: the same panels, one error line per SEA line.
   EXPECT_NE(dom.find("id=\"tracking-error\""), std::string::npos);
-  EXPECT_EQ(count(dom, "class=\"error sea\""), sea);
+  EXPECT_EQ(count_of(dom, "class=\"error sea\""), sea);
   // Per role: in each figure a panel and its SEA lines, and the ideal line in the first.
-  EXPECT_EQ(count(dom, "data-role=\"typical\""), 2u * (1u + sea / 2) + 1u);
-  EXPECT_EQ(count(dom, "data-role=\"worst\""), 2u * (1u + sea / 2) + 1u);
+  EXPECT_EQ(count_of(dom, "data-role=\"typical\""), 2u * (1u + sea / 2) + 1u);
+  EXPECT_EQ(count_of(dom, "data-role=\"worst\""), 2u * (1u + sea / 2) + 1u);
   // Each panel's time axis ends at its sample's stance time, the last instant of trajectories.csv.
   {
     const CsvTable tr = parse_csv(test::read_file(dir / "trajectories.csv"), "trajectories.csv", {"role", "t_s"});
@@ -413,8 +409,8 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   // Why this ωn: the SEA's torque path at the required point, its bandwidth marker at requirements.json's value,
   // and the median and 95th percentile spectra of the knee and ankle torques.
   ASSERT_NE(dom.find("id=\"frequency\""), std::string::npos);
-  EXPECT_EQ(count(dom, "<polyline class=\"bode\""), 1u);
-  EXPECT_EQ(count(dom, "<polyline class=\"spectrum "), 4u);
+  EXPECT_EQ(count_of(dom, "<polyline class=\"bode\""), 1u);
+  EXPECT_EQ(count_of(dom, "<polyline class=\"spectrum "), 4u);
   {
     const nlohmann::json& w = req.at("requirements").at("omega_n_hz");
     const std::vector<std::string> bw = attribute_values(dom, "<line class=\"bandwidth\"", "data-bandwidth-hz");
@@ -447,14 +443,14 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   const std::size_t instants = data_rows(dir / "joints.csv");
   EXPECT_GT(instants, 0u);
   for (const char* joint : {"ankle", "knee", "hip"}) {
-    EXPECT_EQ(count(dom, std::string("class=\"point\" data-joint=\"") + joint + "\""), instants) << joint;
+    EXPECT_EQ(count_of(dom, std::string("class=\"point\" data-joint=\"") + joint + "\""), instants) << joint;
   }
-  EXPECT_EQ(count(dom, "class=\"envelope\" x="), 3u);
+  EXPECT_EQ(count_of(dom, "class=\"envelope\" x="), 3u);
   EXPECT_EQ(dom.find("<script"), std::string::npos);
   // One offline file: the only URL is the SVG namespace.
-  EXPECT_EQ(count(dom, "http"), count(dom, "xmlns=\"http://www.w3.org/2000/svg\""));
-  EXPECT_EQ(count(dom, "<link"), 0u);
-  EXPECT_EQ(count(dom, "<img"), 0u);
+  EXPECT_EQ(count_of(dom, "http"), count_of(dom, "xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_EQ(count_of(dom, "<link"), 0u);
+  EXPECT_EQ(count_of(dom, "<img"), 0u);
 
   // What was studied: the robot, the gaits and the criteria of the run's config.
   ASSERT_NE(dom.find("id=\"studied-table\""), std::string::npos);
@@ -462,7 +458,7 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   EXPECT_NE(dom.find("3 kg; g = 9.81 m/s²"), std::string::npos);
   EXPECT_NE(dom.find("10°: reachable leg length 0.2575 m"), std::string::npos);
   EXPECT_NE(dom.find("ihs, N = 20, seed 1, duplication D = 5, cell centres"), std::string::npos);
-  EXPECT_EQ(count(dom, "data-key=\"rounds\""), 4u);  // one row per round with its criterion
+  EXPECT_EQ(count_of(dom, "data-key=\"rounds\""), 4u);  // one row per round with its criterion
 
   // Layout as rendered: every legend entry inside its figure, clear of every plot frame (so of every curve, which
   // stay inside their frames) and of every other entry.
@@ -540,9 +536,9 @@ TEST(Chromium, RendersTheCheckPageWithItsData) {
   EXPECT_EQ(unescape(dom.substr(text_begin, dom.find("</p>", verdict) - text_begin)), study::check_verdict(result));
   EXPECT_EQ(tags(dom, "<tr class=\"limit").size(), 2u * 5u);  // ankle and knee, five quantities each
   // The file name is text, not markup: no script element, the name shown as written.
-  EXPECT_EQ(count(dom, "<script"), 0u);
+  EXPECT_EQ(count_of(dom, "<script"), 0u);
   EXPECT_NE(dom.find("&lt;script&gt;alert('x')&lt;/script&gt;&amp;.toml"), std::string::npos);
-  EXPECT_EQ(count(dom, "http"), count(dom, "xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_EQ(count_of(dom, "http"), count_of(dom, "xmlns=\"http://www.w3.org/2000/svg\""));
 
   std::string page = test::read_file(work / "check.html");
   page.insert(page.rfind("</body>"), kProbe);

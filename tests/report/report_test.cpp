@@ -24,11 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::size_t count(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
-}
+using test::count_of;
 
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -92,8 +88,8 @@ TEST(Report, ALegDesignRoundOverPostureRulesTabulatesTheReachableFractionPerRule
                                   "35,0.65,100,5,1,10,12,3,0.25\n35,0.65,100,5,1,20,12,1,0.0833\n",
                          "round-rules.csv", {});
   const std::string html = design_figure(round, 1);
-  EXPECT_EQ(count(html, "<table id=\"posture-table-rules\""), 1u);
-  EXPECT_EQ(count(html, "<tr class=\"posture-rule\""), 2u);
+  EXPECT_EQ(count_of(html, "<table id=\"posture-table-rules\""), 1u);
+  EXPECT_EQ(count_of(html, "<tr class=\"posture-rule\""), 2u);
   const std::size_t curled = html.find("<tr class=\"posture-rule\" data-ratio=\"-0.5\">");
   const std::size_t panto = html.find("<tr class=\"posture-rule\" data-ratio=\"1\">");
   ASSERT_NE(curled, std::string::npos) << html;
@@ -111,33 +107,33 @@ TEST(Report, ALegDesignRoundOverPostureRulesTabulatesTheReachableFractionPerRule
   lengths.grid = parse_csv("omega_n_hz,xi,ks,rho,robot.links[2].length_m,robot.min_fold_deg,n_slip_ok,n_ok,reachable_fraction\n"
                            "35,0.65,100,5,0.2,10,12,9,0.75\n",
                            "round-rules.csv", {});
-  EXPECT_EQ(count(design_figure(lengths, 1), "posture-table"), 0u);
+  EXPECT_EQ(count_of(design_figure(lengths, 1), "posture-table"), 0u);
 }
 
 TEST(Report, DrawsEveryDataElementOfTheFiles) {
   const fs::path dir = synthetic_dir("counts");
   const std::string html = report_html(read_results_dir(dir));
-  EXPECT_EQ(count(html, "<rect class=\"cell\" "), 6u);           // 3 × 2 grid of round I
+  EXPECT_EQ(count_of(html, "<rect class=\"cell\" "), 6u);           // 3 × 2 grid of round I
   // RMSE = 0.01/(ωn (1 + ξ)) against the threshold 0.5 mm: all but (10 Hz, 0.3) meet it, hatched.
-  EXPECT_EQ(count(html, "<rect class=\"meets\" "), 5u);
-  EXPECT_EQ(count(html, "data-round=\"I\""), 6u + 1u + 5u);      // the cells, the round table's row, the hatches
-  EXPECT_EQ(count(html, "<line class=\"threshold\" data-threshold-m=\"5e-04\""), 1u);  // attr(): shortest round-trip
-  EXPECT_EQ(count(html, "<circle class=\"pareto\" "), 2u);
-  EXPECT_EQ(count(html, "<rect class=\"chosen\" "), 1u);
-  EXPECT_EQ(count(html, "class=\"colorbar-step\""), 64u);
-  EXPECT_EQ(count(html, "class=\"sample\" "), 6u * 3u);  // six pairwise panels × three samples
-  EXPECT_EQ(count(html, "<circle class=\"sample\" "), 6u);  // the ok sample; the failed ones have other shapes
-  EXPECT_EQ(count(html, "data-status=\"slip no_symmetric_k\""), 6u + 1u);  // points and the legend swatch
-  EXPECT_EQ(count(html, "<circle class=\"point\" "), 3u * 4u);   // three joints × four instants
-  EXPECT_EQ(count(html, "<rect class=\"envelope\" "), 3u);
-  EXPECT_EQ(count(html, "class=\"trajectory sea\""), 4u);
-  EXPECT_EQ(count(html, "class=\"trajectory ideal\""), 2u);
-  EXPECT_EQ(count(html, "class=\"error sea\""), 4u);  // the tracking error of each SEA line
+  EXPECT_EQ(count_of(html, "<rect class=\"meets\" "), 5u);
+  EXPECT_EQ(count_of(html, "data-round=\"I\""), 6u + 1u + 5u);      // the cells, the round table's row, the hatches
+  EXPECT_EQ(count_of(html, "<line class=\"threshold\" data-threshold-m=\"5e-04\""), 1u);  // attr(): shortest round-trip
+  EXPECT_EQ(count_of(html, "<circle class=\"pareto\" "), 2u);
+  EXPECT_EQ(count_of(html, "<rect class=\"chosen\" "), 1u);
+  EXPECT_EQ(count_of(html, "class=\"colorbar-step\""), 64u);
+  EXPECT_EQ(count_of(html, "class=\"sample\" "), 6u * 3u);  // six pairwise panels × three samples
+  EXPECT_EQ(count_of(html, "<circle class=\"sample\" "), 6u);  // the ok sample; the failed ones have other shapes
+  EXPECT_EQ(count_of(html, "data-status=\"slip no_symmetric_k\""), 6u + 1u);  // points and the legend swatch
+  EXPECT_EQ(count_of(html, "<circle class=\"point\" "), 3u * 4u);   // three joints × four instants
+  EXPECT_EQ(count_of(html, "<rect class=\"envelope\" "), 3u);
+  EXPECT_EQ(count_of(html, "class=\"trajectory sea\""), 4u);
+  EXPECT_EQ(count_of(html, "class=\"trajectory ideal\""), 2u);
+  EXPECT_EQ(count_of(html, "class=\"error sea\""), 4u);  // the tracking error of each SEA line
   // Time axes end at the stance time (the last instant, 0.15 s).
-  EXPECT_EQ(count(html, "data-t-end-ms=\"150"), 4u);
+  EXPECT_EQ(count_of(html, "data-t-end-ms=\"150"), 4u);
   // Without config.toml the studied table is a note, not an error.
   EXPECT_NE(html.find("config.toml is absent"), std::string::npos);
-  EXPECT_EQ(count(html, "<tr class=\"requirement\""), 4u);
+  EXPECT_EQ(count_of(html, "<tr class=\"requirement\""), 4u);
   EXPECT_NE(html.find("skipped: test"), std::string::npos);
   // Self-contained: nothing is fetched.
   EXPECT_EQ(html.find("<script"), std::string::npos);
@@ -163,7 +159,7 @@ TEST(Report, HeatmapCaptionNamesVerdictsDecidedByFailedRuns) {
         "xi,0.3,omega_n_hz,30,28,32,crossed,35:4 17;60:17\n"
         "xi,1,omega_n_hz,20,,,crossed,\n");
   const std::string html = report_html(read_results_dir(dir));
-  EXPECT_EQ(count(html, "class=\"failed-decided\""), 1u);
+  EXPECT_EQ(count_of(html, "class=\"failed-decided\""), 1u);
   EXPECT_NE(html.find("Verdicts decided by failed SEA runs (counted with their held last position): at ξ = 0.3: "
                       "ωn = 35 Hz (samples 4 17), ωn = 60 Hz (samples 17)."),
             std::string::npos)
@@ -186,9 +182,9 @@ TEST(Report, FrontierJoinsTheCrossingsCellByCell) {
   const std::size_t p = html.find("<path class=\"frontier\" data-round=\"I\" d=\"");
   ASSERT_NE(p, std::string::npos);
   const std::string d = html.substr(p, html.find("\"/>", p) - p);
-  EXPECT_EQ(count(d, "M"), 2u) << d;  // two chains
-  EXPECT_EQ(count(d, "L"), 2u) << d;  // a segment, and the lone crossing as a dot
-  EXPECT_EQ(count(html, "<path class=\"frontier\" "), 1u);
+  EXPECT_EQ(count_of(d, "M"), 2u) << d;  // two chains
+  EXPECT_EQ(count_of(d, "L"), 2u) << d;  // a segment, and the lone crossing as a dot
+  EXPECT_EQ(count_of(html, "<path class=\"frontier\" "), 1u);
   // The lookup figure plots ωn_min against ξ from the frontier file? Only for a refined requirement: here none is.
   EXPECT_NE(html.find("No lookup figure"), std::string::npos);
   EXPECT_NE(html.find("has no spectrum.csv"), std::string::npos);
@@ -224,7 +220,7 @@ TEST(Report, LookupMarksTheActuatorWithItsMargin) {
   std::string html = report_html(data);
   std::size_t p = html.find("<circle class=\"actuator-point\"");
   ASSERT_NE(p, std::string::npos) << "no actuator point";
-  EXPECT_EQ(count(html, "<circle class=\"actuator-point\""), 1u + 1u);  // the point and its legend mark
+  EXPECT_EQ(count_of(html, "<circle class=\"actuator-point\""), 1u + 1u);  // the point and its legend mark
   // ξ = 0.65 lies halfway between the crossings 30 Hz (ξ 0.3) and 20 Hz (ξ 1): ωn_min = 25 Hz, margin 40/25.
   EXPECT_DOUBLE_EQ(number_after(html, p, "data-at"), 0.65);
   EXPECT_NEAR(number_after(html, p, "data-value"), 40.0, 1e-12);
@@ -234,7 +230,7 @@ TEST(Report, LookupMarksTheActuatorWithItsMargin) {
             std::string::npos);
   // Outside the panel's range (ξ = 2): not drawn.
   data.actuators[0].values[1] = 2.0;
-  EXPECT_EQ(count(report_html(data), "<circle class=\"actuator-point\""), 0u);
+  EXPECT_EQ(count_of(report_html(data), "<circle class=\"actuator-point\""), 0u);
   // The config's tables, when they set every value (here a parametric [actuator.all]).
   study::StudyConfig config = study::paper_study();
   for (int j = 0; j < 2; ++j) {
@@ -253,7 +249,7 @@ TEST(Report, LookupMarksTheActuatorWithItsMargin) {
   // The paper's config leaves the values to its rounds: no point.
   write(dir / "config.toml", io::to_toml(study::paper_study()));
   write_report(dir);
-  EXPECT_EQ(count(seareq::test::read_file(dir / "report.html"), "<circle class=\"actuator-point\""), 0u);
+  EXPECT_EQ(count_of(seareq::test::read_file(dir / "report.html"), "<circle class=\"actuator-point\""), 0u);
 }
 
 TEST(Report, StudiedTableShowsTheRunsConfig) {
@@ -276,8 +272,8 @@ TEST(Report, StudiedTableShowsTheRunsConfig) {
   EXPECT_NE(html.find("criterion: pooled RMSE ≤ (1 − 0.939) × its value at round I&#39;s reference point"),
             std::string::npos);
   EXPECT_NE(html.find("criterion: pooled RMSE ≤ the threshold round II held its requirement to"), std::string::npos);
-  EXPECT_EQ(count(html, "a lookup (maps the trade-off, sets no requirement)"), 1u);  // round IV
-  EXPECT_EQ(count(html, "<tr class=\"studied\" data-group=\"criteria\" data-key=\"rounds\""), 4u);  // rounds I–IV
+  EXPECT_EQ(count_of(html, "a lookup (maps the trade-off, sets no requirement)"), 1u);  // round IV
+  EXPECT_EQ(count_of(html, "<tr class=\"studied\" data-group=\"criteria\" data-key=\"rounds\""), 4u);  // rounds I–IV
 }
 
 // A statistic other than the pooled RMSE and an explicit reference are what the table states, not the defaults.

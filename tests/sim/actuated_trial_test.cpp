@@ -8,15 +8,14 @@
 #include <cmath>
 
 #include "seareq/core/units.hpp"
+#include "support/worked_gait.hpp"
 
 namespace seareq::sim {
 namespace {
 
-const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};  // docs/method.md §4 worked example
+using test::kWorked4;  // docs/method.md §4 worked example
 
-actuator::SeaParams sea_at(double omega_n_hz, double xi, double ks = 100.0, double rho = 5.0) {
-  return {hz_to_rad_s(omega_n_hz), xi, ks, rho};
-}
+using test::sea_at;
 
 struct Gait {
   slip::SlipParams params;

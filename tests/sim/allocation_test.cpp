@@ -8,6 +8,7 @@
 
 #include "seareq/core/units.hpp"
 #include "seareq/sim/leg_trial.hpp"
+#include "support/worked_gait.hpp"
 
 namespace {
 
@@ -41,7 +42,7 @@ struct Counting {
 namespace seareq::sim {
 namespace {
 
-const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};  // docs/method.md §4 worked example
+using test::kWorked4;  // docs/method.md §4 worked example
 const actuator::SeaParams kSea{hz_to_rad_s(35.0), 0.65, 100.0, 5.0};
 
 LegSetup with_tolerances(double ideal, double sea) {

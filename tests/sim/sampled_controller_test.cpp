@@ -18,13 +18,12 @@ namespace {
 using test::kPaperPoint;
 using test::kWorked4;
 using test::max_height_difference;
-const test::WorkedGait& gait() { return test::worked_gait(); }
 
 ActuatedLegTrial run(const ControllerSampling& controller, const actuator::NoiseKey& key = {}) {
   ActuatorSet set = paper_actuators(kPaperPoint, kPaperPoint);
   set.controller = controller;
   set.validate();
-  return run_actuated_leg(LegSetup{}, set, kWorked4, gait().record, gait().ideal, true, key);
+  return run_actuated_leg(LegSetup{}, set, kWorked4, test::worked_gait().record, test::worked_gait().ideal, true, key);
 }
 
 TEST(SampledController, ConvergesToTheContinuousControllerAtFirstOrder) {

@@ -18,7 +18,6 @@ namespace {
 using test::kPaperPoint;
 using test::kWorked4;
 using test::max_height_difference;
-const test::WorkedGait& gait() { return test::worked_gait(); }
 
 // examples/actuators/physical-paper-point.toml's SEA (Eqs. 6–9 give the paper's point) at ankle and knee.
 struct Loop {
@@ -42,7 +41,7 @@ ActuatorSet physical(const Loop& loop) {
 
 ActuatedLegTrial run(const ActuatorSet& set, const actuator::NoiseKey& key = {}) {
   set.validate();
-  return run_actuated_leg(LegSetup{}, set, kWorked4, gait().record, gait().ideal, true, key);
+  return run_actuated_leg(LegSetup{}, set, kWorked4, test::worked_gait().record, test::worked_gait().ideal, true, key);
 }
 ActuatedLegTrial run(const Loop& loop, const actuator::NoiseKey& key = {}) { return run(physical(loop), key); }
 

@@ -13,11 +13,12 @@
 #include "seareq/sim/actuated_trial.hpp"
 #include "seareq/sim/leg_trial.hpp"
 #include "support/slip_comparison.hpp"
+#include "support/worked_gait.hpp"
 
 namespace seareq::sim {
 namespace {
 
-const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};  // docs/method.md §4 worked example
+using test::kWorked4;  // docs/method.md §4 worked example
 
 // Shank and thigh of the paper's link size, as uniform rods (so the links have inertia).
 LegSetup two_segment(double link_mass_kg = 0.5) {

@@ -25,4 +25,11 @@ inline std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
+// How many times `what` occurs in s (overlapping occurrences counted).
+inline std::size_t count_of(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
 }  // namespace seareq::test

@@ -13,6 +13,11 @@ namespace seareq::test {
 inline const slip::SlipParams kWorked4{0.363, 1.95, 0.08, deg_to_rad(35.9)};
 inline const actuator::SeaParams kPaperPoint{hz_to_rad_s(35.0), 0.65, 100.0, 5.0};
 
+// An Eq. 10 SEA at ωn in Hz (the other parameters default to the paper's Ks and ρ).
+inline actuator::SeaParams sea_at(double omega_n_hz, double xi, double ks = 100.0, double rho = 5.0) {
+  return {hz_to_rad_s(omega_n_hz), xi, ks, rho};
+}
+
 struct WorkedGait {
   slip::SlipRecord record;
   sim::IdealLegTrial ideal;

@@ -18,7 +18,7 @@ std::string_view to_string(SlipStatus status) {
 
 double shooting_residual(const SlipParams& params, double k, const StanceOptions& options) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const StanceResult stance = simulate_stance(params, k, options, /*stop_at_vertical=*/true);
+  const StanceResult stance = simulate_stance_to_vertical(params, k, options);
   switch (stance.end) {
     case StanceEnd::reached_vertical: return stance.state_vertical[3];
     case StanceEnd::lifted_off:
@@ -98,7 +98,7 @@ SlipRecord shoot_k(const SlipParams& p, const ShootingOptions& options) {
   // A NaN residual is a failed integration; whether one ran out of steps decides the status if no k is found.
   bool out_of_budget = false;
   for (int i = 0; i < n && !out_of_budget; ++i) {
-    if (std::isnan(rs[i])) out_of_budget = simulate_stance(p, ks[i], options.stance, true).end == StanceEnd::step_budget;
+    if (std::isnan(rs[i])) out_of_budget = simulate_stance_to_vertical(p, ks[i], options.stance).end == StanceEnd::step_budget;
   }
 
   bool chosen = false;

@@ -24,15 +24,26 @@ SlipState touchdown_state(const SlipParams& p) {
   return {-p.l0_m * std::sin(p.theta0_rad), p.l0_m * std::cos(p.theta0_rad), p.u_m_s, p.v_m_s};
 }
 
+bool leg_shorter_than(double x, double y, double length) {
+  // |r|² in double is within a few ulps of the true value and hypot within one ulp, so a 1e-12 relative margin
+  // decides exactly as std::hypot(x, y) < length would; only inside it is hypot called.
+  if (!(length > 0.0)) return std::hypot(x, y) < length;
+  const double squared = x * x + y * y, limit = length * length;
+  if (squared < limit * (1.0 - 1e-12)) return true;
+  if (squared > limit * (1.0 + 1e-12)) return false;
+  return std::hypot(x, y) < length;
+}
+
 namespace {
 
 double leg_length_squared_minus_rest(const SlipState& x, double l0) { return x[0] * x[0] + x[1] * x[1] - l0 * l0; }
 double leg_extension_rate(const SlipState& x) { return x[0] * x[2] + x[1] * x[3]; }  // ½ d|r|²/dt
 
-}  // namespace
-
-StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions& options, bool stop_at_vertical,
-                             std::span<const double> output_times, std::vector<SlipState>* output_states) {
+// The stance of simulate_stance; kLocateAll false: simulate_stance_to_vertical's run, which steps identically but
+// does not locate what Shooting K's residual does not read (the apex, a lift-off that ends the run alone).
+template <bool kLocateAll>
+StanceResult run_stance(const SlipParams& p, double k, const StanceOptions& options, bool stop_at_vertical,
+                        std::span<const double> output_times, std::vector<SlipState>* output_states) {
   StanceResult result;
   const SlipState x0 = touchdown_state(p);
   std::size_t next_output = 0;
@@ -75,7 +86,7 @@ StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions&
 
     // Apex of compression: ½ d|r|²/dt crosses from − to +.
     const double ga = leg_extension_rate(xa), gb = leg_extension_rate(xb);
-    if (ga < 0.0 && gb >= 0.0) {
+    if (kLocateAll && ga < 0.0 && gb >= 0.0) {
       const double t = ode::locate_crossing(
           [&run](double s) { return leg_extension_rate(run.state_at(s)); }, t0, t1, ga, gb);
       const SlipState x = run.state_at(t);
@@ -104,9 +115,12 @@ StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions&
     const double lb = leg_length_squared_minus_rest(xb, p.l0_m);
     bool lifted = false;
     if (t0 > 0.0 && la < 0.0 && lb >= 0.0) {
-      t_event = ode::locate_crossing(
-          [&run, &p](double s) { return leg_length_squared_minus_rest(run.state_at(s), p.l0_m); }, t0, t1, la, lb);
       lifted = true;
+      // Without the vertical in this step the residual run needs no instant: the stance ends, +∞ either way.
+      if (kLocateAll || vertical_now) {
+        t_event = ode::locate_crossing(
+            [&run, &p](double s) { return leg_length_squared_minus_rest(run.state_at(s), p.l0_m); }, t0, t1, la, lb);
+      }
     }
 
     if (vertical_now && stop_at_vertical && (!lifted || result.t_vertical_s <= t_event)) {
@@ -118,6 +132,7 @@ StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions&
     }
     if (lifted) {
       result.end = StanceEnd::lifted_off;
+      if (!kLocateAll) return result;
       result.t_end_s = t_event;
       result.state_end = run.state_at(t_event);
       // Instants a hair past the event (a caller's own stance time) still lie in this step.
@@ -126,7 +141,7 @@ StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions&
     }
     emit_outputs_up_to(t1, [&run](double t) { return run.state_at(t); });
     // A CoM at or below the foot's level is a collapsed leg too (docs/method.md §3).
-    if (std::hypot(xb[0], xb[1]) < collapse_length || xb[1] <= 0.0) {
+    if (leg_shorter_than(xb[0], xb[1], collapse_length) || xb[1] <= 0.0) {
       result.end = StanceEnd::collapsed;
       result.t_end_s = t1;
       result.state_end = xb;
@@ -139,6 +154,17 @@ StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions&
       return result;
     }
   }
+}
+
+}  // namespace
+
+StanceResult simulate_stance(const SlipParams& p, double k, const StanceOptions& options, bool stop_at_vertical,
+                             std::span<const double> output_times, std::vector<SlipState>* output_states) {
+  return run_stance<true>(p, k, options, stop_at_vertical, output_times, output_states);
+}
+
+StanceResult simulate_stance_to_vertical(const SlipParams& p, double k, const StanceOptions& options) {
+  return run_stance<false>(p, k, options, /*stop_at_vertical=*/true, {}, nullptr);
 }
 
 }  // namespace seareq::slip

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace seareq::slip {
 namespace {
@@ -76,6 +78,59 @@ TEST(Stance, TooSoftALegCollapses) {
 TEST(Stance, ALegThatExtendsFromTouchdownHasNoStance) {
   const SlipParams rising{0.375, 0.1, 1.0, deg_to_rad(10.0)};
   EXPECT_EQ(simulate_stance(rising, 500.0, {}).end, StanceEnd::no_compression);
+}
+
+// The residual run steps as the full run does and ends the same way, bit for bit, over Shooting K's whole scan
+// range for gaits of every kind (a stiff bounce-back, the worked gait, a vaulting and a collapsing one), every
+// ending the scan meets included; a lift-off that shares its step with the vertical is still ordered.
+TEST(Stance, TheResidualRunEndsAsTheFullRunDoes) {
+  const std::vector<SlipParams> gaits = {kWorked,
+                                         {0.35, 3.0, -1.2, deg_to_rad(45.0)},
+                                         {0.40, 1.2, 0.3, deg_to_rad(35.0)},
+                                         {0.36, 0.5, -1.5, deg_to_rad(44.0)}};
+  std::array<int, 7> ends{};
+  for (const SlipParams& p : gaits) {
+    const double k_unit = p.mass_kg * p.gravity_m_s2 / p.l0_m;
+    for (int i = 0; i < 200; ++i) {
+      const double k = k_unit * std::pow(2000.0, i / 199.0);
+      const StanceResult full = simulate_stance(p, k, {}, /*stop_at_vertical=*/true);
+      const StanceResult fast = simulate_stance_to_vertical(p, k, {});
+      ++ends[static_cast<int>(full.end)];
+      EXPECT_EQ(fast.end, full.end) << "k = " << k;
+      EXPECT_EQ(fast.steps, full.steps) << "k = " << k;
+      EXPECT_EQ(fast.passed_vertical, full.passed_vertical) << "k = " << k;
+      EXPECT_EQ(fast.t_vertical_s, full.t_vertical_s) << "k = " << k;
+      EXPECT_EQ(fast.state_vertical, full.state_vertical) << "k = " << k;
+      if (full.end != StanceEnd::lifted_off) {
+        EXPECT_EQ(fast.t_end_s, full.t_end_s) << "k = " << k;
+        EXPECT_EQ(fast.state_end, full.state_end) << "k = " << k;
+      }
+    }
+  }
+  // The scan's endings all occur: bounce-back, vertical, collapse.
+  EXPECT_GT(ends[static_cast<int>(StanceEnd::lifted_off)], 0);
+  EXPECT_GT(ends[static_cast<int>(StanceEnd::reached_vertical)], 0);
+  EXPECT_GT(ends[static_cast<int>(StanceEnd::collapsed)], 0);
+}
+
+// leg_shorter_than decides as std::hypot(x, y) < length does, also one ulp either side of the boundary.
+TEST(Stance, LegShorterThanDecidesAsHypotDoes) {
+  for (const double length : {0.0175, 0.05 * 0.375, 1.0, 0.0, -1.0}) {
+    for (const double angle : {0.0, 0.3, 1.1, 1.5707963267948966, 2.9}) {
+      const double x0 = length * std::sin(angle), y0 = length * std::cos(angle);
+      double x = x0, y = y0;
+      for (int step = -40; step <= 40; ++step) {
+        const double scale = 1.0 + step * 1e-16;
+        x = x0 * scale;
+        y = y0 * scale;
+        EXPECT_EQ(leg_shorter_than(x, y, length), std::hypot(x, y) < length) << x << " " << y << " " << length;
+        const double xn = std::nextafter(x, 1.0), yp = std::nextafter(y, -1.0);
+        EXPECT_EQ(leg_shorter_than(xn, yp, length), std::hypot(xn, yp) < length);
+      }
+      EXPECT_TRUE(leg_shorter_than(0.5 * x0, 0.5 * y0, length) || !(length > 0.0));
+      EXPECT_EQ(leg_shorter_than(2.0 * x0 + 1.0, 2.0 * y0, length), false);
+    }
+  }
 }
 
 }  // namespace

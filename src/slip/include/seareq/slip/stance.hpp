@@ -76,4 +76,15 @@ StanceResult simulate_stance(const SlipParams& params, double k_n_per_m, const S
                              bool stop_at_vertical = false, std::span<const double> output_times = {},
                              std::vector<SlipState>* output_states = nullptr);
 
+// Shooting K's residual run (shooting_residual): simulate_stance(params, k, options, /*stop_at_vertical=*/true)
+// stepped identically, with the same end, passed_vertical, t_vertical_s, state_vertical and steps bit for bit,
+// but without locating what the residual does not read: r_min, t_r_min and compressions stay at their start
+// values, and a lift-off (the leg back at l0 before it was vertical) ends the run with t_end and state_end unset.
+// Most of the scan's stiff springs end so (the residual +∞), and locating their apex and lift-off cost about a
+// tenth of Shooting K's time (bench/README.md).
+StanceResult simulate_stance_to_vertical(const SlipParams& params, double k_n_per_m, const StanceOptions& options);
+
+// std::hypot(x, y) < length, decided exactly as that expression decides it, mostly without calling hypot.
+bool leg_shorter_than(double x, double y, double length);
+
 }  // namespace seareq::slip

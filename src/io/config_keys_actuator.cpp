@@ -134,7 +134,9 @@ void add_joint_table(std::vector<ConfigKey>& keys, const std::string& table, con
   keys.push_back(key_of<Key<J, OptionalField{&ActuatorTable::ks_nm_per_rad}, ks_param, ks_phys, true, true>>(
       table, "ks_nm_per_rad", "N·m/rad", ks_param,
       "the spring Ks, up to 10⁵ (stiffer than a rigid hobby servo); physical: > 0, its gains divide by it; "
-      "parametric, unset in a study: the round's"));
+      "parametric, unset in a study: the round's. Not a round axis: a parametric table's Ks is the round's \"ks\", "
+      "and with a physical table's gains fixed a stiffer spring speeds the torque loop (Eqs. 6, 8) and couples the "
+      "load more, so neither direction is harder to build"));
   keys.push_back(key_of<Key<J, OptionalField{&ActuatorTable::rho_per_s}, rho, kNone, true, false>>(
       table, "rho_per_s", "1/s", rho, "parametric: load-feedback zero ρ = bm/Jm (Eqs. 9–10); unset in a study: the round's"));
   keys.push_back(key_of<Key<J, NumberField{&ActuatorTable::rotor_inertia_kg_m2, 0.0}, kNone, in_open_closed(0.0, 1.0),
@@ -210,7 +212,9 @@ void add_controller_sampling_keys(std::vector<ConfigKey>& keys) {
      .access = ref([](StudyConfig& c, int) -> auto& { return c.controller_sampling.rate_hz; })},
     {.path = "controller.delay_samples", .type = KeyType::integer, .unit = "samples",
      .bounds = in_closed(0.0, sim::ControllerSampling::kMaxDelaySamples),
-     .doc = "the command applied is the one computed this many samples earlier; needs rate_hz > 0",
+     .doc = "the command applied is the one computed this many samples earlier; needs rate_hz > 0. Not a round "
+            "axis (a whole number, where a round refines between grid points): one study per delay, or sweep "
+            "rate_hz at yours",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.controller_sampling.delay_samples; })},
     {.path = "controller.encoder_counts_per_rev", .type = KeyType::number, .unit = "counts",
      .bounds = in_closed(0.0, 1e9),
@@ -221,7 +225,8 @@ void add_controller_sampling_keys(std::vector<ConfigKey>& keys) {
             "0: none; up to 0.1 rad (6°); needs rate_hz > 0",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.controller_sampling.sensors.angle_noise_rad; })},
     {.path = "controller.velocity_filter_hz", .type = KeyType::number, .unit = "Hz", .bounds = in_closed(0.0, 1e5),
-     .doc = "corner of the first-order filter on the backward-difference joint rates; 0: unfiltered; needs rate_hz > 0",
+     .doc = "corner of the first-order filter on the backward-difference joint rates; 0: unfiltered; needs "
+            "rate_hz > 0; a round axis (higher is harder: less lag, more sensor noise passed)",
      .access = ref([](StudyConfig& c, int) -> auto& { return c.controller_sampling.sensors.velocity_filter_hz; })},
   });
 }

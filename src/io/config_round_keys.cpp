@@ -14,8 +14,8 @@ namespace seareq::io {
 using study::Demanding;
 
 std::span<const SweepableKey> sweepable_keys() {
-  static const std::array<SweepableKey, 60> keys = [] {
-    std::array<SweepableKey, 60> k{};
+  static const std::array<SweepableKey, 61> keys = [] {
+    std::array<SweepableKey, 61> k{};
     std::size_t n = 0;
     // One entry per joint table: the same key of [actuator.all], [actuator.ankle], [actuator.knee], [actuator.hip].
     // The physical model's directions follow its Eq. 10 equivalent (Eqs. 6–9: ωn² = Ks Kp Ka / Jm,
@@ -55,6 +55,11 @@ std::span<const SweepableKey> sweepable_keys() {
     k[n++] = {"controller.rate_hz", Demanding::higher, false, true, "a faster controller (0: continuous, so an axis stays above 0)"};
     k[n++] = {"controller.encoder_counts_per_rev", Demanding::higher, false, true, "a finer encoder (0: infinite)"};
     k[n++] = {"controller.angle_noise_rad", Demanding::lower, false, false, "a quieter angle sensor"};
+    // A wider filter lags the measured joint rates less; it also passes more of the encoder's quantisation and
+    // the angle noise, so with coarse or noisy sensors a line can fail at its demanding end too (the terminal
+    // then says so). 0 is "unfiltered", the widest, as 0 is "no limit" for a limit.
+    k[n++] = {"controller.velocity_filter_hz", Demanding::higher, false, true,
+              "a wider velocity filter: less lag on the joint rates (0: unfiltered, so an axis stays above 0)"};
     // Leg-design keys: no requirement is derived along them (a design round reports per point), so the
     // direction only orders the report's axes.
     k[n++] = {"robot.body_mass_kg", Demanding::higher, true, false, "leg design: the body the leg carries"};
@@ -75,9 +80,43 @@ const SweepableKey* sweepable_key(std::string_view path) {
   return nullptr;
 }
 
+namespace {
+
+// Keys a designer may expect to sweep that are not round axes, and why (also in their doc strings).
+std::string why_not_an_axis(std::string_view path) {
+  const std::string table = table_path_of(path);
+  const auto leaf_is = [&table](std::string_view leaf) {
+    return table.starts_with("actuator.") && table.size() > leaf.size() && table.ends_with(leaf) &&
+           table[table.size() - leaf.size() - 1] == '.';
+  };
+  if (leaf_is("ks_nm_per_rad"))
+    return "for a parametric table sweep the round's own \"ks\"; for a "
+           "physical one, with its gains fixed a stiffer spring raises ωn and ξ (Eqs. 6 and 8) and couples the load "
+           "more (Eq. 10), so neither direction is harder to build and no bound \"Ks ≥\" or \"Ks ≤\" would mean "
+           "one thing; sweep kp, kd or ka at the spring you have, or \"ks\" with a parametric table";
+  static constexpr std::array<std::array<const char*, 2>, 4> kEq10{
+      {{"omega_n_hz", "omega_n_hz"}, {"bandwidth_hz", "omega_n_hz"}, {"xi", "xi"}, {"rho_per_s", "rho"}}};
+  for (const auto& [leaf, sea] : kEq10) {
+    if (!leaf_is(leaf)) continue;
+    std::string reason = "a parametric table's Eq. 10 value is the round's own SEA parameter: sweep \"";
+    reason += sea;
+    reason += "\" and leave the table's value unset";
+    return reason;
+  }
+  if (table == "controller.delay_samples")
+    return "a delay is a whole number of samples, and a round refines "
+           "its crossings between grid points as continuous values; run a study (or `seareq check`) per delay, or "
+           "sweep controller.rate_hz at the delay you have (the delay in seconds is delay_samples / rate_hz)";
+  return "";
+}
+
+}  // namespace
+
 std::string check_round_param(std::string_view path) {
   if (study::parse_sea_param(path)) return "";
   if (sweepable_key(path) != nullptr) return "";
+  if (std::string reason = why_not_an_axis(path); !reason.empty())
+    return detail::in_quotes(path) + " is not a round axis: " + reason;
   if (path.find('[') != std::string_view::npos && detail::normalize(path).second < 0)
     return "unknown parameter " + detail::in_quotes(path) + " (a table-array index is a number: robot.links[1].length_m)";
   return "unknown parameter " + detail::in_quotes(path);

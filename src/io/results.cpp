@@ -538,6 +538,79 @@ void print_timings(std::ostream& out, const std::vector<study::StageTiming>& tim
   }
 }
 
+namespace {
+
+// The grid points of a line (its refinement runs left out), ascending in value.
+std::vector<const study::LineEvaluation*> grid_points_of(const study::FrontierLine& line) {
+  std::vector<const study::LineEvaluation*> points;
+  for (const study::LineEvaluation& e : line.points)
+    if (e.on_grid) points.push_back(&e);
+  return points;
+}
+
+std::string values_text(const std::vector<double>& values) {
+  std::string s;
+  for (double v : values) s.append(s.empty() ? "" : ", ").append(num(v));
+  return s;
+}
+
+// Why one line has no crossing, without naming the line: the text after "P at Q = v: ".
+std::string uncrossed_reason(const study::FrontierLine& line, const study::RoundResult& r, const StudyConfig& c,
+                             double threshold_m, int ok_samples) {
+  const std::string p = symbol(c, line.param);
+  const std::string range = range_text(c, axis_of(r.spec, line.param));
+  if (line.status == study::LineStatus::holds_everywhere)
+    return "every grid point holds (an edge: no bound within " + range + ")";
+  // holds_nowhere: nothing holds, or what holds lies on the less demanding side of a failure.
+  std::vector<double> holding, failing;
+  int failed_runs = 0, runs = 0;
+  for (const study::LineEvaluation* e : grid_points_of(line)) {
+    if (e->statistic_m <= threshold_m) {
+      holding.push_back(e->value);
+    } else {
+      failing.push_back(e->value);
+      failed_runs += static_cast<int>(e->failed_ids.size());
+      runs += ok_samples;
+    }
+  }
+  const std::string failed = failed_runs == 0 ? std::string()
+                                              : " (" + std::to_string(failed_runs) + " of " + std::to_string(runs) +
+                                                    " SEA runs failed there)";
+  if (holding.empty()) return "no grid point holds (nothing within " + range + " suffices)" + failed;
+  const bool higher = c.demanding[static_cast<int>(line.param)] == study::Demanding::higher;
+  return "holds at " + p + " = " + values_text(holding) + unit(c, line.param) + " but fails at the more demanding " + p + " = " +
+         values_text(failing) + unit(c, line.param) + failed + ": more demand does worse along this line, so it " +
+         "gives no bound '" + p + (higher ? " ≥" : " ≤") + " …'";
+}
+
+}  // namespace
+
+std::string uncrossed_lines_text(const study::RoundResult& r, const StudyConfig& c) {
+  if (!r.ran || r.design) return "";
+  const int ok_samples = r.grid.empty() ? 0 : r.grid.front().n_ok + r.grid.front().n_failed;
+  // Lines with the same parameter and the same reason share one entry, their fixed values listed together.
+  struct Group {
+    RoundParam param, fixed_param;
+    std::string reason;
+    std::vector<double> fixed_values;
+  };
+  std::vector<Group> groups;
+  for (const study::FrontierLine& line : r.frontier) {
+    if (line.refined()) continue;
+    std::string reason = uncrossed_reason(line, r, c, r.requirement.threshold_m, ok_samples);
+    auto same = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return g.param == line.param && g.fixed_param == line.fixed_param && g.reason == reason;
+    });
+    if (same == groups.end()) groups.push_back({line.param, line.fixed_param, std::move(reason), {line.fixed_value}});
+    else same->fixed_values.push_back(line.fixed_value);
+  }
+  std::string s;
+  for (const Group& g : groups)
+    s += "  " + symbol(c, g.param) + " at " + symbol(c, g.fixed_param) + " = " + values_text(g.fixed_values) +
+         unit(c, g.fixed_param) + ": " + g.reason + "\n";
+  return s;
+}
+
 void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s, bool timings) {
   out << "samples: " << result.samples.n << '\n';
   out << "  slip:";
@@ -572,7 +645,7 @@ void print_summary(std::ostream& out, const study::StudyResult& result, double w
     if (flagged > 0)
       out << ", " << flagged << " verdicts decided by failed runs (" << first_flagged << (flagged > 1 ? "; …" : "")
           << "; see round-" << r.spec.name << "-frontier.csv)";
-    out << '\n';
+    out << '\n' << uncrossed_lines_text(r, result.config);
   }
   out << summary_statement(result);
   out << "status: " << study_status(result) << '\n';

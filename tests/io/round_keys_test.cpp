@@ -76,6 +76,16 @@ std::pair<double, double> scan_bracket(const study::StudyResult& r, const study:
   return {fail, hold};
 }
 
+// The InputError a config text raises, or "accepted".
+std::string message(const std::string& text) {
+  try {
+    load_config_text(text, "t.toml");
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("accepted");
+}
+
 TEST(RoundKeys, TheKeyIsResolvedOnceWithItsDirectionAndUnit) {
   const study::StudyConfig c =
       load_config_text(torque_study("{ kind = \"rmse_m\", value = 0.01 }", "min = 1.0, max = 30.0, points = 3"), "t.toml");
@@ -92,14 +102,6 @@ TEST(RoundKeys, TheKeyIsResolvedOnceWithItsDirectionAndUnit) {
 }
 
 TEST(RoundKeys, BadKeyAxesAreRejectedWithTheKeyNamed) {
-  const auto message = [](const std::string& text) {
-    try {
-      load_config_text(text, "t.toml");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   const std::string text = torque_study("{ kind = \"rmse_m\", value = 0.01 }", "min = 1.0, max = 30.0, points = 3");
   const auto swap = [](std::string s, const std::string& a, const std::string& b) {
     return s.replace(s.find(a), a.size(), b);
@@ -268,6 +270,69 @@ TEST(RoundKeys, APhysicalSeasTorqueLoopKeysAreSweptWithTheirDirections) {
     EXPECT_EQ(rmse_at(own), unswept) << path;
     EXPECT_NE(rmse_at(k.other), unswept) << path << " = " << k.other;
   }
+}
+
+// Keys a designer may try as an axis but that are not one say which key and why (issue 18): a joint table's Ks
+// (parametric: the round's own "ks"; physical: no one direction is harder), its Eq. 10 values, and the
+// controller's delay (a whole number of samples).
+TEST(RoundKeys, KeysThatAreNotAxesSayWhy) {
+  const std::string text = torque_study("{ kind = \"rmse_m\", value = 0.01 }", "min = 1.0, max = 30.0, points = 3");
+  const auto with_axis = [&text](const std::string& path) {
+    std::string s = text;
+    const std::string a = "actuator.knee.peak_torque_nm";
+    return s.replace(s.find(a), a.size(), path);
+  };
+  const struct {
+    const char* path;
+    const char* why;
+  } cases[] = {{"actuator.all.ks_nm_per_rad", "neither direction is harder to build"},
+               {"actuator.knee.ks_nm_per_rad", "for a parametric table sweep the round's own \"ks\""},
+               {"actuator.knee.omega_n_hz", "sweep \"omega_n_hz\""},
+               {"actuator.ankle.bandwidth_hz", "sweep \"omega_n_hz\""},
+               {"actuator.ankle.rho_per_s", "sweep \"rho\""},
+               {"controller.delay_samples", "a delay is a whole number of samples"}};
+  for (const auto& c : cases) {
+    const std::string m = message(with_axis(c.path));
+    EXPECT_NE(m.find("rounds[0].x.param"), std::string::npos) << m;
+    EXPECT_NE(m.find(c.path), std::string::npos) << m;
+    EXPECT_NE(m.find(c.why), std::string::npos) << m;
+    EXPECT_EQ(m.find("unknown parameter"), std::string::npos) << m;
+  }
+}
+
+// controller.velocity_filter_hz is an axis, "higher" (less lag), in Hz: at the config's own corner a point runs
+// as the unswept config bit for bit, at another corner the trial differs.
+TEST(RoundKeys, TheVelocityFilterIsAnAxisThatReachesTheTrial) {
+  const std::string controller = "[controller]\nrate_hz = 1000.0\nencoder_counts_per_rev = 16384.0\nvelocity_filter_hz = 200.0\n";
+  std::string swept = torque_study("{ kind = \"rmse_m\", value = 0.5 }", "min = 50.0, max = 400.0, points = 2", controller);
+  const std::string a = "actuator.knee.peak_torque_nm";
+  swept.replace(swept.find(a), a.size(), "controller.velocity_filter_hz");
+  const study::StudyConfig c = load_config_text(swept, "v.toml");
+  ASSERT_EQ(c.key_params.size(), 1u);
+  EXPECT_EQ(c.key_params[0].path, "controller.velocity_filter_hz");
+  EXPECT_EQ(c.key_params[0].unit, "Hz");
+  EXPECT_EQ(c.key_params[0].demanding, study::Demanding::higher);
+  ASSERT_EQ(c.key_params[0].get(c), 200.0);
+  const study::StudyResult base = study::run_study(load_config_text(
+      "[sampling]\nn = 24\n[frontier]\nbootstrap_resamples = 0\n[actuator.ankle]\nmodel = \"parametric\"\n"
+      "[actuator.knee]\nmodel = \"parametric\"\n" + controller +
+          "[[rounds]]\nname = \"I\"\nx = { param = \"omega_n_hz\", min = 30.0, max = 60.0, points = 2 }\n"
+          "y = { param = \"xi\", min = 0.7, max = 1.0, points = 2 }\nfixed = { ks = 100.0, rho = 5.0 }\n"
+          "criterion = { kind = \"rmse_m\", value = 0.5 }\n",
+      "base.toml"));
+  const study::SampleOutcome* gait = nullptr;
+  for (const study::SampleOutcome& o : base.outcomes)
+    if (o.slip.status == slip::SlipStatus::ok && o.leg.status == sim::LegStatus::ok && gait == nullptr) gait = &o;
+  ASSERT_NE(gait, nullptr);
+  const double unswept = study::PointTrials(base.config, study::point_values(base.config, {30.0, 0.7, 100.0, 5.0}))
+                             .run(gait->id, gait->params, gait->slip, gait->leg).rmse_m;
+  study::PointValues v = study::point_values(c, {30.0, 0.7, 100.0, 5.0});
+  const auto rmse_at = [&](double corner_hz) {
+    v[4] = corner_hz;
+    return study::PointTrials(c, v).run(gait->id, gait->params, gait->slip, gait->leg).rmse_m;
+  };
+  EXPECT_EQ(rmse_at(200.0), unswept);
+  EXPECT_NE(rmse_at(20.0), unswept);
 }
 
 // examples/requirement-rounds.toml: a control-rate and a torque-limit round, each stated in its key's unit.

@@ -92,5 +92,46 @@ TEST(Statement, AnEdgeIsNeverPrintedAsABound) {
   EXPECT_FALSE(reqs[0].ci95.has_value());
 }
 
+// A grid point of a line: its value, statistic and failed runs.
+study::LineEvaluation grid_point(double value, double statistic_m, std::vector<int> failed_ids = {}) {
+  study::LineEvaluation e;
+  e.value = value;
+  e.statistic_m = statistic_m;
+  e.failed_ids = std::move(failed_ids);
+  e.on_grid = true;
+  return e;
+}
+
+// Each line without a crossing says why (issue 18: a round reported "1 of 6 lines crossed" and no bound, and the
+// other five said nothing): edges, lines on which nothing holds, and lines on which only the less demanding side
+// holds (a sampled loop that a lower gear ratio destabilises), grouped by reason; crossed lines are not listed.
+TEST(Statement, TheLinesThatDidNotCrossSayWhy) {
+  auto edge = [](double omega_n) {
+    FrontierLine l = line(SeaParam::xi, SeaParam::omega_n, omega_n, LineStatus::holds_everywhere, 0.3);
+    l.points = {grid_point(0.3, 0.5e-3), grid_point(1.0, 0.4e-3)};
+    return l;
+  };
+  auto nowhere = [](double omega_n) {
+    FrontierLine l = line(SeaParam::xi, SeaParam::omega_n, omega_n, LineStatus::holds_nowhere, NAN);
+    l.points = {grid_point(0.3, 5e-3), grid_point(1.0, 4e-3)};
+    return l;
+  };
+  FrontierLine reversed = line(SeaParam::omega_n, SeaParam::xi, 0.3, LineStatus::holds_nowhere, NAN);
+  reversed.points = {grid_point(10.0, 0.9e-3), grid_point(35.0, 0.8e-3), grid_point(60.0, 40e-3, {2, 5, 7})};
+  FrontierLine crossed = line(SeaParam::omega_n, SeaParam::xi, 1.0, LineStatus::crossed, 40.0, 39.0, 41.0);
+  auto result = one_round({crossed, nowhere(10.0), edge(47.5), nowhere(22.5), reversed, edge(60.0)}, 0, std::nullopt);
+  study::RoundResult& r = result.rounds.front();
+  r.requirement.threshold_m = 1e-3;
+  r.grid.resize(4);
+  for (study::GridPoint& g : r.grid) g.n_ok = 4;
+  EXPECT_EQ(uncrossed_lines_text(r, result.config),
+            "  ξ at ωn = 10, 22.5 Hz: no grid point holds (nothing within [0.3, 1] suffices)\n"
+            "  ξ at ωn = 47.5, 60 Hz: every grid point holds (an edge: no bound within [0.3, 1])\n"
+            "  ωn at ξ = 0.3: holds at ωn = 10, 35 Hz but fails at the more demanding ωn = 60 Hz (3 of 4 SEA runs "
+            "failed there): more demand does worse along this line, so it gives no bound 'ωn ≥ …'\n");
+  // A round whose every line crossed adds nothing.
+  EXPECT_EQ(uncrossed_lines_text(one_round({crossed}, 0, std::nullopt).rounds.front(), result.config), "");
+}
+
 }  // namespace
 }  // namespace seareq::io

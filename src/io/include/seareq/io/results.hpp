@@ -82,6 +82,14 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // shape) one line per rule with its reachable fraction at each value of the other axis. Lines end in '\n'.
 std::string design_round_summary(const study::RoundResult& round, const study::StudyResult& result);
 
+// Why the lines of a SEA round that were not crossed have no crossing, one group per reason and direction, each
+// '\n'-terminated and indented by two spaces ("" when every line crossed):
+//   "ξ at ωn = 47.5, 60 Hz: every grid point holds (an edge: no bound within [0.3, 1])";
+//   "ξ at ωn = 10, 22.5, 35 Hz: no grid point holds (nothing within [0.3, 1] suffices)";
+//   "gear at rate = 500 Hz: holds at gear = 100, 150 but fails at the more demanding gear = 50 (16 of 16 SEA
+//    runs failed there): more demand does worse along this line, so it gives no bound 'gear ≤ …'".
+std::string uncrossed_lines_text(const study::RoundResult& round, const study::StudyConfig& config);
+
 // Counts per status, the requirement statement, and the wall time; with `timings`, a table of every stage's
 // wall and CPU time and trials per second (result.timings).
 void print_summary(std::ostream& out, const study::StudyResult& result, double wall_s, bool timings = false);

@@ -1,6 +1,6 @@
 seareq_layer(core     DEPS Eigen3::Eigen)
 seareq_layer(ode      DEPS seareq::core Boost::headers)
-seareq_layer(sampling DEPS seareq::core Boost::headers)
+seareq_layer(sampling DEPS seareq::core Boost::headers TBB::tbb)
 seareq_layer(slip     DEPS seareq::ode)
 seareq_layer(leg      DEPS seareq::core Boost::headers)
 seareq_layer(control  DEPS seareq::leg)

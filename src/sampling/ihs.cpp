@@ -1,11 +1,17 @@
 #include "seareq/sampling/ihs.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include "level_grid.hpp"
 #include "validate.hpp"
@@ -14,11 +20,16 @@ namespace seareq::sampling {
 
 namespace {
 
-// In place, states[j] becomes MinimalStandardRng::int_of_state(states[j], 0, count − 1 − j): the pool position
-// of the j-th draw of a pass without replacement from the end of a pool of `count` entries. The same arithmetic,
-// but with 32-bit truncation (|x| ≤ count < 2³¹), so that the loop vectorises.
-void positions_of_states(std::int32_t* states, int count) {
-  for (int j = 0; j < count; ++j) {
+// Work per task: a step's candidates go to threads in blocks of this many (fewer blocks mean fewer queries that
+// start without a bound from the others), its draws by dimension once there are this many coordinates.
+constexpr int kCandidatesPerBlock = 1024;
+constexpr std::int64_t kParallelDrawCoordinates = 8192;
+
+// In place, states[j] (j < size) becomes MinimalStandardRng::int_of_state(states[j], 0, count − 1 − j): the pool
+// position of the j-th draw of a pass without replacement from the end of a pool of `count` entries. The same
+// arithmetic, but with 32-bit truncation (|x| ≤ count < 2³¹), so that the loop vectorises.
+void positions_of_states(std::int32_t* states, int size, int count) {
+  for (int j = 0; j < size; ++j) {
     const double r = static_cast<double>(states[j]) * kUnitScale;
     const double b = static_cast<double>(count - 1 - j);
     const double x = (1.0 - r) * (0.0 - 0.5) + r * (b + 0.5);
@@ -68,28 +79,115 @@ BeatingWindow beating_window(double best_gap, double d_opt, std::int64_t s_max) 
   return {lo, last};
 }
 
-// The candidate whose distance to the nearest chosen point is closest to d_opt; the lowest index among ties
-// (strict <), exactly as scoring every candidate against every chosen point would. Candidates are taken in
-// index order, and each asks the grid only for a nearest squared distance inside the window that could still
-// beat the best so far: most are dismissed by one close chosen point, or by an empty ball around them.
-int closest_to_optimal(const std::vector<std::int32_t>& candidates, int n_candidates, int dims,
-                       const detail::LevelGrid& chosen, double d_opt, std::int64_t s_max) {
-  double best_gap = std::numeric_limits<double>::infinity();
-  int best = 0;
-  BeatingWindow window = beating_window(best_gap, d_opt, s_max);
-  constexpr int kHeaderAhead = 16, kListAhead = 8;  // candidates ahead whose memory is requested
-  const auto at = [&](int k) { return &candidates[static_cast<std::size_t>(k) * dims]; };
-  for (int k = 0; k < n_candidates && window.lo <= window.hi; ++k) {
-    if (k + kHeaderAhead < n_candidates) chosen.prefetch_list_header(at(k + kHeaderAhead));
-    if (k + kListAhead < n_candidates) chosen.prefetch_list(at(k + kListAhead));
-    const std::int64_t sum_sq =
-        chosen.nearest_sq_within(&candidates[static_cast<std::size_t>(k) * dims], window.lo, window.hi);
+// Dimension d's candidate coordinates of one step, in `row`: `duplication` copies of the `count` unused levels,
+// drawn without replacement from the end by the generator states that follow `start` (the reference's pass: the
+// j-th draw takes pool position p = int_of_state(s_j, 0, n − 1 − j) into candidate n − 1 − j and moves the last
+// free entry to p, which in place is a swap). The states come in batches small enough to stay in cache.
+void draw_dimension(const int* unused, int count, int duplication, std::int32_t start, std::int32_t* row) {
+  const int n_candidates = duplication * count;
+  for (int copy = 0; copy < duplication; ++copy) std::copy(unused, unused + count, row + static_cast<std::ptrdiff_t>(copy) * count);
+  MinimalStandardRng rng(start);
+  constexpr int kBatch = 1024;
+  std::array<std::int32_t, kBatch> states{};
+  for (int first = 0; first < n_candidates; first += kBatch) {
+    const int size = std::min(kBatch, n_candidates - first);
+    rng.next_states(std::span<std::int32_t>(states.data(), static_cast<std::size_t>(size)));
+    positions_of_states(states.data(), size, n_candidates - first);
+    for (int j = 0; j < size; ++j) std::swap(row[n_candidates - 1 - (first + j)], row[states[static_cast<std::size_t>(j)]]);
+  }
+}
+
+// The best candidate of a block, or of a whole step: the smallest gap, then the lowest index.
+struct Choice {
+  double gap = std::numeric_limits<double>::infinity();
+  int index = -1;
+};
+
+// The smallest gap found so far by any block of a step. Only ever lowered, so every block may dismiss a candidate
+// whose gap is above it (another candidate is strictly better); not one whose gap equals it, since that one might
+// have the lower index.
+class SharedGap {
+ public:
+  double get() const { return gap_.load(std::memory_order_relaxed); }
+  void lower_to(double gap) {
+    double seen = gap_.load(std::memory_order_relaxed);
+    while (gap < seen && !gap_.compare_exchange_weak(seen, gap, std::memory_order_relaxed)) {
+    }
+  }
+
+ private:
+  std::atomic<double> gap_{std::numeric_limits<double>::infinity()};
+};
+
+// Candidates [begin, end) of a step, in index order, each asking the grid only for a nearest squared distance
+// inside the window that could still matter: a gap below the block's best so far (strict, so ties keep the
+// lower index) and not above the step's shared best. Most are dismissed by one close chosen point, or by an
+// empty ball around them. `points` is scratch for the block's candidates point-major (the grid's layout).
+Choice choose_in_block(const std::int32_t* rows, std::size_t row_stride, int dims, int begin, int end,
+                       const detail::LevelGrid& chosen, double d_opt, std::int64_t s_max, SharedGap& shared,
+                       std::vector<std::int32_t>& points) {
+  const auto size = static_cast<std::size_t>(end - begin);
+  points.resize(size * dims);
+  for (int d = 0; d < dims; ++d) {
+    const std::int32_t* row = rows + d * row_stride + begin;
+    for (std::size_t i = 0; i < size; ++i) points[i * dims + d] = row[i];
+  }
+  const auto at = [&](std::size_t i) { return &points[i * dims]; };
+  Choice best;
+  double shared_seen = shared.get();
+  // gap ≤ shared_seen is gap < nextafter(shared_seen, ∞) (and ∞ stays ∞: no bound yet).
+  const auto limit = [&] { return std::min(best.gap, std::nextafter(shared_seen, std::numeric_limits<double>::infinity())); };
+  BeatingWindow window = beating_window(limit(), d_opt, s_max);
+  constexpr std::size_t kHeaderAhead = 16, kListAhead = 8;  // candidates ahead whose memory is requested
+  for (std::size_t i = 0; i < size; ++i) {
+    if (const double now = shared.get(); now != shared_seen) {
+      shared_seen = now;
+      window = beating_window(limit(), d_opt, s_max);
+    }
+    if (window.lo > window.hi) break;
+    if (i + kHeaderAhead < size) chosen.prefetch_list_header(at(i + kHeaderAhead));
+    if (i + kListAhead < size) chosen.prefetch_list(at(i + kListAhead));
+    const std::int64_t sum_sq = chosen.nearest_sq_within(at(i), window.lo, window.hi);
     if (sum_sq == detail::LevelGrid::kOutside) continue;
-    best_gap = gap_of(sum_sq, d_opt);
-    best = k;
-    window = beating_window(best_gap, d_opt, s_max);
+    best = {gap_of(sum_sq, d_opt), begin + static_cast<int>(i)};
+    shared.lower_to(best.gap);
+    shared_seen = shared.get();
+    window = beating_window(limit(), d_opt, s_max);
   }
   return best;
+}
+
+// The candidate whose distance to the nearest chosen point is closest to d_opt; the lowest index among ties,
+// exactly as scoring every candidate in order against every chosen point would (the reference's strict <).
+// Blocks of candidates go to threads; each finds its own best exactly (choose_in_block dismisses only candidates
+// that another is strictly better than, or as good as at a lower index), and the blocks' answers are reduced in
+// block order, so the choice does not depend on the thread count or the schedule, only the work does.
+int closest_to_optimal(const std::int32_t* rows, std::size_t row_stride, int n_candidates, int dims,
+                       const detail::LevelGrid& chosen, double d_opt, std::int64_t s_max,
+                       tbb::enumerable_thread_specific<std::vector<std::int32_t>>& scratch) {
+  const int n_blocks = (n_candidates + kCandidatesPerBlock - 1) / kCandidatesPerBlock;
+  std::vector<Choice> choices(static_cast<std::size_t>(n_blocks));
+  SharedGap shared;
+  const auto run_block = [&](int b) {
+    const int begin = b * kCandidatesPerBlock;
+    choices[static_cast<std::size_t>(b)] = choose_in_block(rows, row_stride, dims, begin,
+                                                           std::min(n_candidates, begin + kCandidatesPerBlock), chosen,
+                                                           d_opt, s_max, shared, scratch.local());
+  };
+  if (n_blocks == 1) {
+    run_block(0);
+  } else {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n_blocks, 1),
+                      [&](const tbb::blocked_range<int>& blocks) {
+                        for (int b = blocks.begin(); b != blocks.end(); ++b) run_block(b);
+                      },
+                      tbb::simple_partitioner());
+  }
+  Choice best;
+  for (const Choice& c : choices) {
+    if (c.index >= 0 && c.gap < best.gap) best = c;
+  }
+  return std::max(best.index, 0);
 }
 
 }  // namespace
@@ -133,11 +231,11 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
     avail[static_cast<std::size_t>(d) * n + (x[cell(n, d)] - 1)] = n;
   }
 
-  // Scratch sized for the largest pool (count = n − 1) once, so the loop does not allocate.
+  // The candidates of a step dimension-major (row d holds dimension d's draws), sized for the largest step once,
+  // so the loop does not allocate; each thread's block of candidates point-major in its own scratch.
   const std::size_t max_candidates = static_cast<std::size_t>(duplication) * (n > 1 ? n - 1 : 1);
-  std::vector<int> pool(max_candidates);
-  std::vector<std::int32_t> states(max_candidates);
-  std::vector<std::int32_t> candidates(max_candidates * dims);
+  std::vector<std::int32_t> rows(max_candidates * dims);
+  tbb::enumerable_thread_specific<std::vector<std::int32_t>> block_scratch;
   // The chosen points (slot n first), in a grid of cells d_opt wide, each listing the chosen points within
   // 1.1 d_opt: once the best gap is below 0.1 d_opt (after a few candidates of each step) a candidate's query is
   // one scan of its cell's list. (Measured at n = 3000: cells of 0.7–1.4 d_opt cost the same; a reach of 1.25 d_opt
@@ -149,28 +247,27 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
   for (int count = n - 1; count >= 2; --count) {
     if (stop != nullptr && stop->load(std::memory_order_relaxed)) return {};
     const int n_candidates = duplication * count;
-    // Dimension by dimension, a draw without replacement from the end of the pool (the reference's order).
-    for (int d = 0; d < dims; ++d) {
-      const int* unused = &avail[static_cast<std::size_t>(d) * n];
-      for (int copy = 0; copy < duplication; ++copy) {
-        for (int j = 0; j < count; ++j) pool[static_cast<std::size_t>(copy) * count + j] = unused[j];
-      }
-      // The generator's states for this dimension's draws come in one batch (the same states, in order), and
-      // become pool positions in a second, vectorisable pass.
-      rng.next_states(std::span<std::int32_t>(states.data(), static_cast<std::size_t>(n_candidates)));
-      positions_of_states(states.data(), n_candidates);
-      for (int k = n_candidates - 1; k >= 0; --k) {
-        const int p = states[static_cast<std::size_t>(n_candidates - 1 - k)];
-        candidates[static_cast<std::size_t>(k) * dims + d] = pool[p];
-        pool[p] = pool[k];
-      }
+    // Dimension by dimension, a draw without replacement from the end of the pool (the reference's order): the
+    // draws of dimension d are the n_candidates generator steps after those of dimensions 0 … d − 1, so each
+    // dimension starts at its own jump of the generator and the dimensions can be drawn at the same time.
+    const std::int32_t step_start = rng.seed();
+    const auto draw = [&](int d) {
+      draw_dimension(&avail[static_cast<std::size_t>(d) * n], count, duplication,
+                     minimal_standard_jump(step_start, static_cast<std::int64_t>(d) * n_candidates),
+                     &rows[static_cast<std::size_t>(d) * max_candidates]);
+    };
+    if (static_cast<std::int64_t>(n_candidates) * dims < kParallelDrawCoordinates) {
+      for (int d = 0; d < dims; ++d) draw(d);
+    } else {
+      tbb::parallel_for(0, dims, draw);
     }
+    rng.discard(static_cast<std::int64_t>(dims) * n_candidates);
 
     // Points chosen so far: slots count + 1 … n.
-    const int best = closest_to_optimal(candidates, n_candidates, dims, chosen, d_opt, s_max);
+    const int best = closest_to_optimal(rows.data(), max_candidates, n_candidates, dims, chosen, d_opt, s_max, block_scratch);
 
     for (int d = 0; d < dims; ++d) {
-      const int level = candidates[static_cast<std::size_t>(best) * dims + d];
+      const int level = rows[static_cast<std::size_t>(d) * max_candidates + best];
       x[cell(count, d)] = level;
       // The chosen level is overwritten by the last unused one, shrinking the prefix by one (entries past the
       // prefix are never read again, so only the prefix is searched).

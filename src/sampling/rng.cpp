@@ -21,6 +21,18 @@ std::int32_t minimal_standard_step(std::int32_t seed) {
   return next;
 }
 
+std::int32_t minimal_standard_jump(std::int32_t seed, std::int64_t steps) {
+  // 16807^steps mod m by squaring; every factor is below 2³¹, so each product fits 64 bits.
+  constexpr std::uint64_t kModulus64 = kModulus;
+  std::uint64_t result = static_cast<std::uint64_t>(seed);
+  std::uint64_t power = kMultiplier;
+  for (std::int64_t rest = steps; rest > 0; rest >>= 1) {
+    if ((rest & 1) != 0) result = result * power % kModulus64;
+    power = power * power % kModulus64;
+  }
+  return static_cast<std::int32_t>(result);
+}
+
 MinimalStandardRng::MinimalStandardRng(std::int64_t seed) : seed_(1) {
   if (seed < kSeedMin || seed > kSeedMax) {
     throw InputError("seed", std::to_string(seed), "an integer in [1, 2147483646]");
@@ -37,6 +49,8 @@ int MinimalStandardRng::next_int(int a, int b) {
   seed_ = minimal_standard_step(seed_);
   return int_of_state(seed_, a, b);
 }
+
+void MinimalStandardRng::discard(std::int64_t steps) { seed_ = minimal_standard_jump(seed_, steps); }
 
 void MinimalStandardRng::next_states(std::span<std::int32_t> states) {
   constexpr int kLanes = 8;

@@ -3,6 +3,8 @@
 #include "seareq/sampling/ihs.hpp"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <atomic>
 #include <vector>
@@ -130,6 +132,28 @@ TEST(IhsLevels, EqualsTheBruteForceConstructionForTheStudysBox) {
       EXPECT_EQ(ihs_levels(4, n, 5, fast), reference::ihs_levels_reference(4, n, 5, reference))
           << "n=" << n << " seed=" << seed;
       EXPECT_EQ(fast.seed(), reference.seed());
+    }
+  }
+}
+
+// A step's candidates go to threads in blocks of 1024 and its dimensions are drawn at the same time from 8192
+// coordinates on: cases that have both, in arenas of 1, 2 and 4 threads (more than this machine's cores, so that
+// blocks finish out of order), give the brute force's design and seed out on every thread count.
+TEST(IhsLevels, EqualsTheBruteForceConstructionOnAnyThreadCount) {
+  struct Case {
+    int dims, n, duplication;
+  };
+  const tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 4);
+  for (const Case c : {Case{2, 500, 20}, Case{3, 400, 10}, Case{4, 300, 5}}) {
+    MinimalStandardRng reference_rng(17);
+    const std::vector<int> reference = reference::ihs_levels_reference(c.dims, c.n, c.duplication, reference_rng);
+    for (int threads : {1, 2, 4}) {
+      tbb::task_arena arena(threads);
+      MinimalStandardRng rng(17);
+      std::vector<int> levels;
+      arena.execute([&] { levels = ihs_levels(c.dims, c.n, c.duplication, rng); });
+      EXPECT_EQ(levels, reference) << "dims=" << c.dims << " n=" << c.n << " threads=" << threads;
+      EXPECT_EQ(rng.seed(), reference_rng.seed()) << "dims=" << c.dims << " n=" << c.n << " threads=" << threads;
     }
   }
 }

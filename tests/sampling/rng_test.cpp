@@ -29,6 +29,28 @@ TEST(MinimalStandardStep, ReachesParkMillerCheckValue) {
   EXPECT_EQ(seed, 1043618065);
 }
 
+// A jump of k steps is k single steps (Park & Miller's check value from 1 after 10 000 steps, and small and
+// long jumps from other seeds, chained or not).
+TEST(MinimalStandardJump, EqualsThatManySingleSteps) {
+  EXPECT_EQ(minimal_standard_jump(1, 10000), 1043618065);
+  for (std::int32_t seed : {1, 17, 127773, 2147483646}) {
+    std::int32_t stepped = seed;
+    for (std::int64_t steps = 0; steps <= 3000; ++steps) {
+      ASSERT_EQ(minimal_standard_jump(seed, steps), stepped) << "seed=" << seed << " steps=" << steps;
+      stepped = minimal_standard_step(stepped);
+    }
+  }
+  // The period is 2³¹ − 2: a jump of a whole period is no jump, and jumps add.
+  EXPECT_EQ(minimal_standard_jump(17, 2147483646), 17);
+  EXPECT_EQ(minimal_standard_jump(minimal_standard_jump(17, 123456789012), 987654321),
+            minimal_standard_jump(17, 123456789012 + 987654321));
+  MinimalStandardRng rng(17);
+  rng.discard(10000);
+  MinimalStandardRng stepped(17);
+  for (int i = 0; i < 10000; ++i) stepped.next_unit();
+  EXPECT_EQ(rng.seed(), stepped.seed());
+}
+
 TEST(MinimalStandardRng, EveryDrawAdvancesOneStep) {
   MinimalStandardRng rng(17);
   std::int32_t seed = 17;

@@ -37,6 +37,10 @@ class MinimalStandardRng {
   // so that a long run of draws does not wait on one step's latency after another.
   void next_states(std::span<std::int32_t> states);
 
+  // Advances `steps` steps (≥ 0) at once, in O(log steps): the state is then what `steps` draws would have left.
+  // A pass whose draws are split between threads starts each share at its own offset with this.
+  void discard(std::int64_t steps);
+
   // What next_int(a, b) returns when its step lands on `state` (so next_int(a, b) == int_of_state(s, a, b) for
   // the s that next_states would have written).
   static int int_of_state(std::int32_t state, int a, int b);
@@ -47,6 +51,9 @@ class MinimalStandardRng {
 
 // One Schrage step of the recurrence, s ← 16807·s mod (2³¹ − 1), for a seed in [1, 2³¹ − 2].
 std::int32_t minimal_standard_step(std::int32_t seed);
+
+// `steps` steps (≥ 0) of the recurrence at once: 16807^steps · s mod (2³¹ − 1), by squaring in 64 bits.
+std::int32_t minimal_standard_jump(std::int32_t seed, std::int64_t steps);
 
 // std::round of x (halves away from zero, as the reference rounds) for |x| < 2⁶², without the libm call: the
 // fraction x − trunc(x) is exact in floating point, so comparing it with ±0.5 decides exactly as std::round does.

@@ -63,7 +63,7 @@ void TrialExecutor::run(const std::string& stage, long n, long chunk, const std:
       }
       if (stored) {
         unpack_share(stored->data(), stored->data() + stored->size(), begin, 1, end, unpack);
-        ++reused_;
+        ++*reused_;
         report(stage, end, n);
         continue;
       }

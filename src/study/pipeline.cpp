@@ -502,9 +502,11 @@ class PrefixedStore final : public ChunkStore {
 // `repeat` names a round, that round with the non-design rounds before it, all through run_study on the same
 // sampling design. Points run in order, each parallel inside, so the result does not depend on the threads.
 // Every rank runs every point (the inner runs' trials split across the ranks as the study's own are); each
-// point's inner stages are journalled under names of their own (PrefixedStore).
-void run_design_round(RoundResult& round, const StudyConfig& config, const StudyResult& study,
+// point's inner stages are journalled under names of their own (PrefixedStore). Returns whether any inner stage
+// read chunks back from that journal (a resume), so that the round's timing shows no rate.
+bool run_design_round(RoundResult& round, const StudyConfig& config, const StudyResult& study,
                       const RunOptions& options) {
+  bool from_store = false;  // returned: some inner stage read chunks back from a resume's journal
   round.ran = true;
   round.design = true;
   round.x_values = axis_values(round.spec.x);
@@ -535,6 +537,7 @@ void run_design_round(RoundResult& round, const StudyConfig& config, const Study
       journal.emplace(*options.journal, "round " + round.spec.name + " leg " + std::to_string(p) + ": ");
     inner.journal = journal ? &*journal : nullptr;
     const StudyResult on_leg = run_study(with_keys_at(leg_config, v), inner);
+    for (const StageTiming& t : on_leg.timings) from_store = from_store || t.from_store;
     DesignPoint& d = round.design_points[p];
     d.n_slip_ok = on_leg.slip_counts.contains("ok") ? on_leg.slip_counts.at("ok") : 0;
     d.slip_reused = on_leg.slip_reused;
@@ -556,6 +559,7 @@ void run_design_round(RoundResult& round, const StudyConfig& config, const Study
     if (options.progress && ranks::is_root())
       options.progress("round " + round.spec.name + " (leg design)", static_cast<long>(p + 1), static_cast<long>(points));
   }
+  return from_store;
 }
 
 StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
@@ -661,12 +665,14 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
     }
     if (is_design_round(config, round.spec)) {
       StageClock design_clock("round " + spec.name + " (leg design)");
-      run_design_round(round, config, result, options);
+      const bool design_from_store = run_design_round(round, config, result, options);
       result.timings.push_back(design_clock.stop(static_cast<long>(round.grid.size()) * n));
+      result.timings.back().from_store = design_from_store;
       result.rounds.push_back(std::move(round));
       continue;
     }
     StageClock round_clock("round " + spec.name);
+    long reused_before = executor.reused_chunks();  // chunks a resume reads back: their stage prints no rate
     round.ran = true;
     round.x_values = axis_values(round.spec.x);
     round.y_values = axis_values(round.spec.y);
@@ -724,9 +730,11 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
       cache.try_emplace(g.values, EvaluatedPoint{g.per_sample_rmse_m, g.failed_ids});
     }
     result.timings.push_back(round_clock.stop(static_cast<long>(to_run.size() * m)));
+    result.timings.back().from_store = executor.reused_chunks() > reused_before;
 
     // Stage 5: the threshold, the grid corners, the frontier, its requirement point and its uncertainty.
     StageClock frontier_clock("round " + spec.name + " frontier");
+    reused_before = executor.reused_chunks();
     long frontier_trials = 0;
     double reference = 0.0;
     if (criterion.kind == Criterion::Kind::reduction_min) {
@@ -752,6 +760,7 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
                                              round.y_values.back(), fixed, config.demanding);
     }
     result.timings.push_back(frontier_clock.stop(frontier_trials));
+    result.timings.back().from_store = executor.reused_chunks() > reused_before;
     if (options.progress && ranks::is_root()) options.progress("round " + spec.name + " frontier", 1, 1);
     result.rounds.push_back(std::move(round));
   }
@@ -759,8 +768,10 @@ StudyResult run_study(const StudyConfig& config, const RunOptions& options) {
   // The last stage: the actuators' envelope at the requirement point (detailed runs of the ok gaits).
   if (options.requirement_envelope) {
     StageClock envelope_clock("actuator envelope");
+    const long reused_before = executor.reused_chunks();
     result.requirement_envelope = requirement_envelope(result, executor);
     result.timings.push_back(envelope_clock.stop(result.requirement_envelope ? result.requirement_envelope->completed : 0));
+    result.timings.back().from_store = executor.reused_chunks() > reused_before;
   }
   return result;
 }

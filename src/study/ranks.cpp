@@ -1,5 +1,7 @@
 #include "seareq/study/ranks.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
@@ -37,43 +39,61 @@ void check(int code, const char* what) {
 #endif
 
 // A launcher variable's whole-number value (-1 when absent or not a number).
-long launcher_value(const char* name) {
-  const char* text = std::getenv(name);
+long launcher_value(const std::function<const char*(const char*)>& value_of, const char* name) {
+  const char* text = value_of(name);
   if (text == nullptr) return -1;
   char* end = nullptr;
   const long value = std::strtol(text, &end, 10);
   return end != text && *end == '\0' ? value : -1;
 }
 
+const char* environment_value(const char* name) { return std::getenv(name); }
+
 }  // namespace
 
-std::string launch_refusal() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"}) {
-    const long count = launcher_value(name);
-    if (count < 0) continue;
-    if (count <= 1 || g_size > 1) return "";
-    const std::string started =
-        "started as one of " + std::to_string(count) + " processes (" + name + "=" + std::to_string(count) + "), but ";
-#ifdef SEAREQ_HAVE_MPI
-    // PMI_SIZE comes from a process manager this MPI did not use; the other two mean no PMI reached it.
-    const std::string why = std::string(name) == "PMI_SIZE"
-                                ? "this MPI could not use the launcher's process manager (an MPI built without "
-                                  "PMI-2/PMIx, or not the launcher's own MPI)"
-                                : "MPI did not join them (with srun, pass PMI: --mpi=pmix or --mpi=pmi2)";
-    return started + why + ", so each would run the whole study; start them with MPI, or start one process";
-#else
-    return started + "this seareq was built without MPI (SEAREQ_MPI=OFF), so each would run the whole study; start "
-                     "one process, or build with -DSEAREQ_MPI=ON";
-#endif
+LaunchCount launch_count(const std::function<const char*(const char*)>& value_of) {
+  struct Launcher {
+    const char* count;
+    const char* rank;
+  };
+  // Innermost first, so that a tie keeps the launcher nearest the process.
+  constexpr std::array<Launcher, 3> kLaunchers{{{"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK"},
+                                                {"PMI_SIZE", "PMI_RANK"},
+                                                {"SLURM_STEP_NUM_TASKS", "SLURM_PROCID"}}};
+  LaunchCount found;
+  bool any = false;
+  for (const Launcher& launcher : kLaunchers) {
+    const long count = launcher_value(value_of, launcher.count);
+    if (count < 0 || (any && count <= found.count)) continue;
+    any = true;
+    found.count = count;
+    found.rank = std::max(launcher_value(value_of, launcher.rank), 0L);
+    found.count_variable = launcher.count;
+    found.rank_variable = launcher.rank;
   }
-  return "";
+  return found;
 }
 
-bool first_launched() {
-  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "SLURM_PROCID"})
-    if (const long r = launcher_value(name); r >= 0) return r == 0;
-  return true;
+std::string launch_refusal() {
+  const LaunchCount launch = launch_count(environment_value);
+  if (launch.count <= 1 || g_size > 1) return "";
+  const std::string count = std::to_string(launch.count);
+  const std::string started =
+      "started as one of " + count + " processes (" + launch.count_variable + "=" + count + "), but ";
+#ifdef SEAREQ_HAVE_MPI
+  // PMI_SIZE comes from a process manager this MPI did not use; the other two mean no PMI reached it.
+  const std::string why = launch.count_variable == "PMI_SIZE"
+                              ? "this MPI could not use the launcher's process manager (an MPI built without "
+                                "PMI-2/PMIx, or not the launcher's own MPI)"
+                              : "MPI did not join them (with srun, pass PMI: --mpi=pmix or --mpi=pmi2)";
+  return started + why + ", so each would run the whole study; start them with MPI, or start one process";
+#else
+  return started + "this seareq was built without MPI (SEAREQ_MPI=OFF), so each would run the whole study; start "
+                   "one process, or build with -DSEAREQ_MPI=ON";
+#endif
 }
+
+bool first_launched() { return launch_count(environment_value).rank == 0; }
 
 Session::Session([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 #ifdef SEAREQ_HAVE_MPI

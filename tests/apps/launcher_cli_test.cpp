@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -34,20 +35,37 @@ class LauncherEnvironment {
   std::map<std::string, std::string> vars_;
 };
 
+// Twelve samples and one 2 × 2 round: a refusal that broke runs this in a fraction of a second and fails the
+// test on its exit status and its results directory, instead of running the paper study.
+constexpr const char* kSmallStudy =
+    "[sampling]\nn = 12\nseed = 3\n[sea]\nrmse_points = 20\n"
+    "[[rounds]]\nname = \"I\"\nx = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 2 }\n"
+    "y = { param = \"xi\", min = 0.3, max = 1.0, points = 2 }\nfixed = { ks = 100.0, rho = 5.0 }\n";
+
 class Launcher : public ::testing::Test {
  protected:
   void SetUp() override {
     out_ = fs::temp_directory_path() / ("seareq_launcher_" + std::to_string(getpid()) + "_" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    config_ = out_.string() + ".toml";
     fs::remove_all(out_);
+    std::ofstream(config_) << kSmallStudy;
   }
-  void TearDown() override { fs::remove_all(out_); }
+  void TearDown() override {
+    fs::remove_all(out_);
+    fs::remove(config_);
+  }
+
+  // `seareq run` of the small study under the launcher variables `vars`.
+  seareq::test::RunResult run_under(const std::map<std::string, std::string>& vars) {
+    const LauncherEnvironment env(vars);
+    return run_seareq("run '" + config_.string() + "' --quiet --threads 1 -o '" + out_.string() + "'");
+  }
 
   // `seareq run` as task `rank` of `tasks`, its count in `count_variable` and its rank in `rank_variable`.
   seareq::test::RunResult run_as(const std::string& count_variable, const std::string& rank_variable, int tasks,
                                  int rank) {
-    const LauncherEnvironment env({{count_variable, std::to_string(tasks)}, {rank_variable, std::to_string(rank)}});
-    return run_seareq("run --quiet --threads 1 -o '" + out_.string() + "'");
+    return run_under({{count_variable, std::to_string(tasks)}, {rank_variable, std::to_string(rank)}});
   }
 
   // Every task exits 2 and writes nothing; the first prints one line naming the variable, the others nothing.
@@ -67,6 +85,7 @@ class Launcher : public ::testing::Test {
   }
 
   fs::path out_;
+  fs::path config_;
 };
 
 #ifdef SEAREQ_TEST_MPI
@@ -85,6 +104,22 @@ TEST_F(Launcher, AnSrunStepOfSeveralTasksThatMpiDidNotJoinIsRefused) {
 TEST_F(Launcher, MpirunOrAPmiLauncherWithoutMpiIsRefused) {
   expect_refused("OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK", kWhy);
   expect_refused("PMI_SIZE", "PMI_RANK", kWhy);
+}
+
+// `srun -n 2 mpirun -n 1 seareq`: mpirun says one process, the Slurm step two; the larger count decides, and
+// the step's rank says which process prints.
+TEST_F(Launcher, AnMpirunOfOneInsideAStepOfTwoIsRefused) {
+  const std::map<std::string, std::string> mpirun_of_one{{"OMPI_COMM_WORLD_SIZE", "1"}, {"OMPI_COMM_WORLD_RANK", "0"}};
+  auto first_vars = mpirun_of_one, second_vars = mpirun_of_one;
+  first_vars.insert({{"SLURM_STEP_NUM_TASKS", "2"}, {"SLURM_PROCID", "0"}});
+  second_vars.insert({{"SLURM_STEP_NUM_TASKS", "2"}, {"SLURM_PROCID", "1"}});
+  const auto first = run_under(first_vars);
+  EXPECT_EQ(first.status, 2) << first.err;
+  EXPECT_NE(first.err.find("started as one of 2 processes (SLURM_STEP_NUM_TASKS=2)"), std::string::npos) << first.err;
+  const auto second = run_under(second_vars);
+  EXPECT_EQ(second.status, 2) << second.err;
+  EXPECT_TRUE(second.err.empty()) << second.err;
+  EXPECT_FALSE(fs::exists(out_));
 }
 #endif
 

@@ -13,23 +13,12 @@
 #include "seareq/io/results.hpp"
 #include "seareq/study/pipeline.hpp"
 #include "support/memory_store.hpp"
+#include "support/small_design_study.hpp"
 
 namespace seareq::io {
 namespace {
 
 using test::MemoryStore;
-
-// 12 gaits, a 3 × 3 round I and a 2 × 2 leg design that repeats it; no leg is the paper's 0.25 m thigh and foot,
-// so every leg reaches other gaits than the study's leg (the outer study's chunks would be wrong for it).
-study::StudyConfig design_study() {
-  return load_config_text(
-      "[sampling]\nn = 12\n[frontier]\nbootstrap_resamples = 0\n"
-      "[[rounds]]\nname = \"I\"\nx = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 3 }\n"
-      "y = { param = \"xi\", min = 0.3, max = 1.0, points = 3 }\nfixed = { ks = 100.0, rho = 5.0 }\n"
-      "[[rounds]]\nname = \"legs\"\nx = { param = \"robot.links[2].length_m\", min = 0.15, max = 0.2, points = 2 }\n"
-      "y = { param = \"robot.links[0].length_m\", min = 0.15, max = 0.2, points = 2 }\nrepeat = \"I\"\n",
-      "design.toml");
-}
 
 // What the results files say of a study: requirements.json and the leg-design round's CSV.
 std::string written(const study::StudyResult& r) {
@@ -52,7 +41,7 @@ TEST(DesignJournal, EveryLegsInnerStagesAreStoredUnderItsOwnName) {
   MemoryStore store;
   study::RunOptions options;
   options.journal = &store;
-  const study::StudyResult r = study::run_study(design_study(), options);
+  const study::StudyResult r = study::run_study(test::small_design_study(), options);
   ASSERT_EQ(r.rounds.at(1).design_points.size(), 4u);
   std::set<std::string> outer;
   for (const auto& [key, data] : store.chunks) {
@@ -75,7 +64,7 @@ TEST(DesignJournal, EveryLegsInnerStagesAreStoredUnderItsOwnName) {
 }
 
 TEST(DesignJournal, AResumeFromTheOuterStudysChunksRunsEveryLegAgain) {
-  const study::StudyConfig config = design_study();
+  const study::StudyConfig config = test::small_design_study();
   MemoryStore full;
   const std::string plain = run_with(config, full);
   MemoryStore outer;  // a run killed as the design round began
@@ -88,7 +77,7 @@ TEST(DesignJournal, AResumeFromTheOuterStudysChunksRunsEveryLegAgain) {
 }
 
 TEST(DesignJournal, AResumeMissingOneLegRunsThatLegAlone) {
-  const study::StudyConfig config = design_study();
+  const study::StudyConfig config = test::small_design_study();
   MemoryStore full;
   const std::string plain = run_with(config, full);
   MemoryStore all_but_two;  // leg 2's chunks lost (a kill inside it keeps none of its later stages either)

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,15 +101,18 @@ class TrialExecutor {
   void run(const std::string& stage, long n, long chunk, const std::function<void(long)>& run,
            const std::function<void(long, Packer&)>& pack, const std::function<void(long, Unpacker&)>& unpack) const;
 
-  // Chunks taken from the store (a resume's reuse).
-  long reused_chunks() const { return reused_; }
+  // Chunks taken from the store (a resume's reuse), by this executor and every one without_progress made of it.
+  long reused_chunks() const { return *reused_; }
 
   // The same executor without its progress callback, for stages whose caller reports progress in its own
-  // units (report): a frontier's points, counted by line.
+  // units (report): a frontier's points, counted by line. Its reused chunks count as this one's, so that the
+  // stage's timing knows that some of them were read, not run.
   TrialExecutor without_progress() const {
     Options quiet = options_;
     quiet.progress = nullptr;
-    return TrialExecutor(std::move(quiet));
+    TrialExecutor same(std::move(quiet));
+    same.reused_ = reused_;
+    return same;
   }
   // The progress callback (rank 0 only), for such a stage.
   void report(const std::string& stage, long done, long total) const;
@@ -116,7 +120,7 @@ class TrialExecutor {
  private:
   bool cancelled() const;
   Options options_;
-  mutable long reused_ = 0;
+  std::shared_ptr<long> reused_ = std::make_shared<long>(0);  // shared with without_progress's copies
 };
 
 inline constexpr long kTrialChunk = 1024;   // SEA trials per chunk

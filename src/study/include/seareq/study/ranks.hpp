@@ -5,6 +5,7 @@
 // MPI is initialised only when a launcher's environment says the process is one of several, so a plain run
 // never touches MPI (OpenMPI's singleton start refuses root, spawns helpers and costs a fraction of a second).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,17 +21,31 @@ class Session {
   Session& operator=(const Session&) = delete;
 };
 
-// When a launcher started this process as one of several but MPI did not make it one of several ranks (a build
-// without MPI, or srun without a PMI plugin), the one-line reason to refuse to run: each process would run the
-// whole study and fight the others for the results directory; "" otherwise. The launcher's count is read from
-// OMPI_COMM_WORLD_SIZE (OpenMPI's mpirun), else PMI_SIZE (MPICH's launchers, srun --mpi=pmi2), else
-// SLURM_STEP_NUM_TASKS (srun's job step; never SLURM_NTASKS, which a batch script's own shell has for the whole
-// allocation while it is one process), in that order: mpirun's ranks inside an allocation inherit the Slurm step
-// of mpirun's daemons, one task per node.
+// What the launchers' environment says about this process: how many processes the deciding launcher started and
+// which of them this one is (count 1, rank 0 and empty names when no launcher variable is present). The
+// launchers, innermost first: OpenMPI's mpirun (OMPI_COMM_WORLD_SIZE, OMPI_COMM_WORLD_RANK), MPICH's launchers
+// and srun --mpi=pmi2 (PMI_SIZE, PMI_RANK), srun's job step (SLURM_STEP_NUM_TASKS, SLURM_PROCID; never
+// SLURM_NTASKS, which a batch script's own shell has for the whole allocation while it is one process).
+// When several are present, the largest count decides (on a tie the innermost): launchers nest, and each level
+// multiplies the processes, so `srun -n 4 mpirun -n 1 seareq` is four processes although mpirun says 1, and a
+// variable that one layer left behind cannot hide the processes another started. A value that is not a whole
+// number is ignored. `value_of` reads a variable (std::getenv in the program; a table in the tests).
+struct LaunchCount {
+  long count = 1;
+  long rank = 0;
+  std::string count_variable;
+  std::string rank_variable;
+};
+LaunchCount launch_count(const std::function<const char*(const char*)>& value_of);
+
+// When a launcher started this process as one of several (launch_count) but MPI did not make it one of several
+// ranks (a build without MPI, or srun without a PMI plugin), the one-line reason to refuse to run: each process
+// would run the whole study and fight the others for the results directory; "" otherwise (also whenever MPI
+// joined this process with others: then MPI's ranks are the run's).
 std::string launch_refusal();
 
-// Whether this process is the first the launcher started (its rank variable is 0 or absent): the one of several
-// unjoined processes that prints launch_refusal().
+// Whether this process is the first the deciding launcher started (its rank variable is 0 or absent): the one of
+// several unjoined processes that prints launch_refusal().
 bool first_launched();
 
 int rank();  // 0 … size() − 1

@@ -119,20 +119,30 @@ class SharedGap {
   std::atomic<double> gap_{std::numeric_limits<double>::infinity()};
 };
 
+// A thread's copy of its block of candidates: point-major (the grid's layout) and each one's grid cell.
+struct BlockScratch {
+  std::vector<std::int32_t> points;
+  std::vector<std::int64_t> cells;
+};
+
 // Candidates [begin, end) of a step, in index order, each asking the grid only for a nearest squared distance
 // inside the window that could still matter: a gap below the block's best so far (strict, so ties keep the
 // lower index) and not above the step's shared best. Most are dismissed by one close chosen point, or by an
-// empty ball around them. `points` is scratch for the block's candidates point-major (the grid's layout).
+// empty ball around them.
 Choice choose_in_block(const std::int32_t* rows, std::size_t row_stride, int dims, int begin, int end,
                        const detail::LevelGrid& chosen, double d_opt, std::int64_t s_max, SharedGap& shared,
-                       std::vector<std::int32_t>& points) {
+                       BlockScratch& scratch) {
   const auto size = static_cast<std::size_t>(end - begin);
+  std::vector<std::int32_t>& points = scratch.points;
   points.resize(size * dims);
   for (int d = 0; d < dims; ++d) {
     const std::int32_t* row = rows + d * row_stride + begin;
     for (std::size_t i = 0; i < size; ++i) points[i * dims + d] = row[i];
   }
   const auto at = [&](std::size_t i) { return &points[i * dims]; };
+  std::vector<std::int64_t>& cells = scratch.cells;
+  cells.resize(size);
+  for (std::size_t i = 0; i < size; ++i) cells[i] = chosen.cell_of(at(i));
   Choice best;
   double shared_seen = shared.get();
   // gap ≤ shared_seen is gap < nextafter(shared_seen, ∞) (and ∞ stays ∞: no bound yet).
@@ -145,9 +155,9 @@ Choice choose_in_block(const std::int32_t* rows, std::size_t row_stride, int dim
       window = beating_window(limit(), d_opt, s_max);
     }
     if (window.lo > window.hi) break;
-    if (i + kHeaderAhead < size) chosen.prefetch_list_header(at(i + kHeaderAhead));
-    if (i + kListAhead < size) chosen.prefetch_list(at(i + kListAhead));
-    const std::int64_t sum_sq = chosen.nearest_sq_within(at(i), window.lo, window.hi);
+    if (i + kHeaderAhead < size) chosen.prefetch_list_header(cells[i + kHeaderAhead]);
+    if (i + kListAhead < size) chosen.prefetch_list(cells[i + kListAhead]);
+    const std::int64_t sum_sq = chosen.nearest_sq_within(at(i), cells[i], window.lo, window.hi);
     if (sum_sq == detail::LevelGrid::kOutside) continue;
     best = {gap_of(sum_sq, d_opt), begin + static_cast<int>(i)};
     shared.lower_to(best.gap);
@@ -164,7 +174,7 @@ Choice choose_in_block(const std::int32_t* rows, std::size_t row_stride, int dim
 // block order, so the choice does not depend on the thread count or the schedule, only the work does.
 int closest_to_optimal(const std::int32_t* rows, std::size_t row_stride, int n_candidates, int dims,
                        const detail::LevelGrid& chosen, double d_opt, std::int64_t s_max,
-                       tbb::enumerable_thread_specific<std::vector<std::int32_t>>& scratch) {
+                       tbb::enumerable_thread_specific<BlockScratch>& scratch) {
   const int n_blocks = (n_candidates + kCandidatesPerBlock - 1) / kCandidatesPerBlock;
   std::vector<Choice> choices(static_cast<std::size_t>(n_blocks));
   SharedGap shared;
@@ -235,7 +245,7 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
   // so the loop does not allocate; each thread's block of candidates point-major in its own scratch.
   const std::size_t max_candidates = static_cast<std::size_t>(duplication) * (n > 1 ? n - 1 : 1);
   std::vector<std::int32_t> rows(max_candidates * dims);
-  tbb::enumerable_thread_specific<std::vector<std::int32_t>> block_scratch;
+  tbb::enumerable_thread_specific<BlockScratch> block_scratch;
   // The chosen points (slot n first), in a grid of cells d_opt wide, each listing the chosen points within
   // 1.1 d_opt: once the best gap is below 0.1 d_opt (after a few candidates of each step) a candidate's query is
   // one scan of its cell's list. (Measured at n = 3000: cells of 0.7–1.4 d_opt cost the same; a reach of 1.25 d_opt

@@ -38,14 +38,6 @@ LevelGrid::LevelGrid(int dims, int n, int capacity, double cell_width, double re
   for (int level = 1; level <= n; ++level) cell_of_level_[static_cast<std::size_t>(level)] = (level - 1) / width_;
 }
 
-std::int64_t LevelGrid::cell_of(const std::int32_t* point) const {
-  std::int64_t cell = 0;
-  for (int d = 0; d < grid_dims_; ++d) {
-    cell += cell_of_level_[static_cast<std::size_t>(point[d])] * stride_[static_cast<std::size_t>(d)];
-  }
-  return cell;
-}
-
 void LevelGrid::insert(const std::int32_t* point) {
   const std::int64_t cell = cell_of(point);
   std::copy(point, point + dims_, &coords_[static_cast<std::size_t>(size_) * dims_]);
@@ -178,8 +170,8 @@ std::int64_t LevelGrid::scan_all(const std::int32_t* q, std::int64_t lo, std::in
   return best;
 }
 
-std::int64_t LevelGrid::scan_near(const std::int32_t* q, std::int64_t lo, std::int64_t bound) const {
-  const std::vector<std::uint16_t>& list = near_[static_cast<std::size_t>(cell_of(q))];
+std::int64_t LevelGrid::scan_near(const std::int32_t* q, std::int64_t cell, std::int64_t lo, std::int64_t bound) const {
+  const std::vector<std::uint16_t>& list = near_[static_cast<std::size_t>(cell)];
   std::int64_t best = bound;
   for (std::size_t i = 0; i < list.size(); i += static_cast<std::size_t>(dims_)) {
     std::int32_t sum_sq = 0;
@@ -193,12 +185,13 @@ std::int64_t LevelGrid::scan_near(const std::int32_t* q, std::int64_t lo, std::i
   return best;
 }
 
-std::int64_t LevelGrid::nearest_sq_within(const std::int32_t* q, std::int64_t lo, std::int64_t hi) const {
+std::int64_t LevelGrid::nearest_sq_within(const std::int32_t* q, std::int64_t cell, std::int64_t lo,
+                                          std::int64_t hi) const {
   if (size_ == 0 || lo > hi) return kOutside;
   // Within the reach, q's own list holds every point that can matter: a point within √hi of q is within √hi of
   // q's cell.
   if (hi <= reach_sq_) {
-    const std::int64_t best = scan_near(q, lo, hi + 1);
+    const std::int64_t best = scan_near(q, cell, lo, hi + 1);
     return best <= hi ? best : kOutside;
   }
   // A ball that meets more cells than there are points is cheaper to answer by scanning the points.

@@ -30,14 +30,21 @@ class LevelGrid {
 
   int size() const { return size_; }
 
-  // Hints for a query at q a little later (no effect on any answer): the first touches the bookkeeping of q's
-  // list, the second (issued after the first has had time to arrive) the list's first entries. Queries go to
-  // scattered cells, so without them each one waits on memory twice.
-  void prefetch_list_header(const std::int32_t* q) const {
-    __builtin_prefetch(&near_[static_cast<std::size_t>(cell_of(q))]);
+  // The cell of a point: what the queries below take, computed once per query point.
+  std::int64_t cell_of(const std::int32_t* point) const {
+    std::int64_t cell = 0;
+    for (int d = 0; d < grid_dims_; ++d) {
+      cell += cell_of_level_[static_cast<std::size_t>(point[d])] * stride_[static_cast<std::size_t>(d)];
+    }
+    return cell;
   }
-  void prefetch_list(const std::int32_t* q) const {
-    const std::vector<std::uint16_t>& list = near_[static_cast<std::size_t>(cell_of(q))];
+
+  // Hints for a query in `cell` a little later (no effect on any answer): the first touches the bookkeeping of
+  // the cell's list, the second (issued after the first has had time to arrive) the list's first entries.
+  // Queries go to scattered cells, so without them each one waits on memory twice.
+  void prefetch_list_header(std::int64_t cell) const { __builtin_prefetch(&near_[static_cast<std::size_t>(cell)]); }
+  void prefetch_list(std::int64_t cell) const {
+    const std::vector<std::uint16_t>& list = near_[static_cast<std::size_t>(cell)];
     // Only addresses inside the list: an empty list's data() is null, and offsetting null (or past the end)
     // is undefined behaviour even for a hint (UBSan reported it).
     if (list.empty()) return;
@@ -47,15 +54,14 @@ class LevelGrid {
 
   // The exact minimum over the stored points of the squared Euclidean distance to q, if it lies in [lo, hi]
   // (0 ≤ lo); otherwise kOutside, returned as soon as a point closer than lo is seen or no point within hi is
-  // left possible. kOutside also when the grid is empty.
-  std::int64_t nearest_sq_within(const std::int32_t* q, std::int64_t lo, std::int64_t hi) const;
+  // left possible. kOutside also when the grid is empty. `cell` is cell_of(q).
+  std::int64_t nearest_sq_within(const std::int32_t* q, std::int64_t cell, std::int64_t lo, std::int64_t hi) const;
 
  private:
   struct Query;
   std::int64_t scan_all(const std::int32_t* q, std::int64_t lo, std::int64_t bound) const;
-  std::int64_t scan_near(const std::int32_t* q, std::int64_t lo, std::int64_t bound) const;
+  std::int64_t scan_near(const std::int32_t* q, std::int64_t cell, std::int64_t lo, std::int64_t bound) const;
   void add_to_near_lists(int d, std::int64_t index, std::int64_t partial_sq, const std::int32_t* point);
-  std::int64_t cell_of(const std::int32_t* point) const;
   void insert_near(std::vector<std::uint16_t>& list, std::int64_t index, const std::int32_t* point) const;
 
   int dims_;

@@ -31,8 +31,8 @@ namespace seareq::sampling {
 // cells d_opt wide over the first min(dims, 4) dimensions, each cell listing the chosen points within 1.1 d_opt
 // of it, nearest its centre first: a candidate's query is then one short scan of its cell's list, ending at the
 // first chosen point closer than the window. Time ≈ O(duplication · dims · n²) for the draws plus a few list
-// entries per candidate (bench/README.md: 4 dimensions, duplication 5, n = 3000 in ~1.5 s, n = 10 000 in
-// ~18 s of CPU); beyond 4 dimensions the work grows towards the brute force's O(duplication · dims · n³).
+// entries per candidate (bench/README.md: 4 dimensions, duplication 5, n = 3000 in ~1.5 s, n = 10 000 in ~20 s
+// of CPU on a loaded machine); beyond 4 dimensions the work grows towards the brute force's O(duplication · dims · n³).
 // Threads (oneTBB, in the caller's arena): a step's dimensions are drawn at the same time (each from its own jump
 // of the generator) and its candidates are scored in blocks, each block's best reduced in block order, so the
 // design and the seed out are the same on any thread count; only the wall time changes.

@@ -8,6 +8,7 @@
 
 #include "config_tables.hpp"
 #include "seareq/core/error.hpp"
+#include "seareq/io/input_file.hpp"
 
 namespace seareq::io {
 namespace {
@@ -81,11 +82,11 @@ sim::ActuatorSet load_actuator_text(std::string_view text, const std::string& so
 }
 
 sim::ActuatorSet load_actuator_file(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError("ACTUATOR", path.string(), "a readable actuator file (TOML)");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return load_actuator_text(text.str(), path.string());
+  constexpr std::uintmax_t kMaxBytes = 1 << 20;  // as a config: far more than any actuator file needs
+  std::string why;
+  const std::optional<std::string> text = read_input_file(path, kMaxBytes, why);
+  if (!text) throw InputError("ACTUATOR", path.string(), "a readable actuator file (TOML) of at most 1 MiB; " + why);
+  return load_actuator_text(*text, path.string());
 }
 
 }  // namespace seareq::io

@@ -1,9 +1,11 @@
 #include "seareq/io/check_results.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <numbers>
 
 #include "seareq/core/error.hpp"
+#include "seareq/io/input_file.hpp"
 
 namespace seareq::io {
 namespace {
@@ -53,7 +55,8 @@ nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::
       } else if (r.contains("max")) {
         const double bound = r["max"].get<double>();
         m["required_max"] = bound;
-        m["margin"] = value > 0.0 ? bound / value : INFINITY;
+        // An actuator value of 0 meets any maximum; its margin would be infinite, which JSON cannot carry.
+        if (value > 0.0) m["margin"] = bound / value;
         m["meets"] = value <= bound;
       }
       out[std::string(sim::kJointNames[j])][key] = m;
@@ -76,30 +79,80 @@ std::array<double, kUsageCount> usage_values(const sim::JointUsage& u) {
 
 }  // namespace
 
+namespace {
+
+// requirements.json is input here: every value the check uses is checked, a wrong one named (exit status 2).
+[[noreturn]] void refuse_study(const std::filesystem::path& file, const std::string& what) {
+  throw InputError("--study", file.string(), "requirements.json as `seareq run` writes it; " + what);
+}
+
+// The SEA parameters' bounds (check_margins reads them): each {"min": x} or {"max": x} with x finite and > 0.
+void check_requirement_bounds(const nlohmann::json& requirements, const std::filesystem::path& file) {
+  if (!requirements.is_object()) refuse_study(file, "'requirements' is not an object");
+  for (const char* key : {"omega_n_hz", "xi", "ks", "rho"}) {
+    if (!requirements.contains(key)) continue;
+    const nlohmann::json& r = requirements[key];
+    if (!r.is_object()) refuse_study(file, std::string("requirements.") + key + " is not an object");
+    for (const char* side : {"min", "max"}) {
+      if (!r.contains(side)) continue;
+      const nlohmann::json& v = r[side];
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || !(v.get<double>() > 0.0))
+        refuse_study(file, std::string("requirements.") + key + "." + side + " is " + v.dump() +
+                               ", not a finite number > 0");
+    }
+  }
+}
+
+}  // namespace
+
 StudyRequirements read_study_requirements(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / "requirements.json";
-  std::ifstream in(file);
-  if (!in) throw InputError("--study", dir.string(), "a results directory of `seareq run` (with requirements.json)");
+  constexpr std::uintmax_t kMaxBytes = 256u << 20;  // the largest study's requirements.json is a few MB
+  std::string why;
+  const std::optional<std::string> text = read_input_file(file, kMaxBytes, why);
+  if (!text) {
+    throw InputError("--study", dir.string(),
+                     "a results directory of `seareq run` (with requirements.json); " + file.string() + ": " + why);
+  }
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception&) {
     throw InputError("--study", file.string(), "a readable requirements.json");
   }
   StudyRequirements out;
   const nlohmann::json* last = nullptr;
-  if (j.contains("rounds") && j["rounds"].is_array()) {
-    for (const nlohmann::json& r : j["rounds"])
-      if (r.value("ran", false) && r.contains("criterion") && r["criterion"].contains("threshold_m")) last = &r;
+  if (j.is_object() && j.contains("rounds") && j["rounds"].is_array()) {
+    for (const nlohmann::json& r : j["rounds"]) {
+      if (!r.is_object() || !r.contains("ran") || r["ran"] != true) continue;
+      if (r.contains("criterion") && r["criterion"].is_object() && r["criterion"].contains("threshold_m")) last = &r;
+    }
   }
   if (last == nullptr) throw InputError("--study", dir.string(), "a study with a round that ran");
-  out.threshold_m = (*last)["criterion"]["threshold_m"].get<double>();
-  out.threshold_source = "study " + dir.string() + ", round " + (*last).value("name", std::string("?")) + " (" +
-                         (*last)["criterion"].value("kind", std::string("?")) + ")";
-  const std::string statistic = (*last)["criterion"].value("statistic", std::string("pooled"));
-  for (study::Statistic s : {study::Statistic::pooled, study::Statistic::p95, study::Statistic::max})
-    if (statistic == study::to_string(s)) out.statistic = s;
-  out.requirements = j.value("requirements", nlohmann::json::object());
+  const nlohmann::json& criterion = (*last)["criterion"];
+  const nlohmann::json& threshold = criterion["threshold_m"];
+  // A criterion's RMSE bound is at most 1 m (a leg length; criterion.value of rmse_m): anything else is no
+  // threshold a study can have written.
+  if (!threshold.is_number() || !(threshold.get<double>() > 0.0) || !(threshold.get<double>() <= 1.0))
+    refuse_study(file, "the last round's criterion.threshold_m is " + threshold.dump() + ", not a number in (0, 1] m");
+  const auto text_of = [&](const nlohmann::json& object, const char* key, const char* absent) {
+    if (!object.contains(key)) return std::string(absent);
+    if (!object[key].is_string()) refuse_study(file, std::string("'") + key + "' of the last round is not a string");
+    return object[key].get<std::string>();
+  };
+  out.threshold_m = threshold.get<double>();
+  out.threshold_source =
+      "study " + dir.string() + ", round " + text_of(*last, "name", "?") + " (" + text_of(criterion, "kind", "?") + ")";
+  const std::string statistic = text_of(criterion, "statistic", "pooled");
+  bool known = false;
+  for (study::Statistic s : {study::Statistic::pooled, study::Statistic::p95, study::Statistic::max}) {
+    if (statistic != study::to_string(s)) continue;
+    out.statistic = s;
+    known = true;
+  }
+  if (!known) refuse_study(file, "criterion.statistic '" + statistic + "' is not pooled, p95 or max");
+  out.requirements = j.contains("requirements") ? j["requirements"] : nlohmann::json::object();
+  check_requirement_bounds(out.requirements, file);
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "seareq/core/error.hpp"
+#include "seareq/io/input_file.hpp"
 
 namespace seareq::io {
 
@@ -242,6 +243,10 @@ class Importer {
     for (const urdf::Link* link : links) {
       if (!link->inertial) continue;  // a frame (a fixed marker link): no mass
       const urdf::Inertial& in = *link->inertial;
+      // A negative part would be hidden in a positive total (the segment's sum is checked below).
+      if (!(in.mass >= 0.0) || !std::isfinite(in.mass)) {
+        fail(link_element(link->name), "has a mass of " + format_number(in.mass) + " kg", "a mass >= 0 on every link");
+      }
       const Eigen::Isometry3d frame = world_pose(*link) * to_isometry(in.origin);
       Eigen::Matrix3d inertia;
       inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
@@ -289,7 +294,10 @@ UrdfLeg import_urdf_leg_text(std::string_view xml, const std::string& source,
   {
     CapturedLog log;
     model = urdf::parseURDF(std::string(xml));
-    if (!model) {
+    // urdfdom logs some errors and goes on: an <inertial> whose mass, origin or inertia is not a number ("nan",
+    // "abc") is logged and kept with zeros, which would make a link massless without a word. Any error it logs
+    // refuses the file.
+    if (!model || !log.first_error().empty()) {
       throw InputError(source + ": not a valid URDF" + (log.first_error().empty() ? "" : " (" + log.first_error() + ")") +
                        "; expected a <robot> description urdfdom can parse");
     }
@@ -299,11 +307,11 @@ UrdfLeg import_urdf_leg_text(std::string_view xml, const std::string& source,
 
 UrdfLeg import_urdf_leg(const std::filesystem::path& path, const std::vector<std::string>& joints_body_down,
                         const std::string& tip_link) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("robot.urdf", path.string(), "a readable URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return import_urdf_leg_text(text.str(), path.string(), joints_body_down, tip_link);
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;  // a whole robot's description is well under a megabyte
+  std::string why;
+  const std::optional<std::string> text = read_input_file(path, kMaxBytes, why);
+  if (!text) throw InputError("robot.urdf", path.string(), "a readable URDF file of at most 16 MiB; " + why);
+  return import_urdf_leg_text(*text, path.string(), joints_body_down, tip_link);
 }
 
 }  // namespace seareq::io

@@ -176,7 +176,7 @@ std::string margin_section(const sim::ActuatorSet& actuators, const std::optiona
                                    : m.contains("required_max") ? "≤ " + number(m.at("required_max").get<double>())
                                                                 : std::string("–");
       s += "<tr class=\"margin\" data-joint=\"" + escape(joint) + "\" data-param=\"" + escape(param) +
-           "\" data-margin=\"" + attr(margin) + "\">" + td(escape(joint)) + td(escape(param)) +
+           "\"" + (std::isfinite(margin) ? " data-margin=\"" + attr(margin) + "\"" : std::string()) + ">" + td(escape(joint)) + td(escape(param)) +
            td(number(m.value("actuator", NAN))) + td(required) + td(number(margin, 3)) +
            td(m.value("meets", false) ? "yes" : "no") + "</tr>";
     }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "seareq/core/error.hpp"
+#include "seareq/io/input_file.hpp"
 
 namespace seareq::report {
 namespace {
@@ -17,11 +18,12 @@ std::string message(const std::string& file, const std::string& what) {
 }
 
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(message(path.string(), "cannot open; expected a file written by `seareq run`"));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // A result file of the largest study allowed is well below 1 GiB; a device or a FIFO in DIR would never end.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{1} << 30;
+  std::string why;
+  std::optional<std::string> text = io::read_input_file(path, kMaxBytes, why);
+  if (!text) throw InputError(message(path.string(), "cannot read (" + why + "); expected a file written by `seareq run`"));
+  return std::move(*text);
 }
 
 std::vector<std::string> split(const std::string& line) {

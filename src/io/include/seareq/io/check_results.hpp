@@ -36,7 +36,8 @@ StudyRequirements read_study_requirements(const std::filesystem::path& dir);
 
 // The margins of each SEA's (ωn, ξ, Ks, ρ) — a physical SEA's Eq. 6–9 equivalent — to the study's requirements
 // (requirements.json's "requirements"): per joint and parameter {actuator, required_min or required_max, margin,
-// meets}; margin ≥ 1 meets it. Only the joints a leg of `links` links has (sim::has_joint: no ankle for two).
+// meets}; margin ≥ 1 meets it (no margin for a value of 0 under a maximum: it meets any). Only the joints a leg
+// of `links` links has (sim::has_joint: no ankle for two).
 nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::json& requirements, int links);
 
 // Each joint's actuator as JSON (model, parameters in file units, limits, equivalent point and warnings), for the

@@ -12,9 +12,11 @@
 #include "seareq/io/config.hpp"
 #include "seareq/io/results.hpp"
 #include "seareq/io/stage_cache.hpp"
+#include "seareq/io/transaction.hpp"
 #include "seareq/report/check_page.hpp"
 #include "seareq/study/check.hpp"
 #include "seareq/study/ranks.hpp"
+#include "signals.hpp"
 #include "together.hpp"
 
 namespace seareq::app {
@@ -58,6 +60,7 @@ void setup_check(CLI::App& root) {
     std::optional<io::StudyRequirements> study;
     study::CheckOptions options;
     std::optional<io::StageCache> cache;  // rank 0's (the others get its chunks through the executor)
+    std::optional<io::ResultsTransaction> transaction;  // rank 0's, which alone writes
     std::string cache_off;                // why there is no cache at all ("" when there is one, or --no-cache)
     set_up_together([&] {
       if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
@@ -71,7 +74,11 @@ void setup_check(CLI::App& root) {
         options.threshold_source = study->threshold_source;
         options.statistic = study->statistic;
       }
-      if (args->no_cache || !study::ranks::is_root()) return;
+      if (!study::ranks::is_root()) return;
+      // -o as a transaction (io/transaction.hpp), claimed before any work: a file, a directory of other
+      // programs' files or a run's results is refused now, and DIR ends with this check's three files or as it was.
+      transaction.emplace(args->output_dir, "-o", std::vector<std::string>{"check.json", "check.csv", "check.html"});
+      if (args->no_cache) return;
       const std::filesystem::path dir = io::StageCache::default_dir();
       const std::string key = io::stage_cache_key(config, SEAREQ_VERSION, SEAREQ_GIT_REVISION, io::running_executable());
       if (dir.empty()) cache_off = "no cache directory: none of SEAREQ_CACHE_DIR, XDG_CACHE_HOME, HOME is set";
@@ -80,16 +87,27 @@ void setup_check(CLI::App& root) {
       cache.emplace(dir, key);
       if (cache->usable()) options.store = &*cache;
     });
+    const CancelOnSignal on_signal;  // SIGINT, SIGTERM: stop at the next trial, DIR as it was, exit 130, 143
+    options.cancel = &cancel_requested();
     const auto start = std::chrono::steady_clock::now();
-    const study::CheckResult result = study::run_check(config, actuators, options);
+    study::CheckResult result;
+    try {
+      result = study::run_check(config, actuators, options);
+    } catch (const study::Cancelled&) {
+      share_received_signal();  // every rank stopped at the same trial: all exit with the signal one received
+      throw;
+    }
     if (cache && !cache->warning().empty()) std::cerr << "seareq: warning: " << cache->warning() << '\n';
     if (!cache_off.empty())
       std::cerr << "seareq: warning: the stage cache is off (" << cache_off << "): stages 1-3 are computed\n";
-    if (study::ranks::is_root()) {
-      io::write_check(result, actuators, study, args->output_dir);
+    if (transaction) {
+      const std::filesystem::path& staging = transaction->staging();
+      io::write_check(result, actuators, study, staging);
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
       if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators, result.links);
-      report::write_check_page(result, actuators, study, sources, args->output_dir);
+      report::write_check_page(result, actuators, study, sources, staging);
+      throw_if_cancelled();
+      transaction->commit();  // from here on the check is done: a signal no longer undoes it
     }
     for (int j = 0; j < 3; ++j) {
       const sim::JointActuator& a = actuators.joints[j];

@@ -2,6 +2,8 @@
 // the study needs for its refined bounds to stop depending on the sampling design.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <iostream>
 #include <sstream>
 
@@ -11,8 +13,10 @@
 #include "seareq/core/error.hpp"
 #include "seareq/io/config.hpp"
 #include "seareq/io/results.hpp"
+#include "seareq/io/transaction.hpp"
 #include "seareq/study/converge.hpp"
 #include "seareq/study/ranks.hpp"
+#include "signals.hpp"
 #include "together.hpp"
 
 namespace seareq::app {
@@ -42,6 +46,19 @@ std::string csv_text(const study::ConvergenceResult& r) {
 
 nlohmann::json or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
 
+// A statistic that exists (a bound found in enough designs) as a number; one that does not is left out.
+void put_if_defined(nlohmann::json& j, const char* key, double v) {
+  if (std::isfinite(v)) j[key] = v;
+}
+
+// For the table: "–" where a statistic does not exist (no design, or one, found the bound).
+std::string cell(const char* format, double v) {
+  if (!std::isfinite(v)) return "–";
+  char text[32];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
 nlohmann::json json_of(const study::ConvergenceResult& r) {
   nlohmann::json rows = nlohmann::json::array();
   for (const study::ConvergenceRow& row : r.rows) {
@@ -49,12 +66,14 @@ nlohmann::json json_of(const study::ConvergenceResult& r) {
     for (const study::BoundSpread& b : row.bounds) {
       nlohmann::json values = nlohmann::json::array();
       for (double v : b.values) values.push_back(or_null(v));
-      bounds[std::string(study::key_of(b.param))] = {{"found", b.found},
-                                                    {"mean", or_null(b.mean)},
-                                                    {"sd", or_null(b.sd)},
-                                                    {"spread95_rel", or_null(b.spread95_rel)},
-                                                    {"mean_ci95_half_width", or_null(b.mean_ci_half_width)},
-                                                    {"per_design", values}};
+      // per_design is null where that design found no refined bound; the statistics are absent where they do not
+      // exist (mean and bootstrap width without a design that found it, sd and spread with fewer than two).
+      nlohmann::json bound = {{"found", b.found}, {"per_design", values}};
+      put_if_defined(bound, "mean", b.mean);
+      put_if_defined(bound, "sd", b.sd);
+      put_if_defined(bound, "spread95_rel", b.spread95_rel);
+      put_if_defined(bound, "mean_ci95_half_width", b.mean_ci_half_width);
+      bounds[std::string(study::key_of(b.param))] = bound;
     }
     rows.push_back({{"n", row.n}, {"feasible_fraction", row.feasible_fraction}, {"settled", row.settled},
                     {"bounds", bounds}});
@@ -71,9 +90,10 @@ void print_table(const study::ConvergenceResult& r) {
                   row.settled ? "  settled" : "");
     out() << line;
     for (const study::BoundSpread& b : row.bounds) {
-      std::snprintf(line, sizeof line, "    %-11s mean %-10.5g spread %6.2f %%  bootstrap ±%-9.3g found %d/%d\n",
-                    std::string(study::key_of(b.param)).c_str(), b.mean, 100.0 * b.spread95_rel,
-                    b.mean_ci_half_width, b.found, r.replicates);
+      std::snprintf(line, sizeof line, "    %-11s mean %-10s spread %6s %%  bootstrap ±%-9s found %d/%d\n",
+                    std::string(study::key_of(b.param)).c_str(), cell("%.5g", b.mean).c_str(),
+                    cell("%.2f", 100.0 * b.spread95_rel).c_str(), cell("%.3g", b.mean_ci_half_width).c_str(), b.found,
+                    r.replicates);
       out() << line;
     }
   }
@@ -96,26 +116,44 @@ void setup_converge(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance, "relative 95 % spread below which a bound has converged")
       ->capture_default_str();
-  cmd->add_option("-o,--output", args->output_dir, "directory for converge.csv and converge.json (default: output.dir)");
+  cmd->add_option("-o,--output", args->output_dir,
+                  "directory for converge.csv and converge.json (default: output.dir with -converge appended: a "
+                  "run's results directory is the run's); created, or replaced whole if an earlier converge wrote it");
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str();
   cmd->callback([args] {
     study::StudyConfig config;
+    std::optional<io::ResultsTransaction> transaction;  // rank 0's, which alone writes
+    std::string dir;
     set_up_together([&] {  // under mpirun: every rank checks the input; rank 0 alone prints and writes
       if (args->threads < 0) throw InputError("--threads", std::to_string(args->threads), "0 (all cores) or more");
       config = args->config_file.empty() ? study::paper_study() : io::load_config_file(args->config_file);
+      study::validate_convergence(config, args->counts, args->replicates, args->tolerance);
+      std::filesystem::path run_dir = std::filesystem::path(config.output_dir).lexically_normal();
+      if (run_dir.filename().empty()) run_dir = run_dir.parent_path();  // "out/" is "out"
+      dir = args->output_dir.empty() ? run_dir.string() + "-converge" : args->output_dir;
+      // The directory is claimed before any work (io/transaction.hpp): it ends with this test's two files or as it was.
+      if (study::ranks::is_root())
+        transaction.emplace(dir, "-o", std::vector<std::string>{"converge.csv", "converge.json"});
     });
+    const CancelOnSignal on_signal;  // SIGINT, SIGTERM: stop at the next trial, DIR as it was, exit 130, 143
     study::RunOptions options;
     options.threads = args->threads;
-    const study::ConvergenceResult r =
-        study::run_convergence(config, args->counts, args->replicates, args->tolerance, options);
-    const std::filesystem::path dir = args->output_dir.empty() ? config.output_dir : args->output_dir;
-    if (study::ranks::is_root()) {
-      std::filesystem::create_directories(dir);
-      io::write_file_atomically(dir / "converge.csv", csv_text(r));
-      io::write_file_atomically(dir / "converge.json", json_of(r).dump(2) + "\n");
+    options.cancel = &cancel_requested();
+    study::ConvergenceResult r;
+    try {
+      r = study::run_convergence(config, args->counts, args->replicates, args->tolerance, options);
+    } catch (const study::Cancelled&) {
+      share_received_signal();  // every rank stopped at the same chunk: all exit with the signal one received
+      throw;
+    }
+    if (transaction) {
+      io::write_file_atomically(transaction->staging() / "converge.csv", csv_text(r));
+      io::write_file_atomically(transaction->staging() / "converge.json", json_of(r).dump(2) + "\n");
+      throw_if_cancelled();
+      transaction->commit();
     }
     print_table(r);
-    out() << "results: " << dir.string() << '\n';
+    out() << "results: " << dir << '\n';
   });
 }
 

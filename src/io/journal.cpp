@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstring>
 #include <system_error>
 #include <thread>
@@ -58,6 +60,17 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// FNV-1a over a chunk's bytes: its check word (journal.hpp), stored after its doubles.
+std::uint64_t check_word(const double* data, std::size_t count) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < count * sizeof(double); ++k) {
+    h ^= bytes[k];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
 void remove_files(const fs::path& path) {
   std::error_code ec;
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(path.string() + suffix, ec);
@@ -85,6 +98,17 @@ Journal::Journal(const fs::path& path, const std::string& key, bool resume) : pa
     replaced_earlier_ = fs::exists(path, ec);
     remove_files(path);
   }
+  try {
+    open_own(key, resume);
+  } catch (const JournalDamaged& e) {
+    if (!resume) throw;
+    throw InputError("--resume", quoted(path),
+                     std::string("a journal SQLite can read; it is damaged (") + e.what() +
+                         "): run without --resume to start over");
+  }
+}
+
+void Journal::open_own(const std::string& key, bool resume) {
   open(2000);
   try {
     exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
@@ -94,7 +118,7 @@ Journal::Journal(const fs::path& path, const std::string& key, bool resume) : pa
     const bool has_key = read.step();
     const std::string stored = has_key ? reinterpret_cast<const char*>(sqlite3_column_text(read.get(), 0)) : "";
     if (resume && stored != key)
-      throw InputError("--resume", quoted(path),
+      throw InputError("--resume", quoted(path_),
                        "a journal of the same study; it was written for " + (has_key ? stored : "(no run)") +
                            ", this run is " + key + " (run without --resume to start over)");
     if (!has_key) {
@@ -193,10 +217,16 @@ std::optional<std::vector<double>> Journal::find(const std::string& stage, long 
   s.integer(2, begin);
   s.integer(3, end);
   if (!s.step()) return std::nullopt;
+  // A chunk whose length or check word is wrong (the file edited, or damaged inside a page SQLite still reads) is
+  // taken as absent: the chunk runs again, and put() replaces it. Unpacking it would read garbage.
   const auto bytes = static_cast<std::size_t>(sqlite3_column_bytes(s.get(), 0));
-  if (bytes % sizeof(double) != 0) throw EnvironmentError("journal " + path_.string() + ": a chunk is not whole");
+  if (bytes < sizeof(double) || bytes % sizeof(double) != 0) return std::nullopt;
   std::vector<double> data(bytes / sizeof(double));
-  if (bytes > 0) std::memcpy(data.data(), sqlite3_column_blob(s.get(), 0), bytes);
+  std::memcpy(data.data(), sqlite3_column_blob(s.get(), 0), bytes);
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, &data.back(), sizeof stored);
+  data.pop_back();
+  if (stored != check_word(data.data(), data.size())) return std::nullopt;
   return data;
 }
 
@@ -205,7 +235,11 @@ void Journal::put(const std::string& stage, long begin, long end, const std::vec
   s.text(1, stage);
   s.integer(2, begin);
   s.integer(3, end);
-  s.blob(4, data);
+  std::vector<double> stored(data.size() + 1);
+  std::copy(data.begin(), data.end(), stored.begin());
+  const std::uint64_t word = check_word(data.data(), data.size());
+  std::memcpy(&stored.back(), &word, sizeof word);
+  s.blob(4, stored);
   try {
     s.step();  // one statement: its own transaction, committed when it returns
   } catch (const EnvironmentError&) {  // as any write that fails (disk full, read-only, I/O error)

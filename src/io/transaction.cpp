@@ -52,7 +52,16 @@ fs::path beside(const fs::path& dir, const std::string& suffix) {
 bool writable(const fs::path& p) { return access(p.c_str(), W_OK | X_OK) == 0; }
 
 // The checks that must pass before any work; creates the parent when it is missing.
-fs::path prepare(const fs::path& requested, const std::string& key) {
+// Whether every entry of dir is one of `names` (and there is at least one name to compare with).
+bool holds_only(const fs::path& dir, const std::vector<std::string>& names) {
+  if (names.empty()) return false;
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec))
+    if (std::find(names.begin(), names.end(), e.path().filename().string()) == names.end()) return false;
+  return !ec;
+}
+
+fs::path prepare(const fs::path& requested, const std::string& key, const std::vector<std::string>& own_files) {
   const fs::path dir = normalised(requested, key);
   const std::string shown = quoted(requested.string());
   std::error_code ec;
@@ -61,7 +70,14 @@ fs::path prepare(const fs::path& requested, const std::string& key) {
     if (!fs::is_directory(status))
       throw InputError(key, shown, "a directory (or a path to create); it exists and is not a directory");
     const bool marked = fs::exists(dir / kResultsMarker, ec);
-    if (!marked && !fs::is_empty(dir, ec))
+    if (marked && !own_files.empty()) {
+      for (const std::string& name : marked_files(dir))
+        if (std::find(own_files.begin(), own_files.end(), name) == own_files.end())
+          throw InputError(key, shown,
+                           "a directory for " + own_files.front() + " and its companions; it holds another seareq "
+                           "command's results (" + name + "), which this command would replace: choose another");
+    }
+    if (!marked && !fs::is_empty(dir, ec) && !holds_only(dir, own_files))
       throw InputError(key, shown,
                        "an empty directory or one written by `seareq run` (it holds files but no " +
                            std::string(kResultsMarker) + " marker: seareq does not touch other programs' files)");
@@ -146,8 +162,9 @@ std::vector<std::string> marked_files(const fs::path& dir) {
   return names;
 }
 
-ResultsTransaction::ResultsTransaction(const fs::path& dir, const std::string& key)
-    : dir_(prepare(dir, key)), lock_(dir_, key) {
+ResultsTransaction::ResultsTransaction(const fs::path& dir, const std::string& key,
+                                       const std::vector<std::string>& own_files)
+    : dir_(prepare(dir, key, own_files)), own_files_(own_files), lock_(dir_, key) {
   remove_stale(dir_);
   staging_ = beside(dir_, ".seareq-staging-" + unique_suffix());
   std::error_code ec;
@@ -171,7 +188,8 @@ void ResultsTransaction::commit() {
   const bool replacing = fs::exists(dir_, ec);
   if (replacing) {
     const std::vector<std::string> old = marked_files(dir_);
-    const std::set<std::string> ours(old.begin(), old.end());
+    std::set<std::string> ours(old.begin(), old.end());
+    if (!fs::exists(dir_ / kResultsMarker, ec)) ours.insert(own_files_.begin(), own_files_.end());  // see prepare
     for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
       const std::string name = e.path().filename().string();
       if (name == kResultsMarker || ours.contains(name)) continue;

@@ -4,17 +4,35 @@
 #include <cmath>
 
 #include "seareq/core/error.hpp"
+#include "seareq/sampling/ihs.hpp"
 
 namespace seareq::study {
 
-ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, int replicates,
-                                  double tolerance, const RunOptions& options) {
+void validate_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, int replicates,
+                          double tolerance) {
   if (config.rounds.empty()) throw InputError("rounds", "(none)", "at least one round for the convergence test");
   if (sample_counts.empty()) throw InputError("--n", "(empty)", "a list of sample counts, e.g. 25,50,100");
-  if (!(tolerance > 0.0)) throw InputError("--tolerance", format_number(tolerance), "a relative spread > 0");
-  if (replicates < 2) throw InputError("--replicates", std::to_string(replicates), "at least 2 designs per N");
+  if (sample_counts.size() > static_cast<std::size_t>(kMaxConvergenceCounts))
+    throw InputError("--n", std::to_string(sample_counts.size()) + " counts",
+                     "at most " + std::to_string(kMaxConvergenceCounts) + " sample counts");
+  if (!(tolerance > 0.0) || !(tolerance <= 1.0))
+    throw InputError("--tolerance", format_number(tolerance), "a relative spread in (0, 1]");
+  if (replicates < 2 || replicates > kMaxConvergenceReplicates)
+    throw InputError("--replicates", std::to_string(replicates),
+                     "2 to " + std::to_string(kMaxConvergenceReplicates) + " designs per N");
+  // Each N is a study's sampling.n: its range, and IHS's own limit, checked for all before the first runs.
+  const int most = config.sampling.method == sampling::SamplingMethod::ihs
+                       ? std::min(kMaxConvergenceN, sampling::ihs_max_n(config.box.dims()))
+                       : kMaxConvergenceN;
   for (int n : sample_counts)
-    if (n < 2) throw InputError("--n", std::to_string(n), "sample counts of at least 2");
+    if (n < 2 || n > most)
+      throw InputError("--n", std::to_string(n), "sample counts in [2, " + std::to_string(most) + "] (sampling.n" +
+                                                     (most < kMaxConvergenceN ? ", and IHS's limit in these dimensions)" : ")"));
+}
+
+ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, int replicates,
+                                  double tolerance, const RunOptions& options) {
+  validate_convergence(config, sample_counts, replicates, tolerance);
 
   ConvergenceResult result;
   result.tolerance = tolerance;

@@ -9,7 +9,10 @@
 //
 // Why SQLite: its commit is atomic and survives a killed process without any code of ours (a hand-written
 // append-only file would need its own checksums, torn-write handling and recovery); one file, readable with
-// the sqlite3 shell (tables meta(key, value) and chunks(stage, begin, end, data), data the chunk's doubles).
+// the sqlite3 shell (tables meta(key, value) and chunks(stage, begin, end, data), data the chunk's doubles and
+// then one check word, the FNV-1a 64 of their bytes: a chunk whose word is wrong, edited or damaged inside a page
+// SQLite still reads, is taken as absent and runs again). A --resume of a journal SQLite finds damaged is
+// refused (InputError) as one of another config is.
 
 #include <filesystem>
 #include <memory>
@@ -68,6 +71,7 @@ class Journal final : public study::ChunkStore {
 
  private:
   void open(int busy_timeout_ms);
+  void open_own(const std::string& key, bool resume);  // the run's open (Journal(…, resume)) but for its refusal
   void open_shared_once(const std::string& key);  // the shared open's one attempt (Journal(…, Shared))
   void exec(const char* sql);
   std::filesystem::path path_;

@@ -56,7 +56,12 @@ class ResultsTransaction {
  public:
   // Checks dir (see above; `key` names the setting in messages, e.g. "-o" or "output.dir"), creates its parent,
   // takes the lock, removes stale staging directories of earlier runs and creates this run's.
-  ResultsTransaction(const std::filesystem::path& dir, const std::string& key);
+  // `own_files`, for a command that writes a fixed set of files (check, converge): a DIR whose marker lists a
+  // file not among them holds another command's results (a run's), which this one would replace whole, and is
+  // refused (InputError); a DIR without a marker that holds only these names is this command's output from
+  // before it wrote a marker, and is taken as seareq's.
+  ResultsTransaction(const std::filesystem::path& dir, const std::string& key,
+                     const std::vector<std::string>& own_files = {});
   // Without commit(): removes the staging directory; dir stays as it was.
   ~ResultsTransaction();
   ResultsTransaction(const ResultsTransaction&) = delete;
@@ -73,6 +78,7 @@ class ResultsTransaction {
  private:
   std::filesystem::path dir_;
   std::filesystem::path staging_;
+  std::vector<std::string> own_files_;
   DirLock lock_;
   bool committed_ = false;
 };

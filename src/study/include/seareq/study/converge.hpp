@@ -38,7 +38,18 @@ struct ConvergenceResult {
   int replicates = 5;
 };
 
-// Throws InputError for an empty or bad list of N, replicates < 2 or a tolerance ≤ 0.
+// Bounds that keep the test's work bounded: sampling.n's own range per N, and at most 20 N of 100 designs each.
+inline constexpr int kMaxConvergenceN = 1000000;
+inline constexpr int kMaxConvergenceCounts = 20;
+inline constexpr int kMaxConvergenceReplicates = 100;
+
+// Throws InputError (naming --n, --replicates or --tolerance) for an empty or bad list of N (each in sampling.n's
+// range, and IHS's limit for the config's box), more than kMaxConvergenceCounts of them, replicates outside
+// [2, kMaxConvergenceReplicates], or a tolerance outside (0, 1]; and for a config without rounds.
+void validate_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, int replicates,
+                          double tolerance);
+
+// Validates as validate_convergence, then runs the test.
 ConvergenceResult run_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, int replicates,
                                   double tolerance, const RunOptions& options = {});
 

@@ -1,11 +1,12 @@
 #include "seareq/io/check_results.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "seareq/core/error.hpp"
 #include "seareq/io/input_file.hpp"
+#include "seareq/io/results.hpp"
 
 namespace seareq::io {
 namespace {
@@ -225,10 +226,11 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
     e["peak_motor_torque_gait"] = env.peak_motor_torque_gait[k];
     j["envelope"][std::string(sim::kJointNames[k])] = e;
   }
-  std::ofstream json(dir / "check.json");
-  json << j.dump(2) << '\n';
+  // Through write_file_atomically: a write that fails (a full disk) is an EnvironmentError naming the file, never
+  // a file cut short (a buffered ofstream's failure at close went unseen).
+  write_file_atomically(dir / "check.json", j.dump(2) + "\n");
 
-  std::ofstream csv(dir / "check.csv");
+  std::ostringstream csv;
   csv << "id,status,rmse_m,pass,reason,stance_time_s";
   for (int k = 0; k < 3; ++k)
     for (const char* c : kUsageColumns) csv << ',' << sim::kJointNames[k] << '_' << c;
@@ -241,7 +243,7 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
       for (double v : usage_values(g.usage[k])) csv << ',' << (sim::has_joint(links, k) ? format_number(v) : "");
     csv << '\n';
   }
-  if (!json || !csv) throw InputError("-o", dir.string(), "a writable directory");
+  write_file_atomically(dir / "check.csv", csv.str());
 }
 
 }  // namespace seareq::io

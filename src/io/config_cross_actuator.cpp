@@ -1,6 +1,8 @@
 // The checks across the keys of the actuator tables (config_keys_actuator.cpp): [actuator.all] or per-joint
 // tables, which model takes which key, what each model needs, and the actuators' own validation (a line
 // without a peak, a limited loop without a filter, sensors without a rate).
+#include <limits>
+
 #include "config_detail.hpp"
 #include "config_keys.hpp"
 #include "seareq/core/error.hpp"
@@ -42,7 +44,8 @@ std::string keys_taken(const StudyConfig& c, const std::string& table) {
 }
 
 // One table's keys against its model; returns whether it is fine.
-bool check_table(const StudyConfig& c, const KeyReport& r, const std::string& table, ActuatorModel model) {
+bool check_table(const StudyConfig& c, const KeyReport& r, const std::string& table, const study::ActuatorTable& values) {
+  const ActuatorModel model = values.model;
   bool fine = true;
   const auto error = [&](const std::string& leaf, const std::string& what, const std::string& expected) {
     r.error(table + "." + leaf, what, expected);
@@ -66,6 +69,14 @@ bool check_table(const StudyConfig& c, const KeyReport& r, const std::string& ta
     for (const char* leaf : {"rotor_inertia_kg_m2", "gear_ratio", "rotor_damping_nms_per_rad", "ks_nm_per_rad", "kp",
                              "kd", "ka"})
       require(leaf);
+    // Each within its range, the joint-side inertia Jm = N² Jr can still underflow (1e-300 · 1e-300²): named here,
+    // at the file's keys, rather than as the model's own 'jm_kg_m2' at no location.
+    const double jm = values.gear_ratio * values.gear_ratio * values.rotor_inertia_kg_m2;
+    if (fine && given("rotor_inertia_kg_m2") && given("gear_ratio") && !(jm >= std::numeric_limits<double>::min()))
+      error("rotor_inertia_kg_m2",
+            format_number(values.rotor_inertia_kg_m2) + " with gear_ratio = " + format_number(values.gear_ratio) +
+                " gives Jm = N² Jr = " + format_number(jm) + " kg·m²",
+            "N² Jr a normal number > 0 (at least " + format_number(std::numeric_limits<double>::min()) + " kg·m²)");
   } else if (model == ActuatorModel::parametric) {
     if (given("omega_n_hz") && given("bandwidth_hz"))
       error("omega_n_hz", "given with bandwidth_hz", "exactly one of omega_n_hz and bandwidth_hz");
@@ -106,7 +117,7 @@ void check_actuators(const StudyConfig& c, const KeyReport& r) {
       fine = fine && !(given[t] && r.failed(model_key));
       continue;
     }
-    fine = check_table(c, r, kTables[t], c.actuators.joints[t == kAllTable ? 1 : t].model) && fine;
+    fine = check_table(c, r, kTables[t], c.actuators.joints[t == kAllTable ? 1 : t]) && fine;
   }
   for (const char* key : {"controller.rate_hz", "controller.delay_samples", "controller.encoder_counts_per_rev",
                           "controller.angle_noise_rad", "controller.velocity_filter_hz"})

@@ -5,6 +5,8 @@
 #include <set>
 
 #include "seareq/core/error.hpp"
+#include "seareq/study/actuators.hpp"
+#include "seareq/study/pipeline.hpp"
 
 namespace seareq::study {
 
@@ -117,6 +119,44 @@ StudyConfig paper_study() {
   return c;
 }
 
+namespace {
+
+// A round sweeping actuator or controller keys sets them at every grid point; each value within its key's range,
+// their combination can still make actuators that do not validate (gear_ratio 1e-300 with rotor_inertia_kg_m2
+// 1e-300: Jm = N² Jr underflows to 0). Found here, at load, naming the round's axis, rather than when the study
+// reaches the point (naming a key of the model at no location). Rounds whose axes or fixed values come from an
+// earlier round are resolved only when they run: their points are checked then.
+void check_actuators_on_grid(const StudyConfig& config, const RoundSpec& round, const std::string& key) {
+  if (round.x.param.is_sea() && round.y.param.is_sea()) return;
+  if (is_design_round(config, round)) return;
+  for (const Axis* a : {&round.x, &round.y})
+    if (!a->min.from_round.empty() || !a->max.from_round.empty()) return;
+  for (const FixedValue& f : round.fixed)
+    if (!f.value.from_round.empty()) return;
+  PointValues v = point_values(config, {});
+  for (const FixedValue& f : round.fixed) v[static_cast<std::size_t>(f.param)] = f.value.value;
+  const std::vector<double> xs = axis_values(round.x), ys = axis_values(round.y);
+  for (double x : xs) {
+    for (double y : ys) {
+      v[static_cast<std::size_t>(round.x.param.index)] = x;
+      v[static_cast<std::size_t>(round.y.param.index)] = y;
+      try {
+        actuators_at_point(config, v);
+      } catch (const InputError& e) {
+        std::string why = e.what();  // "<key>: <value> is not allowed; expected <allowed>", inside this message
+        if (const auto at = why.find("; expected "); at != std::string::npos) why.replace(at, 11, ", which must be ");
+        const Axis& swept = round.x.param.is_sea() ? round.y : round.x;
+        throw InputError(key + "." + (&swept == &round.x ? "x" : "y"),
+                         key_of(config, round.x.param) + " = " + format_number(x) + ", " +
+                             key_of(config, round.y.param) + " = " + format_number(y),
+                         "a grid whose every point gives actuators that validate; there, " + why);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void validate_rounds(const StudyConfig& config) {
   const FrontierOptions& options = config.frontier;
   if (!(options.rel_tol >= 1e-12 && options.rel_tol < 0.1))
@@ -186,6 +226,7 @@ void validate_rounds(const StudyConfig& config) {
         throw InputError(key + ".criterion.reference." + std::string(key_of(p)), format_number(*v),
                          "a valid SEA parameter value");
     }
+    check_actuators_on_grid(config, round, key);
     earlier.insert(round.name);
   }
 }

@@ -15,8 +15,8 @@ void validate_convergence(const StudyConfig& config, const std::vector<int>& sam
   if (sample_counts.size() > static_cast<std::size_t>(kMaxConvergenceCounts))
     throw InputError("--n", std::to_string(sample_counts.size()) + " counts",
                      "at most " + std::to_string(kMaxConvergenceCounts) + " sample counts");
-  if (!(tolerance > 0.0) || !(tolerance <= 1.0))
-    throw InputError("--tolerance", format_number(tolerance), "a relative spread in (0, 1]");
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance))  // JSON has no infinity for converge.json's tolerance
+    throw InputError("--tolerance", format_number(tolerance), "a finite relative spread > 0");
   if (replicates < 2 || replicates > kMaxConvergenceReplicates)
     throw InputError("--replicates", std::to_string(replicates),
                      "2 to " + std::to_string(kMaxConvergenceReplicates) + " designs per N");

@@ -2,6 +2,7 @@
 // Runs the built seareq binary (SEAREQ_BINARY) for the command-line tests: exit status, stdout and stderr,
 // each captured separately, so a test can check that an error leaves stdout empty.
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/files.hpp"
@@ -45,6 +47,25 @@ inline RunResult run_seareq(const std::string& args) {
   result.err = err_text.str();
   std::remove(err_path.c_str());
   return result;
+}
+
+// Starts `seareq args...` as a child process (stdout and stderr to /dev/null), with `environment` (NAME, value)
+// pairs added; returns its pid, for a test that signals it and waits for it.
+inline pid_t spawn_seareq(const std::vector<std::string>& args,
+                          const std::vector<std::pair<std::string, std::string>>& environment = {}) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    for (const auto& [name, value] : environment) setenv(name.c_str(), value.c_str(), 1);
+    std::vector<char*> argv{const_cast<char*>(SEAREQ_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execv(SEAREQ_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
 }
 
 }  // namespace seareq::test

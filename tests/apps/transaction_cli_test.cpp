@@ -179,22 +179,6 @@ TEST_F(RunTransaction, AStudyThatFindsNothingIsACompleteResultWithItsStatus) {
   EXPECT_EQ(run_seareq("report '" + out_.string() + "'").status, 0);
 }
 
-// Starts `seareq args...` as a child process; returns its pid.
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(SEAREQ_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    execv(SEAREQ_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 TEST_F(RunTransaction, SignalsStopTheRunPromptlyAndLeaveTheDirectoryAsItWas) {
   ASSERT_EQ(run(config("a.toml", 3, false)).status, 0);
   const auto before = snapshot(out_);
@@ -205,7 +189,7 @@ TEST_F(RunTransaction, SignalsStopTheRunPromptlyAndLeaveTheDirectoryAsItWas) {
   const fs::path file = write("big.toml", big);
   for (int signal : {SIGTERM, SIGINT}) {
     SCOPED_TRACE(signal);
-    const pid_t pid = spawn({"run", file.string(), "-o", out_.string(), "--quiet"});
+    const pid_t pid = seareq::test::spawn_seareq({"run", file.string(), "-o", out_.string(), "--quiet"});
     ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
     kill(pid, signal);

@@ -120,6 +120,26 @@ TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
   EXPECT_NE(several.find('\n'), std::string::npos) << several;
 }
 
+// Each within its range, gear_ratio 1e-300 and rotor_inertia_kg_m2 1e-300 give Jm = N² Jr = 0: refused at the
+// file's key with its place (it was "act.toml:1:1: key 'all.jm_kg_m2'", a key the file cannot have). /dev/zero,
+// a FIFO and a directory are refused before they are read (reading /dev/zero never ended).
+TEST(ActuatorFile, AnUnderflowingRotorInertiaAndADeviceAreRefusedAtTheFilesKey) {
+  const std::string jm = error_of("[all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-300\ngear_ratio = 1e-300\n"
+                                  "rotor_damping_nms_per_rad = 0\nks_nm_per_rad = 100\nkp = 48\nkd = 0.28\nka = 1\n");
+  EXPECT_EQ(jm.rfind("act.toml:3:23: key 'all.rotor_inertia_kg_m2': 1e-300 with gear_ratio = 1e-300 gives Jm = N² Jr = 0", 0),
+            0u) << jm;
+  EXPECT_EQ(jm.find("jm_kg_m2"), std::string::npos) << jm;
+  for (const char* path : {"/dev/zero", "/tmp"}) {
+    SCOPED_TRACE(path);
+    try {
+      load_actuator_file(path);
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(std::string("ACTUATOR: ") + path + " is not allowed", 0), 0u) << e.what();
+    }
+  }
+}
+
 TEST(ActuatorFile, TheExamplesLoad) {
   const std::filesystem::path dir = std::filesystem::path(SEAREQ_TEST_DATA_DIR) / ".." / ".." / "examples" / "actuators";
   int count = 0;

@@ -100,6 +100,28 @@ TEST(ConfigActuators, ErrorsNameTheKeyAndWhatIsAllowed) {
             std::string::npos);
 }
 
+// A round over actuator keys whose grid holds a point where the actuators do not validate (Jm = N² Jr = 0 at
+// the least corner) was accepted by `seareq config` and refused by `run` when it got there, naming the model's
+// 'actuator.all.jm_kg_m2' at no location. It is refused at load, naming the round's axis and the point.
+TEST(ConfigActuators, ARoundWhosePointGivesActuatorsThatDoNotValidateIsRefusedAtLoad) {
+  const std::string physical =
+      "[actuator.all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100.0\n"
+      "rotor_damping_nms_per_rad = 5e-5\nks_nm_per_rad = 100.0\nkp = 48.36\nkd = 0.2858\nka = 1.0\n";
+  const auto round = [](const std::string& gear_min) {
+    return "[[rounds]]\nname = \"g\"\nx = { param = \"actuator.all.gear_ratio\", min = " + gear_min +
+           ", max = 100.0, points = 2 }\ny = { param = \"actuator.all.rotor_inertia_kg_m2\", min = 1e-300, max = 1e-5, "
+           "points = 2 }\nfixed = { omega_n_hz = 30.0, xi = 0.5, ks = 100.0, rho = 5.0 }\n"
+           "criterion = { kind = \"rmse_m\", value = 0.0008 }\n";
+  };
+  EXPECT_EQ(error_of(physical + round("1.0")), "");
+  const std::string bad = error_of(physical + round("1e-300"));
+  EXPECT_NE(bad.find("key 'rounds[0].x': actuator.all.gear_ratio = 1e-300, actuator.all.rotor_inertia_kg_m2 = 1e-300 "
+                     "is not allowed"),
+            std::string::npos) << bad;
+  EXPECT_EQ(bad.rfind("s.toml:", 0), 0u) << bad;
+  EXPECT_EQ(bad.find('\n'), std::string::npos) << bad;
+}
+
 TEST(ConfigActuators, KeyPathSetChecksTheTables) {
   study::StudyConfig c = study::paper_study();
   set(c, "actuator.all.peak_torque_nm", 40.0);

@@ -3,6 +3,7 @@
 #include "seareq/io/journal.hpp"
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -88,6 +89,60 @@ TEST_F(JournalTest, AResumeOfAnotherConfigOrWithoutAJournalIsRefused) {
     EXPECT_NE(text.find("without --resume"), std::string::npos) << text;
   }
   EXPECT_EQ(Journal(path, "config 0123, seareq 0.1.0 (abc)", true).chunks(), 1) << "the refusal changed nothing";
+}
+
+// Sets the data of every chunk of the file to `bytes` (another connection, as a user editing the file would).
+void overwrite_chunks(const fs::path& path, const std::string& bytes) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "UPDATE chunks SET data = ?1", -1, &stmt, nullptr), SQLITE_OK);
+  sqlite3_bind_blob(stmt, 1, bytes.data(), static_cast<int>(bytes.size()), SQLITE_TRANSIENT);
+  EXPECT_EQ(sqlite3_step(stmt), SQLITE_DONE);
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+}
+
+// A chunk edited in the file (or damaged inside a page SQLite still reads) would unpack as garbage: its check
+// word no longer matches, so it is absent and runs again; put() then replaces it. The stage cache is a Journal
+// too, so the same holds for it.
+TEST_F(JournalTest, AnEditedChunkIsAbsentAndIsReplaced) {
+  const fs::path path = dir_ / "out.journal.sqlite";
+  const std::vector<double> data{1.0, 2.0, 3.0};
+  Journal(path, "key A", false).put("round I", 0, 3, data);
+  for (const std::string& edit : {std::string(24, '\0'), std::string(32, '\x7f'), std::string(5, 'x'), std::string()}) {
+    SCOPED_TRACE(edit.size());
+    overwrite_chunks(path, edit);
+    Journal j(path, "key A", true);
+    EXPECT_EQ(j.chunks(), 1);
+    EXPECT_FALSE(j.find("round I", 0, 3));
+    j.put("round I", 0, 3, data);
+    const auto back = j.find("round I", 0, 3);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(*back, data);
+  }
+}
+
+// A journal SQLite cannot read (truncated to half: "database disk image is malformed") is refused by --resume
+// as bad input naming it, as one of another config is; a run without --resume replaces it.
+TEST_F(JournalTest, AResumeOfADamagedJournalIsRefused) {
+  const fs::path path = dir_ / "out.journal.sqlite";
+  {
+    Journal j(path, "key A", false);
+    for (long i = 0; i < 20; ++i) j.put("round I", i * 1000, (i + 1) * 1000, chunk_data(i));
+  }  // closing checkpoints the WAL into the file
+  ASSERT_FALSE(fs::exists(path.string() + "-wal"));
+  fs::resize_file(path, fs::file_size(path) / 2);
+  try {
+    Journal(path, "key A", true);
+    FAIL() << "a damaged journal was resumed";
+  } catch (const InputError& e) {
+    const std::string text = e.what();
+    EXPECT_EQ(text.rfind("--resume: '" + path.string() + "'", 0), 0u) << text;
+    EXPECT_NE(text.find("damaged"), std::string::npos) << text;
+    EXPECT_NE(text.find("without --resume"), std::string::npos) << text;
+  }
+  EXPECT_EQ(Journal(path, "key A", false).chunks(), 0);
 }
 
 // A child writes chunks as fast as it can and is killed with SIGKILL at a random moment, five times, each

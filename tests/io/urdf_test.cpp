@@ -204,5 +204,42 @@ TEST(UrdfTest, ErrorsNameTheUrdfElement) {
   EXPECT_THROW(make_urdf_chain<3>(import_text(leg_urdf()), 3.0, 9.81), InputError);
 }
 
+// A link fixed to the shank, lumped into its segment, with the given mass value and inertia element.
+std::string pad_on_shank(const std::string& mass, const std::string& ixx = "0.001") {
+  return "<joint name=\"pad_mount\" type=\"fixed\"><parent link=\"shank\"/><child link=\"pad\"/>"
+         "<origin xyz=\"0 0 -0.2\"/></joint><link name=\"pad\"><inertial><origin xyz=\"0 0 0\"/><mass value=\"" +
+         mass + "\"/><inertia ixx=\"" + ixx + "\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\" iyz=\"0\" izz=\"0.001\"/>"
+         "</inertial></link>";
+}
+
+// urdfdom logs an <inertial> it cannot read and keeps it with zeros: the pad would be massless without a word,
+// the segment's total still positive. A negative part inside a positive total is no mass either.
+TEST(UrdfTest, AnUnreadableOrNegativeInertialIsRefusedNotTakenAsMassless) {
+  EXPECT_NO_THROW(import_text(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("0.1"))));
+  for (const char* bad_mass : {"nan", "abc", "1e400"}) {
+    SCOPED_TRACE(bad_mass);
+    EXPECT_NE(error_of(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank(bad_mass))).find("t.urdf: not a valid URDF"),
+              std::string::npos);
+  }
+  EXPECT_NE(error_of(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("0.1", "nan"))).find("not a valid URDF"),
+            std::string::npos);
+  EXPECT_NE(error_of(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("-0.1")))
+                .find("<link name=\"pad\">: has a mass of -0.1 kg; expected a mass >= 0 on every link"),
+            std::string::npos);
+}
+
+// A device or a FIFO is no URDF: refused before it is opened (reading /dev/zero would never end).
+TEST(UrdfTest, ADeviceOrADirectoryIsNotReadAsAUrdf) {
+  for (const char* path : {"/dev/zero", "/tmp"}) {
+    SCOPED_TRACE(path);
+    try {
+      import_urdf_leg(path, {"hip", "knee"}, "foot");
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("robot.urdf"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seareq::io

@@ -30,7 +30,8 @@ def cli_check(cli, tmp_path, actuator, study_toml, *extra):
 
 def assert_same_files(check, cli_dir, tmp_path):
     ours = check.write(tmp_path / "py")
-    assert sorted(p.name for p in cli_dir.iterdir()) == ["check.csv", "check.html", "check.json"]
+    # The CLI writes its directory as a transaction, with seareq's marker.
+    assert sorted(p.name for p in cli_dir.iterdir()) == [".seareq-results", "check.csv", "check.html", "check.json"]
     for name in ("check.json", "check.csv"):
         assert (pathlib.Path(ours) / name).read_bytes() == (cli_dir / name).read_bytes(), name
     # check.html names the inputs as each was given (Python has no config file name): the rest is the same page.

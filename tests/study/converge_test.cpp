@@ -53,6 +53,14 @@ TEST(Convergence, RejectsBadArguments) {
   EXPECT_THROW(run_convergence(paper_study(), {1, 10}, 5, 0.01), InputError);
   EXPECT_THROW(run_convergence(paper_study(), {10, 20}, 5, 0.0), InputError);
   EXPECT_THROW(run_convergence(paper_study(), {10, 20}, 1, 0.01), InputError);
+  // Bounded work, all checked before the first study runs (issue 12: --replicates 1e9 ran on, an N above IHS's
+  // limit failed after the N before it, an infinite tolerance was written as null).
+  EXPECT_THROW(run_convergence(paper_study(), {10, 20}, kMaxConvergenceReplicates + 1, 0.01), InputError);
+  EXPECT_THROW(run_convergence(paper_study(), std::vector<int>(kMaxConvergenceCounts + 1, 10), 2, 0.01), InputError);
+  EXPECT_THROW(run_convergence(paper_study(), {10, 30000}, 2, 0.01), InputError);  // IHS in 4 dimensions: 23171
+  EXPECT_THROW(run_convergence(paper_study(), {10}, 2, INFINITY), InputError);
+  EXPECT_THROW(run_convergence(paper_study(), {10}, 2, NAN), InputError);
+  EXPECT_NO_THROW(validate_convergence(paper_study(), {10, 23171}, kMaxConvergenceReplicates, 1e9));
 }
 
 }  // namespace

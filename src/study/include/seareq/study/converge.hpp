@@ -45,7 +45,7 @@ inline constexpr int kMaxConvergenceReplicates = 100;
 
 // Throws InputError (naming --n, --replicates or --tolerance) for an empty or bad list of N (each in sampling.n's
 // range, and IHS's limit for the config's box), more than kMaxConvergenceCounts of them, replicates outside
-// [2, kMaxConvergenceReplicates], or a tolerance outside (0, 1]; and for a config without rounds.
+// [2, kMaxConvergenceReplicates], or a tolerance that is not a finite number > 0; and for a config without rounds.
 void validate_convergence(const StudyConfig& config, const std::vector<int>& sample_counts, int replicates,
                           double tolerance);
 

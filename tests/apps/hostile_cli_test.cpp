@@ -32,10 +32,7 @@ using seareq::test::RunResult;
 class Hostile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("seareq_hostile_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = seareq::test::fresh_test_directory("seareq_hostile_");
     actuator_ = write("fast.toml",
                       "[all]\nmodel = \"parametric\"\nomega_n_hz = 60\nxi = 1.0\nks_nm_per_rad = 100\nrho_per_s = 5\n");
     study_ = write("small.toml", "[sampling]\nn = 12\n[sea]\nrmse_points = 20\n");
@@ -59,12 +56,7 @@ class Hostile : public ::testing::Test {
   std::string check_args(const fs::path& actuator, const fs::path& out, const std::string& more = "") const {
     return "check '" + actuator.string() + "' '" + study_.string() + "' -o '" + out.string() + "' " + more;
   }
-  // Every file of a directory with its bytes.
-  static std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = read_file(e.path());
-    return files;
-  }
+  static std::map<std::string, std::string> snapshot(const fs::path& dir) { return seareq::test::files_of(dir); }
   // Bad input: status 2, one line on stderr containing `text`, nothing on stdout.
   static void expect_refused(const RunResult& r, const std::string& text) {
     EXPECT_EQ(r.status, 2) << r.err;

@@ -11,10 +11,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "support/files.hpp"
 
@@ -47,6 +50,23 @@ inline RunResult run_seareq(const std::string& args) {
   result.err = err_text.str();
   std::remove(err_path.c_str());
   return result;
+}
+
+// An empty directory of the temporary directory named by prefix, the process and the running test.
+inline std::filesystem::path fresh_test_directory(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      (prefix + std::to_string(getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Every file of a directory with its bytes (a directory's state, to compare before and after).
+inline std::map<std::string, std::string> files_of(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files[e.path().filename().string()] = read_file(e.path());
+  return files;
 }
 
 // Starts `seareq args...` as a child process (stdout and stderr to /dev/null), with `environment` (NAME, value)

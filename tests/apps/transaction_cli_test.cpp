@@ -30,10 +30,7 @@ using seareq::test::run_seareq;
 class RunTransaction : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("seareq_transaction_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = seareq::test::fresh_test_directory("seareq_transaction_");
     out_ = dir_ / "out";
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -62,12 +59,7 @@ class RunTransaction : public ::testing::Test {
     // The prefix (environment, ulimit) goes before the binary: run_seareq quotes the binary first.
     return run_seareq("--version >/dev/null; " + prefix + " '" + SEAREQ_BINARY + "' " + args);
   }
-  // Every file of a directory with its bytes.
-  static std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = read_file(e.path());
-    return files;
-  }
+  static std::map<std::string, std::string> snapshot(const fs::path& dir) { return seareq::test::files_of(dir); }
   // Entries of the test directory left by seareq beside out/ (staging or set-aside directories).
   std::vector<std::string> leftovers() const {
     std::vector<std::string> names;

@@ -188,7 +188,7 @@ void setup_sample(CLI::App& root) {
       ->type_name("ihs|lhs|random|sobol")->required();
   cmd->add_option("--n", options->n,
                   "Number of samples N, an integer in [1, 1000000] with N * M <= 10000000 (the study uses 300; "
-                  "ihs also needs N <= 23171 for M = 4)")
+                  "ihs also needs D * N^2 * M <= 2e9 for its duplication D: N <= 10000 at D = 5, M = 4)")
       ->type_name("N")
       ->required();
   cmd->add_option("--dims", options->dims,

@@ -73,6 +73,14 @@ void check_numbers(const StudyConfig& c, const KeyReport& r) {
       c.sampling.n > ihs_max) {
     r.error("sampling.n", std::to_string(c.sampling.n) + " is too large for IHS",
             "at most " + std::to_string(ihs_max) + " with method = \"ihs\" (or method = \"lhs\" or \"sobol\")");
+  } else if (usable(r, "sampling.method") && usable(r, "sampling.n") && usable(r, "sampling.duplication") &&
+             c.sampling.method == sampling::SamplingMethod::ihs &&
+             c.sampling.duplication > sampling::ihs_max_duplication(c.box.dims(), c.sampling.n)) {
+    // IHS's time grows as duplication · n² · dims (sampling/ihs.hpp): refused here rather than when the draw starts.
+    r.error("sampling.duplication",
+            std::to_string(c.sampling.duplication) + " is too large for IHS with n = " + std::to_string(c.sampling.n),
+            "at most " + std::to_string(sampling::ihs_max_duplication(c.box.dims(), c.sampling.n)) +
+                " (duplication * n^2 * dims <= 2e9), a smaller n, or method = \"lhs\" or \"sobol\"");
   }
 }
 

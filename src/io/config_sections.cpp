@@ -46,7 +46,7 @@ at each sample through the encoders and the noise, estimates the rates by a filt
 holds its torques until the next sample (docs/check.md).)"},
       {"slip.box", "[slip.box] — the gaits sampled (paper Table 1)", "Each is `[min, max]` with min < max.", ""},
       {"sampling", "[sampling] (docs/method.md §2)", "",
-       R"(With `method = "ihs"`, `n` is at most 23171 (IHS sums its squared distances in 32 bits); its cost grows about as n², about 15 s of one core at n = 10 000. `method = "sobol"` costs O(n) and has no such bound.)"},
+       R"(With `method = "ihs"`, its cost grows as duplication · n² · dims, about 15 s of one core at n = 10 000 with the default duplication 5; duplication · n² · dims is at most 2·10⁹ (so n ≤ 10 000 at duplication 5 in the paper's four dimensions, 22 360 at duplication 1) and n at most 23171 (IHS sums its squared distances in 32 bits). `method = "lhs"` and `"sobol"` cost O(n) and have no such bound.)"},
       {"shooting", "[shooting] — Shooting K (docs/method.md §3)", "", ""},
       {"shooting.integration", "[shooting.integration] — the SLIP stance (stage 2)",
        R"(`[shooting.integration]`, `[integration]` (the ideal leg, stage 3) and `[sea.integration]` (the SEA leg

@@ -95,13 +95,19 @@ int closest_to_optimal(const std::vector<std::int32_t>& candidates, int n_candid
 }  // namespace
 
 int ihs_max_n(int dims) {
-  // The largest n with dims·(n−1)² ≤ 2³¹ − 1.
-  const double limit = std::floor(std::sqrt(2147483647.0 / std::max(dims, 1))) + 1.0;
-  return static_cast<int>(std::min(limit, 2147483647.0));
+  // The largest n with dims·(n−1)² ≤ 2³¹ − 1, and with dims·n² ≤ kIhsMaxWork (duplication 1).
+  const double d = std::max(dims, 1);
+  const double limit = std::floor(std::sqrt(2147483647.0 / d)) + 1.0;
+  const double by_time = std::floor(std::sqrt(kIhsMaxWork / d));
+  return static_cast<int>(std::min({limit, by_time, 2147483647.0}));
 }
 
 int ihs_max_duplication(int dims, int n) {
-  return static_cast<int>(kIhsMaxCandidateCoordinates / (static_cast<std::int64_t>(std::max(dims, 1)) * std::max(n, 1)));
+  const std::int64_t d = std::max(dims, 1), points = std::max(n, 1);
+  const std::int64_t by_memory = kIhsMaxCandidateCoordinates / (d * points);
+  const double square = static_cast<double>(points) * static_cast<double>(points);
+  const double by_time = std::floor(kIhsMaxWork / (static_cast<double>(d) * square));
+  return static_cast<int>(std::min<double>(static_cast<double>(by_memory), by_time));
 }
 
 std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng,
@@ -112,13 +118,15 @@ std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng
   if (n > ihs_max_n(dims)) {
     throw InputError("n", std::to_string(n),
                      "an integer in [1, " + std::to_string(ihs_max_n(dims)) + "] for IHS in " + std::to_string(dims) +
-                         " dimensions (squared distances are summed in 32 bits)");
+                         " dimensions (squared distances are summed in 32 bits, and n^2 * dims <= 2e9 distances computed; lhs "
+                         "and sobol have no such bound)");
   }
   if (const std::int64_t max_duplication = ihs_max_duplication(dims, n); duplication > max_duplication) {
     throw InputError("duplication", std::to_string(duplication),
                      "an integer in [1, " + std::to_string(max_duplication) + "] for n = " + std::to_string(n) +
                          " in " + std::to_string(dims) + " dimensions (duplication * n * dims <= " +
-                         std::to_string(kIhsMaxCandidateCoordinates) + " candidate coordinates)");
+                         std::to_string(kIhsMaxCandidateCoordinates) + " candidate coordinates held, duplication * "
+                         "n^2 * dims <= 2e9 distances computed; lhs and sobol have no such bound)");
   }
   const auto cell = [dims](int slot, int d) { return static_cast<std::size_t>(slot - 1) * dims + d; };
   const double d_opt = static_cast<double>(n) / std::pow(static_cast<double>(n), 1.0 / dims);

@@ -245,7 +245,7 @@ TEST_F(Hostile, ConvergeBoundsItsWorkAndItsDirectoryBeforeAnyWork) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--n 2 --replicates 1000000000", "--replicates: 1000000000 is not allowed; expected 2 to 100"},
       {"--n 2 --replicates 1", "--replicates: 1 is not allowed"},
-      {"--n 2,30000", "--n: 30000 is not allowed; expected sample counts in [2, 23171]"},
+      {"--n 2,30000", "--n: 30000 is not allowed; expected sample counts in [2, 22360]"},
       {"--n 2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22", "--n: 21 counts is not allowed"},
       {"--n 2 --tolerance inf", "--tolerance: inf is not allowed; expected a finite relative spread > 0"},
       {"--n 2 --tolerance 0", "--tolerance: 0 is not allowed"},

@@ -152,8 +152,8 @@ TEST(SampleCli, BadArgumentsPrintOneLineAndExitTwo) {
        "--duplication: 100000000 is not allowed; expected an integer in [1, 1000]"},
       {"--method sobol --n 2000000 --dims 2 --seed 1", "--n: 2000000 is not allowed; expected an integer in [1, 1000000]"},
       {"--method sobol --n 200000 --dims 64 --seed 1", "[1, 156250] for --dims 64"},
-      {"--method ihs --n 30000 --dims 4 --seed 1", "23171"},
-      {"--method ihs --n 10000 --dims 16 --seed 1 --duplication 1000", "--duplication: 1000 is not allowed; expected an integer in [1, 625]"},
+      {"--method ihs --n 30000 --dims 4 --seed 1", "22360"},
+      {"--method ihs --n 10000 --dims 16 --seed 1 --duplication 1000", "--duplication: 1000 is not allowed; expected an integer in [1, 1] for n = 10000 in 16 dimensions"},
       // Empty values are errors, never a default.
       {"--method ihs --n '' --dims 2 --seed 1", "--n: an empty value is not allowed"},
       {"--method ihs --n 10 --dims '' --seed 1", "--dims: an empty value is not allowed"},

@@ -131,7 +131,7 @@ TEST(ConfigGetSet, RefusesWithTheLoadersMessages) {
             "key 'robot.body_mass_kg': -3 is out of range; expected a finite number > 0 and in [0.001, 1000]");
   EXPECT_EQ(set_error(c, "sampling.n", 2.5), "key 'sampling.n': a float is not an integer; expected an integer in [2, 1000000]");
   EXPECT_EQ(set_error(c, "sampling.n", std::int64_t{30000}),
-            "key 'sampling.n': 30000 is too large for IHS; expected at most 23171 with method = \"ihs\" (or method = \"lhs\" or "
+            "key 'sampling.n': 30000 is too large for IHS; expected at most 22360 with method = \"ihs\" (or method = \"lhs\" or "
             "\"sobol\")");
   EXPECT_EQ(set_error(c, "sea.initial", std::string("hot")),
             "key 'sea.initial': unknown value \"hot\"; expected \"steady\" or \"unloaded\"");

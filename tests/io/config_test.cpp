@@ -191,8 +191,14 @@ TEST(ConfigErrors, CollectsEveryProblemOneLineEach) {
 
 TEST(ConfigErrors, IhsSampleCountBound) {
   const std::string e = error_of("[sampling]\nn = 30000\n");
-  EXPECT_NE(e.find("t.toml:2:5: key 'sampling.n': 30000 is too large for IHS; expected at most 23171"),
+  EXPECT_NE(e.find("t.toml:2:5: key 'sampling.n': 30000 is too large for IHS; expected at most 22360"),
             std::string::npos) << e;
+  // IHS's time, duplication · n² · dims ≤ 2e9: n = 20 000 at the default duplication 5 is refused at load (it
+  // was taken, and the draw refused it when the run reached it), at duplication 1 accepted.
+  const std::string d = error_of("[sampling]\nn = 20000\n");
+  EXPECT_NE(d.find("key 'sampling.duplication': 5 is too large for IHS with n = 20000; expected at most 1"),
+            std::string::npos) << d;
+  EXPECT_EQ(error_of("[sampling]\nn = 20000\nduplication = 1\n"), "");
   EXPECT_EQ(error_of("[sampling]\nmethod = \"lhs\"\nn = 30000\n"), "");  // LHS has no such bound
   EXPECT_EQ(error_of("[sampling]\nmethod = \"sobol\"\nn = 1000000\n"), "");  // nor Sobol'
 }

@@ -170,9 +170,16 @@ TEST(IhsLevels, RejectsBadArgumentsNamingTheKey) {
   EXPECT_EQ(key_of(2, 30000, 1 << 12), "duplication");  // 2.4e8 candidate coordinates at once
   EXPECT_EQ(key_of(2, 1 << 20, 1), "n");
   EXPECT_EQ(key_of(4, 23172, 1), "n");  // squared distances would overflow 32 bits (checked before any work)
-  EXPECT_EQ(ihs_max_n(4), 23171);
-  EXPECT_EQ(ihs_max_duplication(4, 23171), 1078);  // so the config's duplication ≤ 1000 always fits
-  EXPECT_EQ(key_of(4, 23171, 1079), "duplication");
+  // The work bound (issue 12): duplication · n² · dims ≤ 2e9, at most about 15 s of CPU. n = 20 000 at
+  // duplication 1000, which the candidates' memory bound alone allowed, would have run for hours.
+  EXPECT_EQ(ihs_max_n(4), 22360);  // floor(sqrt(2e9 / 4)); the 32-bit bound (23 171) is looser
+  EXPECT_EQ(ihs_max_n(64), 5590);  // floor(sqrt(2e9 / 64)), as the 32-bit bound (5 793) is looser
+  EXPECT_EQ(ihs_max_duplication(4, 10000), 5);  // the default duplication up to n = 10 000 in the study's box
+  EXPECT_EQ(ihs_max_duplication(4, 10001), 4);
+  EXPECT_GE(ihs_max_duplication(4, 300), 1000);  // the paper's n: any duplication the config allows
+  EXPECT_EQ(key_of(4, 22361, 1), "n");
+  EXPECT_EQ(key_of(5, 20000, 1000), "duplication");
+  EXPECT_EQ(key_of(4, 10001, 5), "duplication");
 }
 
 }  // namespace

@@ -57,10 +57,10 @@ TEST(Convergence, RejectsBadArguments) {
   // limit failed after the N before it, an infinite tolerance was written as null).
   EXPECT_THROW(run_convergence(paper_study(), {10, 20}, kMaxConvergenceReplicates + 1, 0.01), InputError);
   EXPECT_THROW(run_convergence(paper_study(), std::vector<int>(kMaxConvergenceCounts + 1, 10), 2, 0.01), InputError);
-  EXPECT_THROW(run_convergence(paper_study(), {10, 30000}, 2, 0.01), InputError);  // IHS in 4 dimensions: 23171
+  EXPECT_THROW(run_convergence(paper_study(), {10, 30000}, 2, 0.01), InputError);  // IHS in 4 dimensions: 22360
   EXPECT_THROW(run_convergence(paper_study(), {10}, 2, INFINITY), InputError);
   EXPECT_THROW(run_convergence(paper_study(), {10}, 2, NAN), InputError);
-  EXPECT_NO_THROW(validate_convergence(paper_study(), {10, 23171}, kMaxConvergenceReplicates, 1e9));
+  EXPECT_NO_THROW(validate_convergence(paper_study(), {10, 2000}, kMaxConvergenceReplicates, 1e9));
 }
 
 }  // namespace

@@ -37,21 +37,26 @@ namespace seareq::sampling {
 // dimensions (≈ 60 list entries of 4 × 16 bits; 5 MB at n = 10 000).
 //
 // Throws seareq::InputError naming the key ("dims", "n", "duplication") unless dims ≥ 1, 1 ≤ n ≤ ihs_max_n(dims)
-// and 1 ≤ duplication ≤ ihs_max_duplication(dims, n), before any draw.
+// and 1 ≤ duplication ≤ ihs_max_duplication(dims, n) (memory and time), before any draw.
 //
 // `stop` (may be null) is polled once per chosen point, so that a signal handler can end a long draw (n = 10 000
 // takes seconds) promptly: once it reads true the function returns an empty vector, which is no design.
 std::vector<int> ihs_levels(int dims, int n, int duplication, MinimalStandardRng& rng,
                             const std::atomic<bool>* stop = nullptr);
 
-// The largest n whose squared level distances dims·(n−1)² fit the 32 bits IHS sums them in (23 171 for 4
-// dimensions).
+// The largest n whose squared level distances dims·(n−1)² fit the 32 bits IHS sums them in and whose draw at
+// duplication 1 stays within kIhsMaxWork (22 360 for 4 dimensions, 20 000 for 5).
 int ihs_max_n(int dims);
 
 // At most this many candidate coordinates (duplication · n · dims, 400 MB of scratch) are held at once.
 inline constexpr std::int64_t kIhsMaxCandidateCoordinates = 100000000;
-// The largest duplication for n points in dims dimensions: kIhsMaxCandidateCoordinates / (n · dims) (1078 for the
-// largest 4-dimensional n, so any duplication up to 1000 is allowed in the study's box).
+// At most this much work, duplication · n² · dims candidate distances (the draw's time grows so: n = 2000 with
+// duplication 100 in 4 dimensions, 1.6e9, took 12 s of CPU on the loaded build machine; n = 20 000 with
+// duplication 1000, which the memory bound alone allowed, would take hours). 2e9 keeps a draw within about 15 s:
+// n ≤ 10 000 at the default duplication 5 in 4 dimensions, 22 360 at duplication 1; LHS and Sobol' are O(n).
+inline constexpr double kIhsMaxWork = 2e9;
+// The largest duplication for n points in dims dimensions under both bounds: the smaller of
+// kIhsMaxCandidateCoordinates / (n · dims) and kIhsMaxWork / (n² · dims); 0 when even 1 is too much.
 int ihs_max_duplication(int dims, int n);
 
 }  // namespace seareq::sampling

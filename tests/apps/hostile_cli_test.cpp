@@ -300,4 +300,32 @@ TEST_F(Hostile, ConvergeWritesNoNonNumberForAStatisticThatDoesNotExist) {
   EXPECT_TRUE(some_undefined) << "the case this test is about did not occur";
 }
 
+// A chained round whose range comes out reversed (round II from round I's ωn bound, about 47 Hz, up to 12 Hz)
+// silently found nothing (issue 12); it is skipped with its reason, and the study's status says so (exit 4).
+TEST_F(Hostile, AChainedRoundWhoseRangeComesOutReversedIsSkippedWithItsReason) {
+  const std::string axes = "y = { param = \"xi\", min = 0.3, max = 1.0, points = 2 }\nfixed = { ks = 100.0, rho = 5.0 }\n";
+  const fs::path config = write(
+      "reversed.toml", "[sampling]\nn = 24\n[sea]\nrmse_points = 20\n[[rounds]]\nname = \"I\"\n"
+                       "x = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 3 }\n" + axes +
+                       "[[rounds]]\nname = \"II\"\nx = { param = \"omega_n_hz\", min = \"I\", max = 12.0, points = 2 }\n" +
+                       axes);
+  const fs::path out = dir_ / "out";
+  const RunResult r = seareq("run '" + config.string() + "' -o '" + out.string() + "' --quiet");
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.out.find("round II skipped: its omega_n_hz range from earlier rounds is empty"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("status: no_admissible_point"), std::string::npos) << r.out;
+  const std::string text = read_file(out / "requirements.json");
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j.at("status"), "no_admissible_point");
+  bool found = false;
+  for (const auto& round : j.at("rounds"))
+    if (round.value("name", "") == "II") {
+      found = true;
+      EXPECT_FALSE(round.value("ran", true));
+      EXPECT_EQ(round.value("skipped_because", ""), "its omega_n_hz range from earlier rounds is empty");
+    }
+  EXPECT_TRUE(found);
+}
+
 }  // namespace

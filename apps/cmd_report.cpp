@@ -23,7 +23,7 @@ void setup_report(CLI::App& root) {
                   "margin to the bound (default: the study config's [actuator.*] when they set every value)");
   cmd->callback([dir, actuator_file] {
     std::optional<sim::ActuatorSet> actuator;
-    if (!actuator_file->empty()) actuator = io::load_actuator_file(*actuator_file);  // read before anything is written
+    if (!actuator_file->empty()) actuator = io::load_actuator_file(*actuator_file, "--actuator");  // read before anything is written
     // Not while a run replaces DIR (its report would be lost with the old directory). Without a lock file beside
     // DIR (a read-only parent) no run can be writing there.
     std::optional<io::DirLock> lock;

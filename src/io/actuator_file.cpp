@@ -81,11 +81,11 @@ sim::ActuatorSet load_actuator_text(std::string_view text, const std::string& so
   return study::fixed_actuators(c.actuators, c.controller_sampling);
 }
 
-sim::ActuatorSet load_actuator_file(const std::filesystem::path& path) {
+sim::ActuatorSet load_actuator_file(const std::filesystem::path& path, const std::string& key) {
   constexpr std::uintmax_t kMaxBytes = 1 << 20;  // as a config: far more than any actuator file needs
   std::string why;
   const std::optional<std::string> text = read_input_file(path, kMaxBytes, why);
-  if (!text) throw InputError("ACTUATOR", path.string(), "a readable actuator file (TOML) of at most 1 MiB; " + why);
+  if (!text) throw InputError(key, path.string(), "a readable actuator file (TOML) of at most 1 MiB; " + why);
   return load_actuator_text(*text, path.string());
 }
 

@@ -97,6 +97,7 @@ TEST_F(Hostile, DevicesFifosAndDirectoriesAreNotReadAsInput) {
     std::ofstream(results / name) << kept;
   }
   EXPECT_EQ(seareq("report '" + results.string() + "'").status, 0);
+  expect_refused(seareq("report '" + results.string() + "' --actuator /dev/zero"), "--actuator: /dev/zero is not allowed");
 }
 
 // --study's requirements.json is input: a string, negative, enormous or missing threshold, a bound that is no

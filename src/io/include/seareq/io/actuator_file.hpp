@@ -36,7 +36,8 @@ namespace seareq::io {
 // Parses and validates TOML text; `source` is the file name the messages start with.
 sim::ActuatorSet load_actuator_text(std::string_view text, const std::string& source);
 
-// Reads and loads an actuator file; an unreadable file is an InputError too.
-sim::ActuatorSet load_actuator_file(const std::filesystem::path& path);
+// Reads and loads an actuator file; an unreadable file (a directory, a device, a FIFO, above 1 MiB) is an
+// InputError too, naming `key`, the argument that gave the path ("ACTUATOR" of check, "--actuator" of report).
+sim::ActuatorSet load_actuator_file(const std::filesystem::path& path, const std::string& key = "ACTUATOR");
 
 }  // namespace seareq::io

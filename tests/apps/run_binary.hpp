@@ -2,6 +2,7 @@
 // Runs the built seareq binary (SEAREQ_BINARY) for the command-line tests: exit status, stdout and stderr,
 // each captured separately, so a test can check that an error leaves stdout empty.
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,9 +11,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "support/files.hpp"
 
@@ -45,6 +50,42 @@ inline RunResult run_seareq(const std::string& args) {
   result.err = err_text.str();
   std::remove(err_path.c_str());
   return result;
+}
+
+// An empty directory of the temporary directory named by prefix, the process and the running test.
+inline std::filesystem::path fresh_test_directory(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      (prefix + std::to_string(getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Every file of a directory with its bytes (a directory's state, to compare before and after).
+inline std::map<std::string, std::string> files_of(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files[e.path().filename().string()] = read_file(e.path());
+  return files;
+}
+
+// Starts `seareq args...` as a child process (stdout and stderr to /dev/null), with `environment` (NAME, value)
+// pairs added; returns its pid, for a test that signals it and waits for it.
+inline pid_t spawn_seareq(const std::vector<std::string>& args,
+                          const std::vector<std::pair<std::string, std::string>>& environment = {}) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    for (const auto& [name, value] : environment) setenv(name.c_str(), value.c_str(), 1);
+    std::vector<char*> argv{const_cast<char*>(SEAREQ_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execv(SEAREQ_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
 }
 
 }  // namespace seareq::test

@@ -30,10 +30,7 @@ using seareq::test::run_seareq;
 class RunTransaction : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("seareq_transaction_" + std::to_string(getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = seareq::test::fresh_test_directory("seareq_transaction_");
     out_ = dir_ / "out";
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -62,12 +59,7 @@ class RunTransaction : public ::testing::Test {
     // The prefix (environment, ulimit) goes before the binary: run_seareq quotes the binary first.
     return run_seareq("--version >/dev/null; " + prefix + " '" + SEAREQ_BINARY + "' " + args);
   }
-  // Every file of a directory with its bytes.
-  static std::map<std::string, std::string> snapshot(const fs::path& dir) {
-    std::map<std::string, std::string> files;
-    for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = read_file(e.path());
-    return files;
-  }
+  static std::map<std::string, std::string> snapshot(const fs::path& dir) { return seareq::test::files_of(dir); }
   // Entries of the test directory left by seareq beside out/ (staging or set-aside directories).
   std::vector<std::string> leftovers() const {
     std::vector<std::string> names;
@@ -179,22 +171,6 @@ TEST_F(RunTransaction, AStudyThatFindsNothingIsACompleteResultWithItsStatus) {
   EXPECT_EQ(run_seareq("report '" + out_.string() + "'").status, 0);
 }
 
-// Starts `seareq args...` as a child process; returns its pid.
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv{const_cast<char*>(SEAREQ_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    execv(SEAREQ_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 TEST_F(RunTransaction, SignalsStopTheRunPromptlyAndLeaveTheDirectoryAsItWas) {
   ASSERT_EQ(run(config("a.toml", 3, false)).status, 0);
   const auto before = snapshot(out_);
@@ -205,7 +181,7 @@ TEST_F(RunTransaction, SignalsStopTheRunPromptlyAndLeaveTheDirectoryAsItWas) {
   const fs::path file = write("big.toml", big);
   for (int signal : {SIGTERM, SIGINT}) {
     SCOPED_TRACE(signal);
-    const pid_t pid = spawn({"run", file.string(), "-o", out_.string(), "--quiet"});
+    const pid_t pid = seareq::test::spawn_seareq({"run", file.string(), "-o", out_.string(), "--quiet"});
     ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
     kill(pid, signal);

@@ -37,7 +37,7 @@ class LauncherEnvironment {
 
 // Twelve samples and one 2 × 2 round: a refusal that broke runs this in a fraction of a second and fails the
 // test on its exit status and its results directory, instead of running the paper study.
-constexpr const char* kSmallStudy =
+constexpr const char* kTinyStudy =
     "[sampling]\nn = 12\nseed = 3\n[sea]\nrmse_points = 20\n"
     "[[rounds]]\nname = \"I\"\nx = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 2 }\n"
     "y = { param = \"xi\", min = 0.3, max = 1.0, points = 2 }\nfixed = { ks = 100.0, rho = 5.0 }\n";
@@ -49,7 +49,7 @@ class Launcher : public ::testing::Test {
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     config_ = out_.string() + ".toml";
     fs::remove_all(out_);
-    std::ofstream(config_) << kSmallStudy;
+    std::ofstream(config_) << kTinyStudy;
   }
   void TearDown() override {
     fs::remove_all(out_);

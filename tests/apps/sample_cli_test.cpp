@@ -15,19 +15,19 @@ namespace {
 
 using seareq::test::lines_of;
 
-struct RunResult {
+struct SampleRun {
   int status = -1;     // exit status of the binary
   std::string output;  // the stream that was captured
 };
 
 // Runs `seareq sample <args>`, keeping stdout (or, with capture_stderr, only stderr).
-RunResult run_sample(const std::string& args, bool capture_stderr = false) {
+SampleRun run_sample(const std::string& args, bool capture_stderr = false) {
   const seareq::test::RunResult run = seareq::test::run_seareq("sample " + args);
   return {run.status, capture_stderr ? run.err : run.out};
 }
 
 TEST(SampleCli, PrintsThePublishedIhsDesignAsJson) {
-  const RunResult run = run_sample("--method ihs --n 10 --dims 2 --seed 17 --format json");
+  const SampleRun run = run_sample("--method ihs --n 10 --dims 2 --seed 17 --format json");
   ASSERT_EQ(run.status, 0) << run.output;
   const auto json = nlohmann::json::parse(run.output);
   const std::vector<std::vector<int>> expected{{10, 8}, {8, 2}, {7, 5}, {9, 9}, {6, 10},
@@ -43,7 +43,7 @@ TEST(SampleCli, PrintsThePublishedIhsDesignAsJson) {
 }
 
 TEST(SampleCli, FourDimensionsSampleThePapersBoxAsCsvWithAHeader) {
-  const RunResult run = run_sample("--method lhs --n 7 --dims 4 --seed 3");
+  const SampleRun run = run_sample("--method lhs --n 7 --dims 4 --seed 3");
   ASSERT_EQ(run.status, 0) << run.output;
   const auto lines = lines_of(run.output);
   ASSERT_EQ(lines.size(), 8u);
@@ -64,7 +64,7 @@ TEST(SampleCli, FourDimensionsSampleThePapersBoxAsCsvWithAHeader) {
 }
 
 TEST(SampleCli, RandomJsonHasNoLevelsAndValuesRoundTrip) {
-  const RunResult run = run_sample("--method random --n 5 --dims 3 --seed 11 --format json");
+  const SampleRun run = run_sample("--method random --n 5 --dims 3 --seed 11 --format json");
   ASSERT_EQ(run.status, 0) << run.output;
   const auto json = nlohmann::json::parse(run.output);
   EXPECT_FALSE(json.contains("levels"));
@@ -74,8 +74,8 @@ TEST(SampleCli, RandomJsonHasNoLevelsAndValuesRoundTrip) {
 }
 
 TEST(SampleCli, CsvAndJsonCarryTheSameValues) {
-  const RunResult csv = run_sample("--method ihs --n 6 --dims 3 --seed 5 --jitter --format csv");
-  const RunResult json = run_sample("--method ihs --n 6 --dims 3 --seed 5 --jitter --format json");
+  const SampleRun csv = run_sample("--method ihs --n 6 --dims 3 --seed 5 --jitter --format csv");
+  const SampleRun json = run_sample("--method ihs --n 6 --dims 3 --seed 5 --jitter --format json");
   ASSERT_EQ(csv.status, 0);
   ASSERT_EQ(json.status, 0);
   const auto parsed = nlohmann::json::parse(json.output);
@@ -92,7 +92,7 @@ TEST(SampleCli, CsvAndJsonCarryTheSameValues) {
 }
 
 TEST(SampleCli, SobolPrintsValuesInTheBoxWithMetricsAndNoLevels) {
-  const RunResult run = run_sample("--method sobol --n 64 --dims 4 --seed 9 --format json");
+  const SampleRun run = run_sample("--method sobol --n 64 --dims 4 --seed 9 --format json");
   ASSERT_EQ(run.status, 0) << run.output;
   const auto json = nlohmann::json::parse(run.output);
   EXPECT_EQ(json.at("method"), "sobol");
@@ -115,7 +115,7 @@ TEST(SampleCli, JsonIsWhatNlohmannWouldWriteForTheSameObject) {
   for (const char* args : {"--method ihs --n 12 --dims 3 --seed 4 --jitter --format json",
                            "--method random --n 5 --dims 2 --seed 8 --format json",
                            "--method sobol --n 9 --dims 4 --seed 2 --format json"}) {
-    const RunResult run = run_sample(args);
+    const SampleRun run = run_sample(args);
     ASSERT_EQ(run.status, 0) << args;
     const auto parsed = nlohmann::ordered_json::parse(run.output);
     EXPECT_EQ(parsed.dump() + "\n", run.output) << args;
@@ -123,7 +123,7 @@ TEST(SampleCli, JsonIsWhatNlohmannWouldWriteForTheSameObject) {
 }
 
 TEST(SampleCli, HelpNamesTheUnits) {
-  const RunResult run = run_sample("--help");
+  const SampleRun run = run_sample("--help");
   EXPECT_EQ(run.status, 0);
   for (const char* text : {"--method", "--duplication", "--jitter", "theta0_deg", "m/s", "deg"}) {
     EXPECT_NE(run.output.find(text), std::string::npos) << text;
@@ -163,7 +163,7 @@ TEST(SampleCli, BadArgumentsPrintOneLineAndExitTwo) {
       {"--method ihs --n 10 --dims 2 --seed 1 --format ''", "--format: an empty value is not allowed"},
   };
   for (const Case& c : cases) {
-    const RunResult run = run_sample(c.args, /*capture_stderr=*/true);
+    const SampleRun run = run_sample(c.args, /*capture_stderr=*/true);
     EXPECT_EQ(run.status, 2) << c.args;
     const auto lines = lines_of(run.output);
     ASSERT_EQ(lines.size(), 1u) << c.args << "\n" << run.output;

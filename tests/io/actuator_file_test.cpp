@@ -124,7 +124,7 @@ TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
 // file's key with its place (it was "act.toml:1:1: key 'all.jm_kg_m2'", a key the file cannot have). /dev/zero,
 // a FIFO and a directory are refused before they are read (reading /dev/zero never ended).
 TEST(ActuatorFile, AnUnderflowingRotorInertiaAndADeviceAreRefusedAtTheFilesKey) {
-  const std::string jm = error_of("[all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-300\ngear_ratio = 1e-300\n"
+  const std::string jm = actuator_file_error("[all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-300\ngear_ratio = 1e-300\n"
                                   "rotor_damping_nms_per_rad = 0\nks_nm_per_rad = 100\nkp = 48\nkd = 0.28\nka = 1\n");
   EXPECT_EQ(jm.rfind("act.toml:3:23: key 'all.rotor_inertia_kg_m2': 1e-300 with gear_ratio = 1e-300 gives Jm = N² Jr = 0", 0),
             0u) << jm;

@@ -113,8 +113,8 @@ TEST(ConfigActuators, ARoundWhosePointGivesActuatorsThatDoNotValidateIsRefusedAt
            "points = 2 }\nfixed = { omega_n_hz = 30.0, xi = 0.5, ks = 100.0, rho = 5.0 }\n"
            "criterion = { kind = \"rmse_m\", value = 0.0008 }\n";
   };
-  EXPECT_EQ(error_of(physical + round("1.0")), "");
-  const std::string bad = error_of(physical + round("1e-300"));
+  EXPECT_EQ(actuator_config_error(physical + round("1.0")), "");
+  const std::string bad = actuator_config_error(physical + round("1e-300"));
   EXPECT_NE(bad.find("key 'rounds[0].x': actuator.all.gear_ratio = 1e-300, actuator.all.rotor_inertia_kg_m2 = 1e-300 "
                      "is not allowed"),
             std::string::npos) << bad;

@@ -218,12 +218,12 @@ TEST(UrdfTest, AnUnreadableOrNegativeInertialIsRefusedNotTakenAsMassless) {
   EXPECT_NO_THROW(import_text(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("0.1"))));
   for (const char* bad_mass : {"nan", "abc", "1e400"}) {
     SCOPED_TRACE(bad_mass);
-    EXPECT_NE(error_of(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank(bad_mass))).find("t.urdf: not a valid URDF"),
+    EXPECT_NE(urdf_error(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank(bad_mass))).find("t.urdf: not a valid URDF"),
               std::string::npos);
   }
-  EXPECT_NE(error_of(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("0.1", "nan"))).find("not a valid URDF"),
+  EXPECT_NE(urdf_error(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("0.1", "nan"))).find("not a valid URDF"),
             std::string::npos);
-  EXPECT_NE(error_of(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("-0.1")))
+  EXPECT_NE(urdf_error(leg_urdf("0 1 0", "0 1 0", "revolute", pad_on_shank("-0.1")))
                 .find("<link name=\"pad\">: has a mass of -0.1 kg; expected a mass >= 0 on every link"),
             std::string::npos);
 }

@@ -95,7 +95,13 @@ refused)
   start_and_wait "${run[@]}"
   kill -9 $pid
   wait $pid
-  { cat "$config"; printf '\n[sampling]\nseed = 2\n'; } > other.toml  # another design: another study
+  # Another design, another study: seed 2 (in the config's own [sampling] table when it has one).
+  if grep -q '^\[sampling\]' "$config"; then
+    sed 's/^seed = 1 /seed = 2 /' "$config" > other.toml
+    ! cmp -s "$config" other.toml || fail "another config: no 'seed = 1' in $config to change"
+  else
+    { cat "$config"; printf '\n[sampling]\nseed = 2\n'; } > other.toml
+  fi
   "$seareq" run other.toml --quiet --threads 1 -o out --resume >stdout.txt 2>stderr.txt
   status=$?
   [ $status = 2 ] || fail "another config: exit $status, not 2"

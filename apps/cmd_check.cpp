@@ -126,7 +126,7 @@ void setup_check(CLI::App& root) {
     out() << "results: " << args->output_dir << '\n';
     if (args->timings) {
       io::print_timings(out(), result.timings);
-      if (cache && cache->warning().empty()) out() << "stage cache: " << cache->found() << " chunks found, " << cache->stored() << " stored ("
+      if (cache && cache->usable()) out() << "stage cache: " << cache->found() << " chunks found, " << cache->stored() << " stored ("
                        << cache->path().string() << ")\n";
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       char line[64];

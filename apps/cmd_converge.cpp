@@ -44,8 +44,6 @@ std::string csv_text(const study::ConvergenceResult& r) {
   return out.str();
 }
 
-nlohmann::json or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
-
 // A statistic that exists (a bound found in enough designs) as a number; one that does not is left out.
 void put_if_defined(nlohmann::json& j, const char* key, double v) {
   if (std::isfinite(v)) j[key] = v;
@@ -64,11 +62,16 @@ nlohmann::json json_of(const study::ConvergenceResult& r) {
   for (const study::ConvergenceRow& row : r.rows) {
     nlohmann::json bounds = nlohmann::json::object();
     for (const study::BoundSpread& b : row.bounds) {
-      nlohmann::json values = nlohmann::json::array();
-      for (double v : b.values) values.push_back(or_null(v));
-      // per_design is null where that design found no refined bound; the statistics are absent where they do not
-      // exist (mean and bootstrap width without a design that found it, sd and spread with fewer than two).
-      nlohmann::json bound = {{"found", b.found}, {"per_design", values}};
+      // Numbers are numbers (issue 12): per design (replicate k, in order) whether it found a refined bound and,
+      // when it did, its value; the statistics are absent where they do not exist (mean and bootstrap width
+      // without a design that found it, sd and spread with fewer than two).
+      nlohmann::json per_design = nlohmann::json::array();
+      for (std::size_t k = 0; k < b.values.size(); ++k) {
+        nlohmann::json design = {{"design", k}, {"found", std::isfinite(b.values[k])}};
+        if (std::isfinite(b.values[k])) design["value"] = b.values[k];
+        per_design.push_back(design);
+      }
+      nlohmann::json bound = {{"found", b.found}, {"per_design", per_design}};
       put_if_defined(bound, "mean", b.mean);
       put_if_defined(bound, "sd", b.sd);
       put_if_defined(bound, "spread95_rel", b.spread95_rel);
@@ -78,8 +81,11 @@ nlohmann::json json_of(const study::ConvergenceResult& r) {
     rows.push_back({{"n", row.n}, {"feasible_fraction", row.feasible_fraction}, {"settled", row.settled},
                     {"bounds", bounds}});
   }
-  return {{"tolerance", r.tolerance}, {"replicates", r.replicates},
-          {"chosen_n", r.chosen_n ? nlohmann::json(*r.chosen_n) : nlohmann::json(nullptr)}, {"rows", rows}};
+  // chosen_n only when some N settled (settled true).
+  nlohmann::json j = {{"tolerance", r.tolerance}, {"replicates", r.replicates}, {"settled", r.chosen_n.has_value()},
+                      {"rows", rows}};
+  if (r.chosen_n) j["chosen_n"] = *r.chosen_n;
+  return j;
 }
 
 void print_table(const study::ConvergenceResult& r) {

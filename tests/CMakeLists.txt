@@ -61,7 +61,7 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
 else()
   set(seareq_sanitized_env "")
 endif()
-foreach(case kill9 signals refused keys legs replaced)
+foreach(case kill9 signals resumed full refused keys legs replaced)
   add_test(NAME resume.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/resume_test.sh $<TARGET_FILE:seareq> ${PROJECT_SOURCE_DIR}/examples
                    ${CMAKE_CURRENT_BINARY_DIR}/resume-${case} ${case})

@@ -93,12 +93,12 @@ class Check:
 
     def write(self, dir):
         """Writes check.json, check.csv and check.html into `dir` (created if needed), the bytes
-        `seareq check -o dir` writes (check.html names the actuator as it was given here). Returns dir."""
-        os.makedirs(dir, exist_ok=True)
-        for name, text in (("check.json", self._result.json_text), ("check.csv", self._result.csv_text),
-                           ("check.html", self._result.html_text)):
-            with open(os.path.join(dir, name), "w", encoding="utf-8", newline="") as f:
-                f.write(text)
+        `seareq check -o dir` writes (check.html names the actuator as it was given here), as one transaction,
+        as the command line does: dir ends with these three files and seareq's .seareq-results marker, or, when
+        the write fails, as it was. A dir that is a file, holds other programs' files or another command's
+        results (a run's) raises seareq.InputError before anything is written; one another seareq command is
+        writing, or a write that fails (a full disk), raises RuntimeError. Returns dir."""
+        self._result.write(os.fspath(dir))
         return dir
 
     def __repr__(self):

@@ -16,7 +16,9 @@
 #include "seareq/core/error.hpp"
 #include "seareq/io/actuator_file.hpp"
 #include "seareq/io/check_results.hpp"
+#include "seareq/io/results.hpp"
 #include "seareq/io/stage_cache.hpp"
+#include "seareq/io/transaction.hpp"
 #include "seareq/report/check_page.hpp"
 #include "seareq/study/check.hpp"
 
@@ -123,6 +125,17 @@ std::unique_ptr<CheckRun> run_check(const std::string& actuator, bool is_text, c
   return out;
 }
 
+// Check.write(dir): the three files into dir as `seareq check -o dir` writes them, as its transaction
+// (io/transaction.hpp): dir is checked and locked before anything is written, the files go into a staging
+// directory beside it, and one rename makes them dir's; a failure or an interrupt leaves dir as it was.
+void write_check_files(const CheckRun& run, const fs::path& dir) {
+  io::ResultsTransaction transaction(dir, "dir", {"check.json", "check.csv", "check.html"});
+  io::write_file_atomically(transaction.staging() / "check.json", run.json_text);
+  io::write_file_atomically(transaction.staging() / "check.csv", run.csv_text);
+  io::write_file_atomically(transaction.staging() / "check.html", run.html_text);
+  transaction.commit();
+}
+
 }  // namespace
 
 void bind_check(py::module_& m) {
@@ -130,6 +143,8 @@ void bind_check(py::module_& m) {
   c.def_readonly("json_text", &CheckRun::json_text, "check.json as `seareq check` writes it.");
   c.def_readonly("csv_text", &CheckRun::csv_text, "check.csv as `seareq check` writes it.");
   c.def_readonly("html_text", &CheckRun::html_text, "check.html as `seareq check` writes it.");
+  c.def("write", &write_check_files, py::arg("dir"),
+        "Writes the three files into dir as one transaction, as `seareq check -o dir` does.");
   m.def("check", &run_check, py::arg("actuator"), py::arg("is_text"), py::arg("config"), py::arg("study"),
         py::arg("threads"), py::arg("cache"));
 }

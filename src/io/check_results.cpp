@@ -171,9 +171,11 @@ nlohmann::json actuators_json(const sim::ActuatorSet& actuators, int links) {
       aj["parameters"] = {{"jm_kg_m2", s.jm_kg_m2},         {"bm_nms_per_rad", s.bm_nms_per_rad},
                           {"ks_nm_per_rad", s.ks_nm_per_rad}, {"kp", s.kp},
                           {"kd", s.kd},                     {"ka", s.ka}};
-      // JSON has no infinity: an unfiltered derivative is null.
-      aj["parameters"]["derivative_filter_hz"] =
-          std::isinf(a.physical.derivative_filter_hz) ? nlohmann::json(nullptr) : nlohmann::json(a.physical.derivative_filter_hz);
+      // JSON has no infinity, and a number is never null: an unfiltered derivative (derivative_filter_hz = inf in
+      // the actuator file) is "derivative_filter": "none" with no corner; a filtered one names its corner.
+      const bool filtered = std::isfinite(a.physical.derivative_filter_hz);
+      aj["parameters"]["derivative_filter"] = filtered ? "first_order" : "none";
+      if (filtered) aj["parameters"]["derivative_filter_hz"] = a.physical.derivative_filter_hz;
       aj["parameters"]["torque_loop_rate_hz"] = a.physical.torque_loop_rate_hz;
       aj["parameters"]["deflection_counts_per_rev"] = a.physical.deflection_counts_per_rev;
       aj["parameters"]["torque_noise_nm"] = a.physical.torque_noise_nm;

@@ -155,6 +155,13 @@ void Journal::open_shared_once(const std::string& key) {
   try {
     // IMMEDIATE: the write lock from the start, so two first opens of an empty file do not both create it.
     exec("BEGIN IMMEDIATE");
+    // A file cut short or overwritten inside its pages may still open and read its first pages: the check
+    // finds it now (it reads every page once, milliseconds for a cache file) rather than at a later chunk.
+    {
+      Statement check(db_, "PRAGMA quick_check(1)");
+      const std::string verdict = check.step() ? reinterpret_cast<const char*>(sqlite3_column_text(check.get(), 0)) : "";
+      if (verdict != "ok") throw JournalDamaged("journal " + path_.string() + ": " + verdict);
+    }
     exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
     exec("CREATE TABLE IF NOT EXISTS chunks(stage TEXT NOT NULL, begin INTEGER NOT NULL, end INTEGER NOT NULL, "
          "data BLOB NOT NULL, PRIMARY KEY(stage, begin))");

@@ -215,7 +215,23 @@ std::string lookup_statement(const study::RoundResult& r, const StudyConfig& c) 
 
 namespace {
 
-nlohmann::json number_or_null(double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); }
+std::string uncrossed_reason(const study::FrontierLine& line, const study::RoundResult& r, const StudyConfig& c,
+                             double threshold_m, int ok_samples);
+
+// Numbers are numbers (issue 12): a value that does not exist is left out, never written as null, and a sibling
+// says so: `crossed` false and `why` (the terminal's reason) for a line without a crossing; a ci95 is absent
+// when the round's bootstrap_resamples is 0.
+void put_crossing(nlohmann::json& j, const study::FrontierLine& l, const char* crossing_key,
+                  const study::RoundResult& r, const StudyConfig& c) {
+  j["crossed"] = l.refined();
+  if (l.refined()) {
+    j[crossing_key] = l.crossing;
+    if (!std::isnan(l.ci95_lo)) j["ci95"] = {l.ci95_lo, l.ci95_hi};
+  } else {
+    const int ok_samples = r.grid.empty() ? 0 : r.grid.front().n_ok + r.grid.front().n_failed;
+    j["why"] = uncrossed_reason(l, r, c, r.requirement.threshold_m, ok_samples);
+  }
+}
 
 // Every round parameter's value at a point, by key (the swept keys after the four SEA parameters).
 nlohmann::json values_json(const study::PointValues& v, const StudyConfig& c,
@@ -232,13 +248,13 @@ nlohmann::json frontier_json(const study::RoundResult& r, const StudyConfig& c) 
     nlohmann::json flagged = nlohmann::json::array();
     for (const study::LineEvaluation& e : l.points)
       if (e.decided_by_failed) flagged.push_back({{"value", e.value}, {"failed_ids", e.failed_ids}});
-    lines.push_back({{"param", study::key_of(c, l.param)},
-                     {"fixed_param", study::key_of(c, l.fixed_param)},
-                     {"fixed_value", l.fixed_value},
-                     {"status", std::string(study::to_string(l.status))},
-                     {"crossing", number_or_null(l.crossing)},
-                     {"ci95", std::isnan(l.ci95_lo) ? nlohmann::json(nullptr) : nlohmann::json({l.ci95_lo, l.ci95_hi})},
-                     {"decided_by_failed_runs", flagged}});
+    nlohmann::json line = {{"param", study::key_of(c, l.param)},
+                           {"fixed_param", study::key_of(c, l.fixed_param)},
+                           {"fixed_value", l.fixed_value},
+                           {"status", std::string(study::to_string(l.status))},
+                           {"decided_by_failed_runs", flagged}};
+    put_crossing(line, l, "crossing", r, c);
+    lines.push_back(line);
   }
   return lines;
 }
@@ -284,12 +300,17 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     p["edge"] = r.edge;
     p["refined"] = r.refined;
     p["at"] = values_json(r.at, result.config, r.param);
-    p["ci95"] = r.ci95 ? nlohmann::json(*r.ci95) : nlohmann::json(nullptr);
+    if (r.ci95) p["ci95"] = *r.ci95;  // absent unless refined with a bootstrap
     p["round"] = r.round;
-    if (r.refined) p["for_any_other"] = r.bound_for_any ? nlohmann::json(*r.bound_for_any) : nlohmann::json(nullptr);
+    // A refined bound holds for any value of the line's other parameter, or (for_any_other_found false) at some
+    // value of it no value in range suffices.
+    if (r.refined) {
+      p["for_any_other_found"] = r.bound_for_any.has_value();
+      if (r.bound_for_any) p["for_any_other"] = *r.bound_for_any;
+    }
     if (r.bandwidth_hz) {
       p["bandwidth_hz_min"] = *r.bandwidth_hz;
-      p["bandwidth_ci95"] = r.bandwidth_ci95 ? nlohmann::json(*r.bandwidth_ci95) : nlohmann::json(nullptr);
+      if (r.bandwidth_ci95) p["bandwidth_ci95"] = *r.bandwidth_ci95;
     }
     params[study::key_of(result.config, r.param)] = p;
   }
@@ -304,10 +325,9 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
     const bool higher = result.config.demanding[static_cast<int>(r.spec.x.param)] == study::Demanding::higher;
     for (const study::FrontierLine& l : r.frontier) {
       if (l.param != r.spec.x.param) continue;
-      table.push_back({{q, l.fixed_value},
-                       {higher ? "min" : "max", l.refined() ? nlohmann::json(l.crossing) : nlohmann::json(nullptr)},
-                       {"ci95", std::isnan(l.ci95_lo) ? nlohmann::json(nullptr) : nlohmann::json({l.ci95_lo, l.ci95_hi})},
-                       {"status", std::string(study::to_string(l.status))}});
+      nlohmann::json row = {{q, l.fixed_value}, {"status", std::string(study::to_string(l.status))}};
+      put_crossing(row, l, higher ? "min" : "max", r, result.config);
+      table.push_back(row);
     }
     nlohmann::json at = nlohmann::json::object();
     for (const study::FixedValue& f : r.spec.fixed) at[study::key_of(result.config, f.param)] = f.value.value;
@@ -331,7 +351,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
       rj["design"] = true;
       rj["ranges"] = {{study::key_of(result.config, r.spec.x.param), {r.x_values.front(), r.x_values.back(), r.x_values.size()}},
                       {study::key_of(result.config, r.spec.y.param), {r.y_values.front(), r.y_values.back(), r.y_values.size()}}};
-      rj["repeat"] = r.spec.repeat.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.spec.repeat);
+      if (!r.spec.repeat.empty()) rj["repeat"] = r.spec.repeat;  // absent: no round repeated on each leg
       rounds.push_back(rj);
       continue;
     }
@@ -348,7 +368,9 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
       rj["criterion"]["reference_evaluated"] = r.reference_evaluated;
     }
     if (r.spec.criterion.kind == study::Criterion::Kind::rmse_of_round) rj["criterion"]["round"] = r.spec.criterion.round;
-    rj["chosen"] = r.requirement.chosen ? corner_json(*r.requirement.chosen, r, result.config) : nlohmann::json(nullptr);
+    rj["bootstrap_resamples"] = result.config.frontier.bootstrap_resamples;  // 0: no line has a ci95
+    rj["admissible"] = r.requirement.chosen.has_value();  // false: no corner of the grid meets the criterion
+    if (r.requirement.chosen) rj["chosen"] = corner_json(*r.requirement.chosen, r, result.config);
     rj["pareto"] = nlohmann::json::array();
     for (const study::Corner& c : r.requirement.pareto) rj["pareto"].push_back(corner_json(c, r, result.config));
     rj["frontier_file"] = "round-" + r.spec.name + "-frontier.csv";
@@ -360,9 +382,7 @@ nlohmann::json requirements_json(const study::StudyResult& result) {
                                            {"fixed_param", study::key_of(result.config, l.fixed_param)},
                                            {"fixed_value", l.fixed_value},
                                            {"status", std::string(study::to_string(l.status))}}}};
-    } else {
-      rj["requirement_point"] = nullptr;
-    }
+    }  // else no line has a bound: no requirement point (the statement says why)
     rj["frontier"] = frontier_json(r, result.config);
     rounds.push_back(rj);
   }

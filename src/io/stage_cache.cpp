@@ -105,10 +105,15 @@ StageCache::StageCache(const fs::path& dir, const std::string& key)
   try {
     try {
       journal_.emplace(path_, key, Journal::Shared{});
-    } catch (const JournalDamaged&) {  // not a readable SQLite file: start it afresh
+    } catch (const JournalDamaged& e) {  // not a readable SQLite file: start it afresh, and say so
       journal_.reset();
       remove_cache_file(path_);
       journal_.emplace(path_, key, Journal::Shared{});
+      const std::string what = e.what();  // "...journal PATH: SQLite's reason": the reason alone
+      const std::size_t colon = what.rfind(": ");
+      warning_ = "the stage cache file " + path_.string() + " was damaged (" +
+                 (colon == std::string::npos ? what : what.substr(colon + 2)) +
+                 "): it is started afresh, stages 1-3 are computed";
     }
   } catch (const JournalBusy& e) {  // locked by another process past the busy timeout: not damaged, left alone
     switch_off(std::string(e.what()) + "; another process holds the file locked");

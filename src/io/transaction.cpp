@@ -145,7 +145,8 @@ DirLock::DirLock(const fs::path& requested, const std::string& key) {
     const int error = errno;
     close(fd_);
     if (error == EWOULDBLOCK)
-      throw EnvironmentError(dir.string() + ": another seareq run is writing this directory; wait for it or choose another");
+      throw EnvironmentError(dir.string() + ": another seareq command (run, check or converge) is writing this "
+                             "directory; wait for it to finish or choose another");
     throw EnvironmentError("cannot lock " + lock.string() + ": " + errno_text(error));
   }
 }

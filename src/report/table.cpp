@@ -138,7 +138,9 @@ std::string requirement_tables(const ResultsData& data) {
         }
       return t;
     };
-    std::string chosen = r.at("chosen").is_null() ? std::string("none admissible") : corner(r.at("chosen"));
+    // Absent when no corner is admissible (null in results written before requirements.json dropped its nulls).
+    std::string chosen = !r.contains("chosen") || r.at("chosen").is_null() ? std::string("none admissible")
+                                                                           : corner(r.at("chosen"));
     std::string pareto;
     for (const nlohmann::json& p : r.at("pareto")) {
       if (!pareto.empty()) pareto.append("<br>");

@@ -87,6 +87,18 @@ TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
   EXPECT_EQ(parameters.at("deflection_counts_per_rev").get<double>(), 131072.0);
   EXPECT_EQ(parameters.at("torque_noise_nm").get<double>(), 0.01);
   EXPECT_NE(seareq::test::read_file(dir / "out" / "check.html").find("torque loop 4000 Hz"), std::string::npos);
+  // Numbers are numbers (issue 12): the unfiltered derivative (no derivative_filter_hz) was a null corner.
+  EXPECT_EQ(parameters.at("derivative_filter"), "none");
+  EXPECT_FALSE(parameters.contains("derivative_filter_hz"));
+  EXPECT_EQ(seareq::test::read_file(dir / "out" / "check.json").find("null"), std::string::npos);
+  const fs::path filtered = write(dir, "filtered.toml", physical + "derivative_filter_hz = 2000\n");
+  const auto with_filter = seareq::test::run_seareq("check '" + filtered.string() + "' '" + config.string() +
+                                                    "' -o '" + (dir / "filtered-out").string() + "'");
+  EXPECT_TRUE(with_filter.status == 0 || with_filter.status == 1) << with_filter.err;
+  const auto filtered_json = nlohmann::json::parse(seareq::test::read_file(dir / "filtered-out" / "check.json"));
+  const auto& filter_parameters = filtered_json.at("actuators").at("knee").at("parameters");
+  EXPECT_EQ(filter_parameters.at("derivative_filter"), "first_order");
+  EXPECT_EQ(filter_parameters.at("derivative_filter_hz").get<double>(), 2000.0);
   const fs::path bad = write(dir, "bad.toml", physical + "torque_noise_nm = 0.01\n");
   const auto refused = seareq::test::run_seareq("check '" + bad.string() + "' -o '" + (dir / "bad-out").string() + "'");
   EXPECT_EQ(refused.status, 2);

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/run_binary.hpp"
+#include "support/sanitized.hpp"
 
 namespace {
 
@@ -223,18 +224,99 @@ TEST_F(Hostile, SignalsStopCheckAndConvergePromptlyAndLeaveTheDirectoryAsItWas) 
       const pid_t pid = seareq::test::spawn_seareq(command, {{"SEAREQ_CACHE_DIR", (dir_ / "cache").string()}});
       ASSERT_GT(pid, 0);
       std::this_thread::sleep_for(std::chrono::milliseconds(700));
-      kill(pid, signal);
-      const auto sent = std::chrono::steady_clock::now();
-      int status = 0;
-      ASSERT_EQ(waitpid(pid, &status, 0), pid);
-      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-      ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
-      EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
-      EXPECT_LT(waited, 1.5) << "it took " << waited << " s to stop";
+      const seareq::test::Stopped stopped = seareq::test::stop_with(pid, signal);
+      ASSERT_TRUE(stopped.exited()) << "killed by the signal instead of stopping";
+      EXPECT_EQ(stopped.exit_status(), 128 + signal);
+      EXPECT_LT(stopped.waited_s, 1.5) << "it took " << stopped.waited_s << " s to stop";
     }
   }
   EXPECT_EQ(snapshot(out), check_before);
   EXPECT_EQ(snapshot(dir_ / "conv"), converge_before);
+}
+
+// check's own lock: a second check into the -o of one still running is refused at once (exit 3, one line saying
+// that another seareq command is writing it), and the first completes with its own files. Without the lock both
+// ran and the second's files replaced the first's.
+TEST_F(Hostile, ASecondCheckIntoTheSameDirectoryIsRefusedAndTheFirstCompletes) {
+  const fs::path out = dir_ / "out";
+  const fs::path slow = write("slow.toml", "[all]\nmodel = \"parametric\"\nomega_n_hz = 20\nxi = 0.5\n"
+                                           "ks_nm_per_rad = 100\nrho_per_s = 5\n");
+  // Seconds of work on one thread without the cache (the sanitized binary is ~20 times slower: fewer gaits).
+  const fs::path big =
+      write("big.toml", "[sampling]\nn = " + std::to_string(seareq::test::case_count(3000, 400)) + "\n");
+  const pid_t first = seareq::test::spawn_seareq(
+      {"check", slow.string(), big.string(), "-o", out.string(), "--no-cache", "--threads", "1"});
+  ASSERT_GT(first, 0);
+  // The lock is taken before the staging directory is made: once that exists, the first check holds DIR.
+  const auto staging_exists = [&] {
+    for (const auto& e : fs::directory_iterator(dir_))
+      if (e.path().filename().string().starts_with(".out.seareq-staging-")) return true;
+    return false;
+  };
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!staging_exists() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(staging_exists()) << "the first check never started writing";
+
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult second = seareq(check_args(actuator_, out));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0) << "it waited";
+  EXPECT_EQ(second.status, 3) << second.err;
+  ASSERT_EQ(lines_of(second.err).size(), 1u) << second.err;
+  EXPECT_EQ(second.err.rfind("seareq: " + out.string() + ": another seareq command", 0), 0u) << second.err;
+  EXPECT_TRUE(second.out.empty()) << second.out;
+
+  int status = 0;
+  ASSERT_EQ(waitpid(first, &status, 0), first);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "the slow actuator fails the study: a result";
+  const auto json = nlohmann::json::parse(read_file(out / "check.json"));
+  EXPECT_EQ(json.at("pass"), false);
+  EXPECT_GT(json.at("gaits").at("checked").get<int>(), 12) << "the files are not the first check's (its big study)";
+  for (const char* name : {"check.json", "check.csv", "check.html"}) EXPECT_TRUE(fs::exists(out / name)) << name;
+}
+
+// A stage-cache file (SEAREQ_CACHE_DIR) that is garbage, cut short, or whose pages after the first are
+// overwritten: the check computes stages 1-3 afresh, warns in one line naming the file, and writes the bytes of
+// an uncached check; the file is started afresh, so the next check takes its chunks from it without a warning.
+// A cut-short file whose first pages SQLite still read went unnoticed until a chunk's read failed.
+TEST_F(Hostile, ADamagedStageCacheFileIsRecomputedWithAWarning) {
+  const fs::path slow = write("slow.toml", "[all]\nmodel = \"parametric\"\nomega_n_hz = 20\nxi = 0.5\n"
+                                           "ks_nm_per_rad = 100\nrho_per_s = 5\n");
+  const RunResult plain = seareq(check_args(slow, dir_ / "plain", "--no-cache"));
+  ASSERT_TRUE(plain.status == 0 || plain.status == 1) << plain.err;
+  ASSERT_EQ(seareq(check_args(slow, dir_ / "filled")).status, plain.status);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir_ / "cache"))
+    if (e.path().extension() == ".sqlite") files.push_back(e.path());
+  ASSERT_EQ(files.size(), 1u);
+  const fs::path file = files.front();
+  const std::string whole = read_file(file);
+  ASSERT_GT(whole.size(), 3 * 4096u) << "a few pages at least, or cutting it short tests nothing";
+  const std::vector<std::pair<std::string, std::string>> damages = {
+      {"garbage", std::string(whole.size(), 'x')},
+      {"cut in half", whole.substr(0, whole.size() / 2)},
+      {"cut after its first pages", whole.substr(0, 2 * 4096)},
+      {"overwritten after its first page", whole.substr(0, 4096) + std::string(whole.size() - 4096, '\x5a')}};
+  for (const auto& [damage, bytes] : damages) {
+    SCOPED_TRACE(damage);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+    const fs::path out = dir_ / "damaged";
+    fs::remove_all(out);
+    const RunResult damaged = seareq(check_args(slow, out));
+    EXPECT_EQ(damaged.status, plain.status) << damaged.err;
+    ASSERT_EQ(lines_of(damaged.err).size(), 1u) << damaged.err;
+    EXPECT_EQ(damaged.err.rfind("seareq: warning: the stage cache file " + file.string() + " was damaged", 0), 0u)
+        << damaged.err;
+    for (const char* name : {"check.json", "check.csv"})
+      EXPECT_EQ(read_file(out / name), read_file(dir_ / "plain" / name)) << name;
+    // Started afresh: the next check finds the design, stages 2-3 and the threshold there, and says nothing.
+    const RunResult again = seareq(check_args(slow, dir_ / "again", "--timings"));
+    EXPECT_EQ(again.status, plain.status);
+    EXPECT_TRUE(again.err.empty()) << again.err;
+    EXPECT_NE(again.out.find("stage cache: 3 chunks found, 0 stored"), std::string::npos) << again.out;
+    fs::remove_all(dir_ / "again");
+  }
 }
 
 // converge's flags bound its work and are checked before any (--replicates 1e9 ran on; --n 2,30000 failed after
@@ -296,9 +378,22 @@ TEST_F(Hostile, ConvergeWritesNoNonNumberForAStatisticThatDoesNotExist) {
       }
       EXPECT_EQ(b.contains("sd"), b.at("found").get<int>() >= 2);
       EXPECT_EQ(b.contains("mean"), b.at("found").get<int>() >= 1);
+      // Per design: found, and its value only when found (was: null in place of the value).
+      int found = 0;
+      ASSERT_EQ(b.at("per_design").size(), 2u);
+      for (const auto& d : b.at("per_design")) {
+        EXPECT_EQ(d.at("found").get<bool>(), d.contains("value")) << d;
+        if (d.contains("value")) {
+          EXPECT_TRUE(d.at("value").is_number()) << d;
+        }
+        found += d.at("found").get<bool>() ? 1 : 0;
+      }
+      EXPECT_EQ(found, b.at("found").get<int>());
     }
   }
   EXPECT_TRUE(some_undefined) << "the case this test is about did not occur";
+  EXPECT_EQ(j.at("settled").get<bool>(), j.contains("chosen_n"));
+  EXPECT_EQ(read_file(out / "converge.json").find("null"), std::string::npos) << "a null in converge.json";
 }
 
 // A chained round whose range comes out reversed (round II from round I's ωn bound, about 47 Hz, up to 12 Hz)

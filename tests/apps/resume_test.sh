@@ -8,6 +8,12 @@
 #   replaced a run without --resume over a killed run's journal starts over and warns in one line naming it
 #   keys     a study whose rounds sweep an actuator and a controller key (tests/data/runs/key-axis.toml), killed
 #            inside its first round's frontier, resumed: the files are an uninterrupted run's
+#   resumed  SIGINT and SIGTERM during a resumed run (--resume of a killed run) stop it within a second (exit 130,
+#            143); an earlier run's results in out stay as they were, the journal keeps what it held, and the
+#            last resume ends with an uninterrupted run's files
+#   full     a journal that cannot be written (RLIMIT_FSIZE: the WAL outgrows it): exit 3 with one line naming the
+#            journal, an earlier run's results in out as they were, no staging directory left; what the journal
+#            holds resumes (without the limit) to an uninterrupted run's files
 #   legs     a leg-design study (tests/data/runs/leg-design.toml) killed inside its design round, once the journal
 #            holds the inner runs of leg 1 (stages "round legs leg 1: …"), resumed: the files are an uninterrupted
 #            run's
@@ -41,7 +47,79 @@ start_and_wait() {
   done
 }
 
+# Another study (seed 2) into out, the earlier results a stopped run must leave as they were; kept in earlier/.
+other_config() {
+  if grep -q '^\[sampling\]' "$config"; then
+    sed 's/^seed = 1 /seed = 2 /' "$config" > other.toml
+    ! cmp -s "$config" other.toml || fail "another config: no 'seed = 1' in $config to change"
+  else
+    { cat "$config"; printf '\n[sampling]\nseed = 2\n'; } > other.toml
+  fi
+}
+earlier_results() {
+  other_config
+  "$seareq" run other.toml --quiet --threads 1 -o out >/dev/null 2>&1 || fail "the earlier run"
+  cp -a out earlier
+}
+unchanged() { diff -r earlier out >/dev/null || fail "$1: the earlier results in out changed"; }
+chunks() { sqlite3 "file:out.journal.sqlite?mode=ro" "SELECT count(*) FROM chunks" 2>/dev/null || echo 0; }
+no_staging() { ! ls -a | grep -q 'seareq-staging' || fail "$1: a staging directory is left: $(ls -a | tr '\n' ' ')"; }
+
 case $case in
+resumed)
+  reference
+  earlier_results
+  start_and_wait "${run[@]}"
+  kill -9 $pid
+  wait $pid 2>/dev/null
+  [ -e out.journal.sqlite ] || fail "the killed run left no journal"
+  unchanged "the killed run"
+  for signal in INT TERM; do
+    held=$(chunks)
+    "${run[@]}" --resume >stdout.txt 2>stderr.txt &
+    pid=$!
+    # Until the resume has added a chunk of its own: it is past the journal's chunks, running trials.
+    for _ in $(seq 3000); do
+      kill -0 $pid 2>/dev/null || break
+      [ "$(chunks)" -gt "$held" ] && break
+      sleep 0.02
+    done
+    kill -0 $pid 2>/dev/null || fail "SIG$signal: the resume ended before it was signalled"
+    sent=$(date +%s%N)
+    kill -$signal $pid
+    wait $pid
+    status=$?
+    waited_ms=$((($(date +%s%N) - sent) / 1000000))
+    expected=$([ $signal = INT ] && echo 130 || echo 143)
+    [ $status = $expected ] || fail "SIG$signal during a resume: exit $status, not $expected: $(cat stderr.txt)"
+    [ $waited_ms -lt 1500 ] || fail "SIG$signal during a resume: it took $waited_ms ms to stop"
+    grep -q "stopped by SIG$signal" stderr.txt || fail "SIG$signal during a resume: not said: $(cat stderr.txt)"
+    grep -q -- "--resume" stderr.txt || fail "SIG$signal during a resume: no word of --resume: $(cat stderr.txt)"
+    unchanged "SIG$signal during a resume"
+    no_staging "SIG$signal during a resume"
+    [ "$(chunks)" -gt "$held" ] || fail "SIG$signal during a resume: the journal lost chunks ($(chunks), held $held)"
+  done
+  "${run[@]}" --resume >/dev/null 2>stderr.txt || fail "the last resume failed: $(cat stderr.txt)"
+  same_files reference out
+  [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
+  ;;
+full)
+  reference
+  earlier_results
+  # 256 KiB (bash counts -f in 1024-byte blocks): the journal's first chunks fit, later ones not.
+  (ulimit -f 256 && exec "${run[@]}") >stdout.txt 2>stderr.txt
+  status=$?
+  [ $status = 3 ] || fail "an unwritable journal: exit $status, not 3: $(cat stderr.txt)"
+  [ "$(wc -l < stderr.txt)" = 1 ] || fail "an unwritable journal: not one line: $(cat stderr.txt)"
+  grep -q "^seareq: cannot write the journal $work/out.journal.sqlite" stderr.txt ||
+    fail "an unwritable journal: the message does not name it: $(cat stderr.txt)"
+  unchanged "an unwritable journal"
+  no_staging "an unwritable journal"
+  [ "$(chunks)" -gt 0 ] || fail "an unwritable journal: it holds no chunk (the limit tests nothing)"
+  "${run[@]}" --resume >/dev/null 2>stderr.txt || fail "the resume of the full journal failed: $(cat stderr.txt)"
+  same_files reference out
+  [ ! -e out.journal.sqlite ] || fail "the finished resume left its journal"
+  ;;
 kill9)
   reference
   seed=${SEAREQ_TEST_SEED:-$RANDOM}
@@ -95,13 +173,7 @@ refused)
   start_and_wait "${run[@]}"
   kill -9 $pid
   wait $pid
-  # Another design, another study: seed 2 (in the config's own [sampling] table when it has one).
-  if grep -q '^\[sampling\]' "$config"; then
-    sed 's/^seed = 1 /seed = 2 /' "$config" > other.toml
-    ! cmp -s "$config" other.toml || fail "another config: no 'seed = 1' in $config to change"
-  else
-    { cat "$config"; printf '\n[sampling]\nseed = 2\n'; } > other.toml
-  fi
+  other_config  # another design, another study: seed 2
   "$seareq" run other.toml --quiet --threads 1 -o out --resume >stdout.txt 2>stderr.txt
   status=$?
   [ $status = 2 ] || fail "another config: exit $status, not 2"

@@ -3,10 +3,12 @@
 // each captured separately, so a test can check that an error leaves stdout empty.
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -86,6 +88,24 @@ inline pid_t spawn_seareq(const std::vector<std::string>& args,
     _exit(127);
   }
   return pid;
+}
+
+// What became of a child stopped by stop_with: its wait status and the seconds from the signal to its end.
+struct Stopped {
+  int wait_status = 0;     // as waitpid reports it (WIFEXITED, WEXITSTATUS); -1 when waitpid failed
+  double waited_s = 0.0;   // from kill() to waitpid()'s return
+  bool exited() const { return wait_status != -1 && WIFEXITED(wait_status); }
+  int exit_status() const { return exited() ? WEXITSTATUS(wait_status) : -1; }
+};
+
+// Sends `signal` to the child `pid` (of spawn_seareq) and waits for it to end.
+inline Stopped stop_with(pid_t pid, int signal) {
+  kill(pid, signal);
+  const auto sent = std::chrono::steady_clock::now();
+  Stopped stopped;
+  if (waitpid(pid, &stopped.wait_status, 0) != pid) stopped.wait_status = -1;
+  stopped.waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  return stopped;
 }
 
 }  // namespace seareq::test

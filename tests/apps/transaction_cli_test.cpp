@@ -4,7 +4,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -150,7 +149,7 @@ TEST_F(RunTransaction, ASecondRunOnALockedDirectoryIsRefused) {
   close(fd);
   EXPECT_EQ(refused.status, 3);
   ASSERT_EQ(lines_of(refused.err).size(), 1u) << refused.err;
-  EXPECT_NE(refused.err.find("another seareq run"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("another seareq command"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(out_));
   EXPECT_EQ(run(config("a.toml", 3, false)).status, 0);  // released
 }
@@ -184,14 +183,10 @@ TEST_F(RunTransaction, SignalsStopTheRunPromptlyAndLeaveTheDirectoryAsItWas) {
     const pid_t pid = seareq::test::spawn_seareq({"run", file.string(), "-o", out_.string(), "--quiet"});
     ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
-    kill(pid, signal);
-    const auto sent = std::chrono::steady_clock::now();
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-    ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping";
-    EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
-    EXPECT_LT(waited, 1.5) << "the run took " << waited << " s to stop";
+    const seareq::test::Stopped stopped = seareq::test::stop_with(pid, signal);
+    ASSERT_TRUE(stopped.exited()) << "killed by the signal instead of stopping";
+    EXPECT_EQ(stopped.exit_status(), 128 + signal);
+    EXPECT_LT(stopped.waited_s, 1.5) << "the run took " << stopped.waited_s << " s to stop";
     EXPECT_EQ(snapshot(out_), before);
     EXPECT_TRUE(leftovers().empty());
   }

@@ -75,10 +75,59 @@ void compare_json(const nlohmann::json& got, const nlohmann::json& want, const s
   }
 }
 
+// Numbers are numbers (issue 12): no null anywhere in requirements.json; a frontier line or lookup row without a
+// crossing says so (crossed false, and why, as the terminal does) and has no number in its place.
+void expect_no_null(const nlohmann::json& j, const std::string& where) {
+  EXPECT_FALSE(j.is_null()) << where << " is null";
+  if (j.is_structured())
+    for (auto it = j.begin(); it != j.end(); ++it) expect_no_null(*it, where + "." + (j.is_object() ? it.key() : "[]"));
+}
+void expect_crossing_stated(const nlohmann::json& line, const std::string& crossing_key, const std::string& where) {
+  ASSERT_TRUE(line.contains("crossed") && line.at("crossed").is_boolean()) << where << ": " << line;
+  const std::string status = line.at("status").get<std::string>();
+  EXPECT_EQ(line.at("crossed").get<bool>(), status == "crossed" || status == "crossed_more_than_once") << where;
+  if (line.at("crossed").get<bool>()) {
+    EXPECT_TRUE(line.at(crossing_key).is_number()) << where;
+    EXPECT_TRUE(line.at("ci95").is_array()) << where << ": the study bootstraps every crossing";
+    EXPECT_FALSE(line.contains("why")) << where;
+  } else {
+    EXPECT_FALSE(line.contains(crossing_key)) << where;
+    EXPECT_FALSE(line.contains("ci95")) << where;
+    EXPECT_FALSE(line.at("why").get<std::string>().empty()) << where;
+  }
+}
+void expect_numbers_are_numbers(const nlohmann::json& req) {
+  expect_no_null(req, "requirements.json");
+  int crossed = 0, uncrossed = 0;
+  for (const nlohmann::json& round : req.at("rounds")) {
+    if (!round.at("ran").get<bool>() || !round.contains("frontier")) continue;
+    EXPECT_EQ(round.at("admissible").get<bool>(), round.contains("chosen"));
+    for (const nlohmann::json& line : round.at("frontier")) {
+      expect_crossing_stated(line, "crossing", "round " + round.at("name").get<std::string>());
+      (line.at("crossed").get<bool>() ? crossed : uncrossed) += 1;
+    }
+  }
+  EXPECT_GT(crossed, 0);
+  EXPECT_GT(uncrossed, 0) << "no line without a crossing: the test would test nothing";
+  for (const nlohmann::json& lookup : req.at("lookup")) {
+    for (const nlohmann::json& row : lookup.at("table")) {
+      expect_crossing_stated(row, row.contains("max") ? "max" : "min", "lookup " + lookup.at("round").get<std::string>());
+      EXPECT_FALSE(row.contains("min") && row.contains("max"));
+    }
+  }
+  for (const auto& [param, r] : req.at("requirements").items()) {
+    EXPECT_EQ(r.contains("ci95"), r.at("refined").get<bool>()) << param;
+    if (r.at("refined").get<bool>()) {
+      EXPECT_EQ(r.at("for_any_other_found").get<bool>(), r.contains("for_any_other")) << param;
+    }
+  }
+}
+
 TEST(StudyGolden, SmallStudyMatchesTheGoldenFiles) {
   const fs::path out = fs::temp_directory_path() / "seareq-golden-small";
   fs::remove_all(out);
   write_results(study::run_study(test::small_paper_study(20)), out);
+  expect_numbers_are_numbers(nlohmann::json::parse(read_file(out / "requirements.json")));
   const fs::path golden = fs::path(SEAREQ_TEST_DATA_DIR) / "golden" / "small";
   const std::vector<std::string> files{"samples.csv",          "round-I.csv",          "round-II.csv",
                                        "round-III.csv",        "round-IV.csv",         "round-I-frontier.csv",

@@ -123,3 +123,69 @@ def test_the_stage_cache_gives_the_same_check(tmp_path, monkeypatch, study_toml)
     for check in (first, second):
         assert check.json == uncached.json
         pd.testing.assert_frame_equal(check.gaits, uncached.gaits, check_exact=True)
+
+
+def test_write_is_a_transaction(cli, tmp_path, study_toml):
+    """Check.write(dir) is `seareq check -o dir`'s transaction (the C++ ResultsTransaction): it replaces its own
+    earlier files whole, refuses a directory that is not its own before writing anything, refuses one another
+    seareq command holds, and a write that fails leaves dir as it was (it wrote the files one by one into dir)."""
+    import fcntl
+    import resource
+    import signal
+
+    config = seareq.Config.load(study_toml)
+    passing, failing = seareq.check(PAPER_POINT, config=config), seareq.check(SLOW, config=config)
+    out = tmp_path / "out"
+    names = [".seareq-results", "check.csv", "check.html", "check.json"]
+
+    def snapshot():
+        return {p.name: p.read_bytes() for p in out.iterdir()}
+
+    def leftovers():
+        return [p.name for p in tmp_path.iterdir() if "seareq-staging" in p.name or "seareq-old" in p.name]
+
+    assert passing.write(out) == out
+    assert sorted(snapshot()) == names
+    (out / "notes.txt").write_text("mine")  # a user's file beside seareq's: kept
+    failing.write(out)
+    assert sorted(snapshot()) == sorted(names + ["notes.txt"])
+    assert (out / "check.json").read_text() == failing._result.json_text
+    before = snapshot()
+
+    # A full disk: RLIMIT_FSIZE below check.html's size (SIGXFSZ ignored: write() fails with EFBIG instead).
+    old_handler = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    soft, hard = resource.getrlimit(resource.RLIMIT_FSIZE)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (len(passing._result.csv_text) + 1, hard))
+    try:
+        with pytest.raises(RuntimeError, match="cannot write"):
+            passing.write(out)
+    finally:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (soft, hard))
+        signal.signal(signal.SIGXFSZ, old_handler)
+    assert snapshot() == before, "a failed write changed the directory"
+    assert leftovers() == []
+
+    # Another seareq command writing dir (it holds the lock beside it): refused at once, dir as it was.
+    with open(tmp_path / ".out.seareq-lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        with pytest.raises(RuntimeError, match="another seareq command"):
+            passing.write(out)
+    assert snapshot() == before
+
+    # Not check's directory: other programs' files, a file, a run's results. InputError, nothing written.
+    theirs = tmp_path / "theirs"
+    theirs.mkdir()
+    (theirs / "thesis.tex").write_text("precious")
+    with pytest.raises(seareq.InputError, match="seareq does not touch other programs' files"):
+        passing.write(theirs)
+    assert [p.name for p in theirs.iterdir()] == ["thesis.tex"]
+    (tmp_path / "a-file").write_text("x")
+    with pytest.raises(seareq.InputError, match="not a directory"):
+        passing.write(tmp_path / "a-file")
+    run = tmp_path / "run"
+    assert cli("run", study_toml, "-o", run, "--quiet").returncode in (0, 4)
+    run_files = {p.name: p.read_bytes() for p in run.iterdir()}
+    with pytest.raises(seareq.InputError, match="another seareq command's results"):
+        passing.write(run)
+    assert {p.name: p.read_bytes() for p in run.iterdir()} == run_files
+    assert leftovers() == []

@@ -297,7 +297,7 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
           << "round " << name << ": crossing (" << c[0] << ", " << c[1] << ") not on the path";
 
     const std::vector<std::string> points = tags(dom, "<path class=\"requirement-point\" data-round=\"" + name + "\"");
-    if (r.at("lookup").get<bool>() || r.at("requirement_point").is_null()) {
+    if (r.at("lookup").get<bool>() || !r.contains("requirement_point")) {
       EXPECT_EQ(points.size(), 0u) << "round " << name;
       continue;
     }
@@ -357,7 +357,7 @@ TEST(Chromium, RendersEveryFigureWithItsData) {
   std::size_t chosen = 0, pareto = 0;
   for (const nlohmann::json& r : req.at("rounds")) {
     if (!r.at("ran").get<bool>()) continue;
-    chosen += r.at("chosen").is_null() ? 0 : 1;
+    chosen += r.contains("chosen") ? 1 : 0;
     pareto += r.at("pareto").size();
   }
   EXPECT_EQ(count_of(dom, "class=\"chosen\""), chosen);

@@ -51,7 +51,8 @@ class Journal final : public study::ChunkStore {
 
   // The stage cache's open (stage_cache.hpp), safe while other processes use the same file: never removes a
   // file; creates it when absent; in one BEGIN IMMEDIATE transaction creates the tables, stores key when the
-  // file has none, and empties it when it holds another key. JournalBusy / JournalDamaged / EnvironmentError.
+  // file has none, and empties it when it holds another key. JournalBusy / JournalDamaged (also when SQLite's
+  // quick_check finds the file damaged: cut short, or overwritten inside its pages) / EnvironmentError.
   struct Shared {};
   Journal(const std::filesystem::path& path, const std::string& key, Shared);
   ~Journal() override;

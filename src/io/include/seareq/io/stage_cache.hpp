@@ -30,7 +30,8 @@ class StageCache final : public study::ChunkStore {
   static std::filesystem::path default_dir();
 
   // Opens dir/check-<hash of key>.sqlite, created (with dir) when absent, emptied when it was written for another
-  // key, started afresh when it is not an SQLite database; never removes a file other checks may have open
+  // key, started afresh (with a warning) when it is not an SQLite database or SQLite finds it damaged (garbage,
+  // cut short); never removes a file other checks may have open
   // (checks started together share it); removes all but the kKeptFiles most recently used. Never throws for the
   // file system: a failure leaves the cache off (usable() false, warning() says why).
   StageCache(const std::filesystem::path& dir, const std::string& key);
@@ -42,7 +43,8 @@ class StageCache final : public study::ChunkStore {
   void put(const std::string& stage, long begin, long end, const std::vector<double>& data) override;
 
   bool usable() const { return journal_.has_value(); }
-  const std::string& warning() const { return warning_; }  // "" unless the cache was switched off
+  // "" unless the cache was switched off (usable() false) or its damaged file was started afresh (usable() true)
+  const std::string& warning() const { return warning_; }
   long found() const { return found_; }    // chunks taken from the cache
   long stored() const { return stored_; }  // chunks written to it
   const std::filesystem::path& path() const { return path_; }

@@ -279,7 +279,8 @@ TEST_F(Hostile, ASecondCheckIntoTheSameDirectoryIsRefusedAndTheFirstCompletes) {
 // A stage-cache file (SEAREQ_CACHE_DIR) that is garbage, cut short, or whose pages after the first are
 // overwritten: the check computes stages 1-3 afresh, warns in one line naming the file, and writes the bytes of
 // an uncached check; the file is started afresh, so the next check takes its chunks from it without a warning.
-// A cut-short file whose first pages SQLite still read went unnoticed until a chunk's read failed.
+// A file whose b-tree roots SQLite still reads went unnoticed until a chunk's read failed, and then only switched
+// the cache off, in this check and every later one.
 TEST_F(Hostile, ADamagedStageCacheFileIsRecomputedWithAWarning) {
   const fs::path slow = write("slow.toml", "[all]\nmodel = \"parametric\"\nomega_n_hz = 20\nxi = 0.5\n"
                                            "ks_nm_per_rad = 100\nrho_per_s = 5\n");
@@ -292,12 +293,17 @@ TEST_F(Hostile, ADamagedStageCacheFileIsRecomputedWithAWarning) {
   ASSERT_EQ(files.size(), 1u);
   const fs::path file = files.front();
   const std::string whole = read_file(file);
-  ASSERT_GT(whole.size(), 3 * 4096u) << "a few pages at least, or cutting it short tests nothing";
+  // 4096-byte pages: 1 the schema, 2-5 the roots of meta, chunks and their keys (the order the tables are made
+  // in), then the overflow pages of the stage 2-3 chunk (12 samples: 11.5 kB).
+  constexpr std::size_t kPage = 4096, kRoots = 5;
+  ASSERT_GT(whole.size(), (kRoots + 1) * kPage) << "no overflow page to damage: the last case tests nothing";
   const std::vector<std::pair<std::string, std::string>> damages = {
       {"garbage", std::string(whole.size(), 'x')},
       {"cut in half", whole.substr(0, whole.size() / 2)},
-      {"cut after its first pages", whole.substr(0, 2 * 4096)},
-      {"overwritten after its first page", whole.substr(0, 4096) + std::string(whole.size() - 4096, '\x5a')}};
+      {"cut after its first pages", whole.substr(0, 2 * kPage)},
+      {"overwritten after its first page", whole.substr(0, kPage) + std::string(whole.size() - kPage, '\x5a')},
+      // Opens, and reads its key, as a whole file does: only a chunk's read would fail (quick_check finds it).
+      {"overflow pages overwritten", whole.substr(0, kRoots * kPage) + std::string(whole.size() - kRoots * kPage, '\x5a')}};
   for (const auto& [damage, bytes] : damages) {
     SCOPED_TRACE(damage);
     std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;

@@ -147,6 +147,32 @@ TEST(StudyGolden, SmallStudyMatchesTheGoldenFiles) {
   }
 }
 
+// Without a bootstrap (frontier.bootstrap_resamples = 0) a crossed line has its crossing and no ci95, nor does a
+// requirement; the round says why (bootstrap_resamples 0), and nothing is null.
+TEST(StudyGolden, WithoutABootstrapNoCi95IsWrittenAndNothingIsNull) {
+  study::StudyConfig config = test::small_paper_study(20, 3);
+  config.frontier.bootstrap_resamples = 0;
+  const nlohmann::json req = requirements_json(study::run_study(config));
+  expect_no_null(req, "requirements.json");
+  int crossed = 0;
+  for (const nlohmann::json& round : req.at("rounds")) {
+    if (!round.at("ran").get<bool>() || !round.contains("frontier")) continue;
+    EXPECT_EQ(round.at("bootstrap_resamples"), 0);
+    for (const nlohmann::json& line : round.at("frontier")) {
+      EXPECT_FALSE(line.contains("ci95")) << line;
+      if (line.at("crossed").get<bool>()) {
+        EXPECT_TRUE(line.at("crossing").is_number()) << line;
+        ++crossed;
+      }
+    }
+  }
+  EXPECT_GT(crossed, 0);
+  for (const auto& [param, r] : req.at("requirements").items()) {
+    EXPECT_FALSE(r.contains("ci95")) << param;
+    EXPECT_FALSE(r.contains("bandwidth_ci95")) << param;
+  }
+}
+
 // The embedded paper study: N = 300, three 5 × 5 rounds, and files whose columns are as documented.
 TEST(PaperStudy, StructureOfTheEmbeddedStudy) {
   const fs::path out = fs::temp_directory_path() / "seareq-paper-structure";

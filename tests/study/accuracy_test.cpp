@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/sanitized.hpp"
 #include "support/small_study.hpp"
 
 namespace seareq::study {
@@ -13,8 +14,12 @@ namespace {
 // The rule of issue 7 covers the paper's rounds I–III. Round IV (ωn × Ks, beyond the paper) reaches a corner
 // the rule was not chosen for: at ωn = 10 Hz, Ks = 10 N·m/rad, ρ = 10 1/s one sample's RMSE (1.28 mm) changes by
 // 2.1e-6 relative (2.7e-9 m) against 100× tighter tolerances; it is checked separately below.
+// Under the sanitizers the rounds are 2 × 2 (their corners, that corner among them) on the same 40 gaits
+// (asan, user CPU: 8.1 -> 6.1 s and 11.6 -> 8.9 s; most of it is the gaits' stages at 100× tighter tolerances).
+constexpr int kAccuracyPoints = test::case_count(3, 2);
+
 TEST(Accuracy, ProductionTolerancesMeetTheOnePpmRule) {
-  StudyConfig config = test::small_paper_study(40, 3);
+  StudyConfig config = test::small_paper_study(40, kAccuracyPoints);
   config.rounds.resize(3);
   const StudyResult production = run_study(config);
   const StudyResult tight = run_study(with_scaled_tolerances(config, 0.01));
@@ -31,7 +36,7 @@ TEST(Accuracy, ProductionTolerancesMeetTheOnePpmRule) {
 }
 
 TEST(Accuracy, TheLookupRoundsCornerStaysWithinAFewPpm) {
-  const StudyConfig config = test::small_paper_study(40, 3);
+  const StudyConfig config = test::small_paper_study(40, kAccuracyPoints);
   const ResultChanges c = compare_results(run_study(config), run_study(with_scaled_tolerances(config, 0.01)));
   EXPECT_LT(c.rmse, 5e-6) << c.worst_rmse_where << ", RMSE " << c.worst_rmse_m << " m";
   EXPECT_LT(c.rmse_abs_m, 1e-8);

@@ -7,13 +7,17 @@
 #include "seareq/core/error.hpp"
 
 #include "seareq/study/pipeline.hpp"
+#include "support/sanitized.hpp"
 #include "support/small_study.hpp"
 
 namespace seareq::study {
 namespace {
 
+// Every round's grid is compared (the chained rounds take their fixed values from round I's results); under the
+// sanitizers round I alone, which the others only repeat with other values (asan user CPU 4.8 -> 1.4 s).
 TEST(StudyActuators, LimitsFarAboveThePeaksChangeNothingBitForBit) {
-  const StudyConfig paper = test::small_paper_study(24, 3);
+  StudyConfig paper = test::small_paper_study(24, 3);
+  paper.rounds.resize(static_cast<std::size_t>(test::case_count(static_cast<int>(paper.rounds.size()), 1)));
   StudyConfig limited = paper;
   for (int j = 0; j < 2; ++j) {
     limited.actuators.joints[j].limits.peak_torque_nm = 1e5;
@@ -23,11 +27,15 @@ TEST(StudyActuators, LimitsFarAboveThePeaksChangeNothingBitForBit) {
   ASSERT_FALSE(paper_like(limited.actuators, limited.controller_sampling));  // runs run_actuated_leg
   const StudyResult a = run_study(paper), b = run_study(limited);
   ASSERT_EQ(a.rounds.size(), b.rounds.size());
-  const RoundResult &ra = a.rounds.front(), &rb = b.rounds.front();
-  ASSERT_TRUE(ra.ran);
-  ASSERT_EQ(ra.grid.size(), rb.grid.size());
-  for (std::size_t p = 0; p < ra.grid.size(); ++p) EXPECT_EQ(ra.grid[p].per_sample_rmse_m, rb.grid[p].per_sample_rmse_m);
-  EXPECT_EQ(ra.requirement.threshold_m, rb.requirement.threshold_m);
+  ASSERT_TRUE(a.rounds.front().ran);
+  for (std::size_t r = 0; r < a.rounds.size(); ++r) {
+    const RoundResult &ra = a.rounds[r], &rb = b.rounds[r];
+    SCOPED_TRACE(ra.spec.name);
+    ASSERT_EQ(ra.ran, rb.ran);
+    ASSERT_EQ(ra.grid.size(), rb.grid.size());
+    for (std::size_t p = 0; p < ra.grid.size(); ++p) EXPECT_EQ(ra.grid[p].per_sample_rmse_m, rb.grid[p].per_sample_rmse_m);
+    EXPECT_EQ(ra.requirement.threshold_m, rb.requirement.threshold_m);
+  }
 }
 
 TEST(StudyActuators, ATorqueLimitRaisesTheError) {
@@ -42,8 +50,9 @@ TEST(StudyActuators, ATorqueLimitRaisesTheError) {
 }
 
 // The sensors' noise is keyed by (seed, sample, point): a sampled, noisy study is the same for any threads.
+// Under the sanitizers a 2 × 2 round, the same 16 gaits on one and two threads (asan user CPU 4.2 -> 2.5 s).
 TEST(StudyActuators, ANoisySampledStudyDoesNotDependOnTheThreads) {
-  StudyConfig config = test::small_paper_study(16, 3);
+  StudyConfig config = test::small_paper_study(16, test::case_count(3, 2));
   config.rounds.resize(1);
   config.controller_sampling.rate_hz = 1000.0;
   config.controller_sampling.sensors.angle_noise_rad = 1e-3;

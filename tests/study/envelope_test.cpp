@@ -10,13 +10,18 @@
 #include "seareq/study/executor.hpp"
 #include "seareq/study/pipeline.hpp"
 #include "support/memory_store.hpp"
+#include "support/sanitized.hpp"
 #include "support/small_study.hpp"
 
 namespace seareq::study {
 namespace {
 
+// Under the sanitizers the studies' rounds are 2 × 2 (their corners): the envelope is taken at the requirement
+// point whatever the grid.
+constexpr int kEnvelopePoints = test::case_count(3, 2);
+
 TEST(RequirementEnvelope, IsCheckOfTheRequirementPointAndObeysTheSpring) {
-  const StudyConfig config = test::small_paper_study(24, 3);
+  const StudyConfig config = test::small_paper_study(24, kEnvelopePoints);
   const StudyResult result = run_study(config);
   const std::optional<RequirementEnvelope>& e = result.requirement_envelope;
   ASSERT_TRUE(e.has_value());
@@ -47,7 +52,7 @@ TEST(RequirementEnvelope, IsCheckOfTheRequirementPointAndObeysTheSpring) {
 }
 
 TEST(RequirementEnvelope, DoesNotDependOnTheThreads) {
-  const StudyConfig config = test::small_paper_study(16, 3);
+  const StudyConfig config = test::small_paper_study(16, kEnvelopePoints);
   const StudyResult result = run_study(config);
   std::optional<RequirementEnvelope> one, two;
   const TrialExecutor executor({});
@@ -69,7 +74,7 @@ TEST(RequirementEnvelope, DoesNotDependOnTheThreads) {
 // The study's last stage, journalled as the others: a resume takes the gaits' runs back from the journal (and
 // runs nothing), and a run that does not ask for it has none.
 TEST(RequirementEnvelope, IsAJournalledStageOfTheStudy) {
-  const StudyConfig config = test::small_paper_study(24, 3);
+  const StudyConfig config = test::small_paper_study(24, kEnvelopePoints);
   test::MemoryStore store;
   RunOptions options;
   options.journal = &store;

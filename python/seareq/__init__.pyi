@@ -155,7 +155,8 @@ class Check:
     def json(self) -> dict[str, Any]:
         """The dict of check.json."""
     def write(self, dir: Union[str, os.PathLike[str]]) -> Union[str, os.PathLike[str]]:
-        """Writes check.json, check.csv and check.html as `seareq check -o dir` does; returns dir."""
+        """Writes check.json, check.csv and check.html as `seareq check -o dir` does, as one transaction (dir
+        replaced whole, or as it was); returns dir."""
 
 def check(actuator: Union[str, os.PathLike[str], Mapping[str, Mapping[str, Union[bool, int, float, str]]]],
           config: Optional[Config] = None, study: Optional[Union[str, os.PathLike[str]]] = None,

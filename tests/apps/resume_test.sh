@@ -47,7 +47,7 @@ start_and_wait() {
   done
 }
 
-# Another study (seed 2) into out, the earlier results a stopped run must leave as they were; kept in earlier/.
+# Another study: the config with seed 2, in other.toml.
 other_config() {
   if grep -q '^\[sampling\]' "$config"; then
     sed 's/^seed = 1 /seed = 2 /' "$config" > other.toml
@@ -56,9 +56,10 @@ other_config() {
     { cat "$config"; printf '\n[sampling]\nseed = 2\n'; } > other.toml
   fi
 }
+# An earlier, other study's results in out (12 gaits: a fraction of a second), kept in earlier/ to compare.
 earlier_results() {
-  other_config
-  "$seareq" run other.toml --quiet --threads 1 -o out >/dev/null 2>&1 || fail "the earlier run"
+  printf '[sampling]\nn = 12\nseed = 2\n[sea]\nrmse_points = 20\n' > earlier.toml
+  "$seareq" run earlier.toml --quiet --threads 1 -o out >/dev/null 2>&1 || fail "the earlier run"
   cp -a out earlier
 }
 unchanged() { diff -r earlier out >/dev/null || fail "$1: the earlier results in out changed"; }

@@ -123,19 +123,39 @@ namespace {
 
 // A round sweeping actuator or controller keys sets them at every grid point; each value within its key's range,
 // their combination can still make actuators that do not validate (gear_ratio 1e-300 with rotor_inertia_kg_m2
-// 1e-300: Jm = N² Jr underflows to 0). Found here, at load, naming the round's axis, rather than when the study
-// reaches the point (naming a key of the model at no location). Rounds whose axes or fixed values come from an
-// earlier round are resolved only when they run: their points are checked then.
+// 1e-300: Jm = N² Jr underflows to 0; a sensor swept while the controller or torque loop is continuous). Found
+// here, at load, naming the round's axis, rather than when the study reaches the point (naming a key of the model
+// at no location, after the stages before it have run).
+//
+// Values an earlier round gives are not known at load. What the actuators check across keys is whether a key is
+// in use at all (a sensor needs a rate, a torque–speed line a peak, a limited continuous loop a filter), and
+// every point of an axis but possibly its least end uses its key, so such a round is checked at stand-ins: a SEA
+// parameter from an earlier round at the paper's point (35 Hz, 0.65, 100 N·m/rad, 5 1/s, always valid), a key
+// axis with one end from an earlier round at its literal end. A key axis whose two ends both come from earlier
+// rounds has no stand-in and is checked when it runs.
+constexpr std::array<double, 4> kStandInSea{35.0, 0.65, 100.0, 5.0};
+
+std::vector<double> checked_values(const Axis& a) {
+  if (a.min.from_round.empty() && a.max.from_round.empty()) return axis_values(a);
+  if (a.param.is_sea()) return {kStandInSea[static_cast<std::size_t>(a.param.index)]};
+  if (a.max.from_round.empty()) return {a.max.value};
+  if (a.min.from_round.empty()) return {a.min.value};
+  return {};
+}
+
 void check_actuators_on_grid(const StudyConfig& config, const RoundSpec& round, const std::string& key) {
   if (round.x.param.is_sea() && round.y.param.is_sea()) return;
   if (is_design_round(config, round)) return;
-  for (const Axis* a : {&round.x, &round.y})
-    if (!a->min.from_round.empty() || !a->max.from_round.empty()) return;
-  for (const FixedValue& f : round.fixed)
-    if (!f.value.from_round.empty()) return;
   PointValues v = point_values(config, {});
-  for (const FixedValue& f : round.fixed) v[static_cast<std::size_t>(f.param)] = f.value.value;
-  const std::vector<double> xs = axis_values(round.x), ys = axis_values(round.y);
+  bool stand_ins = false;
+  for (const FixedValue& f : round.fixed) {
+    const auto i = static_cast<std::size_t>(f.param);
+    v[i] = f.value.from_round.empty() ? f.value.value : kStandInSea[i];
+    stand_ins = stand_ins || !f.value.from_round.empty();
+  }
+  for (const Axis* a : {&round.x, &round.y})
+    stand_ins = stand_ins || !a->min.from_round.empty() || !a->max.from_round.empty();
+  const std::vector<double> xs = checked_values(round.x), ys = checked_values(round.y);
   for (double x : xs) {
     for (double y : ys) {
       v[static_cast<std::size_t>(round.x.param.index)] = x;
@@ -148,7 +168,8 @@ void check_actuators_on_grid(const StudyConfig& config, const RoundSpec& round, 
         const Axis& swept = round.x.param.is_sea() ? round.y : round.x;
         throw InputError(key + "." + (&swept == &round.x ? "x" : "y"),
                          key_of(config, round.x.param) + " = " + format_number(x) + ", " +
-                             key_of(config, round.y.param) + " = " + format_number(y),
+                             key_of(config, round.y.param) + " = " + format_number(y) +
+                             (stand_ins ? " (a value an earlier round gives is not known at load: a stand-in took its place)" : ""),
                          "a grid whose every point gives actuators that validate; there, " + why);
       }
     }

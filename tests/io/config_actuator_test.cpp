@@ -122,6 +122,52 @@ TEST(ConfigActuators, ARoundWhosePointGivesActuatorsThatDoNotValidateIsRefusedAt
   EXPECT_EQ(bad.find('\n'), std::string::npos) << bad;
 }
 
+// A sensor swept as a round's axis needs a sampled controller (or torque loop), also when the round takes some of
+// its values from an earlier round: refused at load, at the axis, in one line, before any stage runs (these
+// rounds once ran stages 1–3 and round I and then failed with no location).
+TEST(ConfigActuators, ASensorAxisWithoutARateIsRefusedAtLoadEvenAfterAnEarlierRound) {
+  const std::string first =
+      "[[rounds]]\nname = \"I\"\nx = { param = \"omega_n_hz\", min = 10.0, max = 60.0, points = 3 }\n"
+      "y = { param = \"xi\", min = 0.3, max = 1.0, points = 2 }\nfixed = { ks = 100.0, rho = 5.0 }\n"
+      "criterion = { kind = \"reduction_min\", value = 0.9 }\n";
+  const auto sensor_round = [](const std::string& x, const std::string& fixed_xi, const std::string& y) {
+    return "[[rounds]]\nname = \"S\"\nx = { param = " + x + " }\ny = { param = " + y + " }\nfixed = { xi = " +
+           fixed_xi + ", ks = 100.0, rho = 5.0 }\ncriterion = { kind = \"rmse_m\", value = 0.001 }\n";
+  };
+  const std::string parametric = "[actuator.all]\nmodel = \"parametric\"\n";
+  const std::string omega = "\"omega_n_hz\", min = 30.0, max = 60.0, points = 2";
+  const auto axis = [](const std::string& key, const std::string& range) { return "\"" + key + "\", " + range; };
+  for (const std::string& key : {axis("controller.angle_noise_rad", "min = 1e-5, max = 1e-3, points = 3"),
+                                 axis("controller.encoder_counts_per_rev", "min = 1024.0, max = 65536.0, points = 3"),
+                                 axis("controller.velocity_filter_hz", "min = 50.0, max = 500.0, points = 3")}) {
+    for (const std::string& xi : {std::string("0.7"), std::string("\"I\"")}) {
+      const std::string text = parametric + first + sensor_round(key, xi, omega);
+      const std::string bad = actuator_config_error(text);
+      EXPECT_EQ(bad.rfind("s.toml:11:5: key 'rounds[1].x': ", 0), 0u) << bad;
+      EXPECT_NE(bad.find("controller.rate_hz: 0 is not allowed"), std::string::npos) << bad;
+      EXPECT_EQ(bad.find('\n'), std::string::npos) << bad;
+      EXPECT_EQ(xi == "0.7", bad.find("stand-in") == std::string::npos) << bad;
+      // With a sampled controller, or with the rate as the other axis, the same round is accepted.
+      EXPECT_EQ(actuator_config_error("[controller]\nrate_hz = 1000.0\n" + text), "");
+      EXPECT_EQ(actuator_config_error(parametric + first +
+                                      sensor_round(key, xi + ", omega_n_hz = 50.0", "\"controller.rate_hz\", min = 500.0, max = 2000.0, points = 2")),
+                "");
+    }
+  }
+  // The physical torque loop's sensors need its rate; here the axis' least end comes from round I (a stand-in: its
+  // other end) and the SEA values the round fixes are unused by a physical table.
+  const std::string physical =
+      "[actuator.all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100.0\n"
+      "rotor_damping_nms_per_rad = 5e-5\nks_nm_per_rad = 100.0\nkp = 48.36\nkd = 0.2858\nka = 1.0\n";
+  const std::string counts = axis("actuator.all.deflection_counts_per_rev", "min = \"I\", max = 65536.0, points = 3");
+  const std::string bad = actuator_config_error(physical + first + sensor_round(counts, "\"I\"", omega));
+  EXPECT_NE(bad.find(":5: key 'rounds[1].x': "), std::string::npos) << bad;
+  EXPECT_NE(bad.find("actuator.all.torque_loop_rate_hz: 0 is not allowed"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("stand-in"), std::string::npos) << bad;
+  EXPECT_EQ(actuator_config_error(physical + "torque_loop_rate_hz = 4000.0\n" + first + sensor_round(counts, "\"I\"", omega)),
+            "");
+}
+
 TEST(ConfigActuators, KeyPathSetChecksTheTables) {
   study::StudyConfig c = study::paper_study();
   set(c, "actuator.all.peak_torque_nm", 40.0);

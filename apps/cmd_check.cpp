@@ -37,8 +37,12 @@ void setup_check(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "check",
       "Check an actuator against the study's task: run every ok gait with it and judge each against the study's "
-      "criterion (docs/check.md); writes check.json, check.csv and the page check.html and prints a one-line verdict. Exit status: "
-      "0 the actuator passes, 1 it does not (a result: the files are written), 2 bad input (nothing written)");
+      "criterion (docs/check.md); writes check.json, check.csv and the page check.html and prints a one-line verdict");
+  // check's own statuses, in place of the other commands' list (which has no 1 and whose 4 is run's).
+  cmd->footer(
+      "Exit status: 0 the actuator passes; 1 it does not (a result, not an error: the files are written); 2 bad input "
+      "(one line naming the file, line, column and key; nothing written); 3 a write failed (DIR as it was); 70 "
+      "internal error; 130/143 stopped by SIGINT/SIGTERM (DIR as it was).");
   cmd->add_option("actuator", args->actuator_file,
                   "actuator file (TOML): [ankle], [knee] (and [hip]) or [all]; model = parametric|physical|ideal")
       ->required();

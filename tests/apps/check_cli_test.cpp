@@ -68,6 +68,18 @@ TEST(CheckCli, AFailingActuatorIsAResultWithStatusOne) {
   EXPECT_NE(page.find("slow.toml"), std::string::npos);
 }
 
+// --help lists check's own exit statuses (a failing actuator is 1, a result), not the other commands' list, whose
+// 4 is run's "no requirement" and which has no 1.
+TEST(CheckCli, HelpListsChecksOwnExitStatuses) {
+  const auto run = seareq::test::run_seareq("check --help");
+  EXPECT_EQ(run.status, 0) << run.err;
+  const std::size_t at = run.out.find("Exit status:");
+  ASSERT_NE(at, std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("Exit status:", at + 1), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("0 the actuator passes; 1 it does not", at), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("without a requirement"), std::string::npos) << run.out;
+}
+
 // A physical SEA with a sampled torque loop and its sensors, from the file's keys to the page; a sensor without
 // a rate is bad input naming the key.
 TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {

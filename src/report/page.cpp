@@ -55,6 +55,7 @@ svg .point, svg .legend-point { fill: #0072b2; fill-opacity: 0.25; }
 svg .envelope { fill: none; stroke: #d55e00; stroke-width: 1.8; stroke-dasharray: 5 3; }
 svg .sea-envelope { fill: none; stroke: #0072b2; stroke-width: 1.6; }
 svg .torque-speed-line { fill: none; stroke: #0072b2; stroke-width: 1.2; stroke-dasharray: 2 2; }
+svg .torque-speed-line.given { stroke: #009e73; stroke-width: 1.6; stroke-dasharray: 8 3; }
 p.empty { color: #a00; }
 )css";
 
@@ -122,6 +123,12 @@ std::filesystem::path write_report(const std::filesystem::path& dir, const std::
     const int links = data.config ? data.config->leg.chain.link_count() : 3;
     if (actuator) {
       data.actuators = actuator_points(*actuator, actuator_source, links);
+      for (int j = 0; j < 3; ++j) {  // its torque–speed lines (the study's own limits are in actuator_envelopes)
+        const sim::JointActuator& a = actuator->joints[j];
+        if (!sim::has_joint(links, j) || a.model == sim::ActuatorModel::ideal || !a.limits().limits_torque()) continue;
+        data.actuator_lines.push_back({std::string(sim::kJointNames[j]), a.limits().peak_torque_nm,
+                                       a.limits().no_load_speed_rad_s, actuator_source});
+      }
     } else if (data.config) {
       try {  // the config's tables, when they fix the actuator (in the paper's study the rounds give its values)
         data.actuators = actuator_points(study::fixed_actuators(data.config->actuators, data.config->controller_sampling),

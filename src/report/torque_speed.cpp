@@ -39,7 +39,7 @@ bool any_sea_envelope(const nlohmann::json& requirements) {
 // The torque the actuator can give at each speed (limits.hpp): τp (1 − ω/ω0) above, −τp (1 + ω/ω0) below, each
 // within ±τp, over the plotted speeds.
 std::string torque_speed_line(const Frame& f, const std::array<double, 2>& speeds, const SeaEnvelope& e,
-                              const char* joint) {
+                              const char* joint, const std::string& css_class = "torque-speed-line") {
   std::string out;
   for (int side : {1, -1}) {
     const auto bound = [&](double w) {
@@ -53,7 +53,7 @@ std::string torque_speed_line(const Frame& f, const std::array<double, 2>& speed
       points.append(points.empty() ? "" : " ").append(attr(std::round(f.x(w) * 10) / 10)).append(",");
       points.append(attr(std::round(f.y(bound(w)) * 10) / 10));
     }
-    out.append("<polyline class=\"torque-speed-line\" data-joint=\"").append(joint).append("\" points=\"");
+    out.append("<polyline class=\"").append(css_class).append("\" data-joint=\"").append(joint).append("\" points=\"");
     out.append(points).append("\"/>");
   }
   return out;
@@ -85,8 +85,13 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
     }
     // The SEA's own envelope at the requirement point (spring torque × motor speed) and its torque–speed line.
     const SeaEnvelope sea = sea_envelope(data.requirements, joint);
-    const double s_extent = std::max({s_max, peak_speed, sea.motor_speed_rad_s});
-    const double t_extent = std::max({t_max, peak_torque, sea.spring_torque_nm});
+    // A given actuator's line (--actuator): the axes reach its peak torque and no-load speed, so that a motor far
+    // stronger or weaker than the stances shows where it stands.
+    SeaEnvelope given;
+    for (const ActuatorLine& line : data.actuator_lines)
+      if (line.joint == joint) given = {true, 0.0, 0.0, line.peak_torque_nm, line.no_load_speed_rad_s};
+    const double s_extent = std::max({s_max, peak_speed, sea.motor_speed_rad_s, given.no_load_speed_rad_s});
+    const double t_extent = std::max({t_max, peak_torque, sea.spring_torque_nm, given.peak_torque_nm});
     const auto sr = nice_range(-s_extent * 1.05, s_extent * 1.05, 4);
     const auto tr = nice_range(-t_extent * 1.05, t_extent * 1.05, 4);
     const double ox = k * panel_w;
@@ -116,6 +121,7 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
                        f.y(-sea.spring_torque_nm) - f.y(sea.spring_torque_nm), sea_extra));
       if (sea.peak_torque_nm > 0.0) body.append(torque_speed_line(f, sr, sea, joint));
     }
+    if (given.present) body.append(torque_speed_line(f, sr, given, joint, "torque-speed-line given"));
     std::string note = "peak |τ| ";
     note.append(label(peak_torque, 3)).append(" N·m, peak |ω| ").append(label(peak_speed, 3)).append(" rad/s");
     body.append(text(f.left, panel_h - 38, note, "start", "legend"));
@@ -134,7 +140,17 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
                                    "dotted: the torque its limits allow", "start", "legend"));
     body.append("</g>");
   }
-  out.append(svg_element("torque-speed", "plot", 3 * panel_w, panel_h + (sea_legend ? 22 : 0), body,
+  if (!data.actuator_lines.empty()) {  // one more legend line, below the others
+    const double gy = ly + (sea_legend ? 40 : 18);
+    body.append("<g class=\"legend-item\"><line class=\"torque-speed-line given\" x1=\"80\" y1=\"").append(attr(gy - 4));
+    body.append("\" x2=\"100\" y2=\"").append(attr(gy - 4)).append("\"/>");
+    body.append(text(106, gy, "the torque " + data.actuator_lines.front().source +
+                                  " can give at each speed (its peak torque and torque–speed line)",
+                     "start", "legend"));
+    body.append("</g>");
+  }
+  const double legend_h = (sea_legend ? 22 : 0) + (data.actuator_lines.empty() ? 0 : 22);
+  out.append(svg_element("torque-speed", "plot", 3 * panel_w, panel_h + legend_h, body,
                          "Joint torque against speed"));
   std::string caption = "<figcaption><b>Fig. ";
   caption.append(std::to_string(figure_number)).append(".</b> Torque against relative joint speed of the ideal "
@@ -145,6 +161,13 @@ std::string torque_speed_figure(const ResultsData& data, int figure_number) {
     caption.append(" The solid box is each SEA's envelope at the point that meets every requirement, over the same "
                    "gaits: ±peak spring torque × ±peak motor speed (requirements.json, actuator_envelopes); where the "
                    "actuator has a peak torque, the lines are the torque it can give at each motor speed.");
+  }
+  if (!data.actuator_lines.empty()) {
+    caption.append(" The long-dashed green lines are the torque the given actuator (");
+    caption.append(escape(data.actuator_lines.front().source));
+    caption.append(") can give at each speed: its peak torque, falling along its torque–speed line to zero at its "
+                   "no-load speed; a stance point outside them is a torque or speed its motor does not have "
+                   "(`seareq check` says, gait by gait, what that costs).");
   }
   caption.append("</figcaption>");
   return out.append(caption).append("</figure>");

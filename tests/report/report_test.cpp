@@ -2,8 +2,10 @@
 // and a missing or malformed file is one InputError line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <unistd.h>
@@ -250,6 +252,55 @@ TEST(Report, LookupMarksTheActuatorWithItsMargin) {
   write(dir / "config.toml", io::to_toml(study::paper_study()));
   write_report(dir);
   EXPECT_EQ(count_of(seareq::test::read_file(dir / "report.html"), "<circle class=\"actuator-point\""), 0u);
+}
+
+// The torque–speed figure: the study's SEA envelope (requirements.json, actuator_envelopes) with its limits' line,
+// and a given actuator's line (`seareq report --actuator`), its axes widened to the actuator's peak torque and
+// no-load speed so that the line lies inside the panel (the stances here peak at 16 N·m and 14 rad/s).
+TEST(Report, TheTorqueSpeedFigureDrawsTheSeaEnvelopeAndAGivenActuatorsLine) {
+  const fs::path dir = synthetic_dir("torque_speed");
+  std::string text = seareq::test::read_file(dir / "requirements.json");
+  text.replace(text.find("\"counts\":"), 9,
+               "\"actuator_envelopes\": {\"knee\": {\"peak_spring_torque_nm\": 12, \"peak_motor_speed_rad_s\": 9, "
+               "\"limits\": {\"peak_torque_nm\": 14, \"no_load_speed_rad_s\": 11}}}, \"counts\":");
+  write(dir / "requirements.json", text);
+  const std::string plain = report_html(read_results_dir(dir));
+  EXPECT_EQ(count_of(plain, "data-joint=\"knee\" data-peak-spring-torque-nm=\"12\" data-peak-motor-speed-rad-s=\"9\""), 1u);
+  EXPECT_EQ(count_of(plain, "<rect class=\"sea-envelope\" "), 1u);  // the knee alone is a SEA here
+  EXPECT_EQ(count_of(plain, "<polyline class=\"torque-speed-line\" data-joint=\"knee\""), 2u);  // driving, braking
+  EXPECT_EQ(count_of(plain, "torque-speed-line given"), 0u);
+
+  const actuator::SeaParams sea{2.0 * 3.14159265358979323846 * 40.0, 0.65, 100.0, 5.0};
+  sim::ActuatorSet given = sim::paper_actuators(sea, sea);
+  given.joints[1].parametric.limits = {40.0, 25.0, 0.0};  // the knee: 40 N·m, 25 rad/s; the ankle unlimited
+  write_report(dir, {}, given, "my <drive>.toml");
+  const std::string html = seareq::test::read_file(dir / "report.html");
+  EXPECT_EQ(count_of(html, "<polyline class=\"torque-speed-line given\" data-joint=\"knee\""), 2u);
+  EXPECT_EQ(count_of(html, "<polyline class=\"torque-speed-line given\" "), 2u);  // none at the ankle
+  EXPECT_NE(html.find("The long-dashed green lines are the torque the given actuator (my &lt;drive&gt;.toml)"),
+            std::string::npos);
+  EXPECT_EQ(html.find("my <drive>"), std::string::npos);
+  // Every point of the given line inside its panel's frame (x from 80 + 370 k, 265 wide; y from 40, 270 high):
+  // the clamped ±40 N·m and the zero at ±25 rad/s lie far outside the stances' own range.
+  std::size_t at = 0;
+  int lines = 0;
+  while ((at = html.find("<polyline class=\"torque-speed-line given\"", at)) != std::string::npos) {
+    at = html.find("points=\"", at) + 8;
+    std::istringstream points(html.substr(at, html.find('"', at) - at));
+    double x = 0.0, y = 0.0, y_lo = 1e9, y_hi = -1e9;
+    char comma = 0;
+    while (points >> x >> comma >> y) {
+      EXPECT_GE(x, 370.0 + 80.0 - 0.05);
+      EXPECT_LE(x, 370.0 + 80.0 + 265.0 + 0.05);
+      EXPECT_GE(y, 40.0 - 0.05);
+      EXPECT_LE(y, 40.0 + 270.0 + 0.05);
+      y_lo = std::min(y_lo, y);
+      y_hi = std::max(y_hi, y);
+    }
+    EXPECT_GT(y_hi - y_lo, 100.0) << "the line spans the peak torque to zero";
+    ++lines;
+  }
+  EXPECT_EQ(lines, 2);
 }
 
 TEST(Report, StudiedTableShowsTheRunsConfig) {

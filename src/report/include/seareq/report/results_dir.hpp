@@ -51,6 +51,15 @@ struct ActuatorPoint {
   std::array<double, 4> values;  // ωn [Hz], ξ, Ks [N·m/rad], ρ [1/s] (the config keys' units)
 };
 
+// A given actuator's limits at one joint (`seareq report DIR --actuator FILE`), drawn on the torque–speed figure as
+// the torque it can give at each speed (limits.hpp), beside the study's own SEA envelope.
+struct ActuatorLine {
+  std::string joint;              // "ankle", "knee" or "hip"
+  double peak_torque_nm = 0.0;    // τp > 0 (a joint without a peak torque has no line)
+  double no_load_speed_rad_s = 0.0;  // ω0; 0: no torque–speed line, the peak at every speed
+  std::string source;             // the file, as given on the command line
+};
+
 struct ResultsData {
   std::filesystem::path dir;
   nlohmann::json requirements;        // requirements.json
@@ -61,6 +70,7 @@ struct ResultsData {
   std::optional<CsvTable> spectrum;   // spectrum.csv (io/spectrum.hpp) when present
   std::optional<study::StudyConfig> config;  // config.toml when present (filled by write_report, figures.hpp)
   std::vector<ActuatorPoint> actuators;      // filled by write_report (report.hpp): the config's or a given one
+  std::vector<ActuatorLine> actuator_lines;  // filled by write_report from a given actuator file (--actuator)
 };
 
 ResultsData read_results_dir(const std::filesystem::path& dir);

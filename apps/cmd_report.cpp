@@ -20,7 +20,8 @@ void setup_report(CLI::App& root) {
   cmd->add_option("dir", *dir, "results directory written by `seareq run`")->required();
   cmd->add_option("--actuator", *actuator_file,
                   "actuator file (as `seareq check` reads it): mark its (Ks, ωn) point on the lookup figure, with its "
-                  "margin to the bound (default: the study config's [actuator.*] when they set every value)");
+                  "margin to the bound, and draw its torque-speed line on the torque-speed figure (default: the study "
+                  "config's [actuator.*] when they set every value)");
   cmd->callback([dir, actuator_file] {
     std::optional<sim::ActuatorSet> actuator;
     if (!actuator_file->empty()) actuator = io::load_actuator_file(*actuator_file, "--actuator");  // read before anything is written

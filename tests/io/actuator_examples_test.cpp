@@ -81,5 +81,40 @@ TEST(ActuatorExamples, ThePointRoundOneRequiresPasses) {
   EXPECT_GE(rad_s_to_hz(actuators.joints[0].parametric.sea.omega_n_rad_s), *r.round().point.bound_for_any);
 }
 
+// The other examples' comments: each verdict and figure they state, to the digits they state it, on the default
+// study (the check's threshold is round I's, 0.570 mm).
+TEST(ActuatorExamples, TheOtherExamplesDoWhatTheirCommentsSay) {
+  const RoundOne& r = round_one();
+  const auto check_of = [&r](const char* file) { return study::run_check(r.config, load_actuator_file(kActuators / file)); };
+  const auto count_of = [](const study::CheckResult& c, const std::string& reason) {
+    const auto it = c.reason_counts.find(reason);
+    return it == c.reason_counts.end() ? 0 : it->second;
+  };
+  // hebi-x8-9.toml: "expect this actuator to fail on speed" (3.142 rad/s against a leg turning at ~9-14 rad/s).
+  const study::CheckResult hebi = check_of("hebi-x8-9.toml");
+  EXPECT_FALSE(hebi.pass);
+  EXPECT_GT(count_of(hebi, "speed"), hebi.n_gaits / 2) << "the torque-speed line acts in most gaits";
+  // anymal-d-drive.toml: fails on tracking, 1.257 mm; its peak never binds, its line in one gait for ~2 ms.
+  const study::CheckResult anymal = check_of("anymal-d-drive.toml");
+  EXPECT_FALSE(anymal.pass);
+  EXPECT_NEAR(anymal.pooled_rmse_m * 1e3, 1.257, 5e-4);
+  EXPECT_EQ(count_of(anymal, "torque"), 0);
+  EXPECT_EQ(count_of(anymal, "speed"), 1);
+  EXPECT_EQ(count_of(anymal, "tracking"), anymal.n_gaits);
+  // The physical SEA whose Eqs. 6-9 give the paper's point, continuous (1.728 mm) and sampled at 4 kHz with its
+  // sensors (1.732 mm): both fail, as Eq. 10 at the point does (0.954 mm, paper-point.toml).
+  const study::CheckResult physical = check_of("physical-paper-point.toml");
+  EXPECT_FALSE(physical.pass);
+  EXPECT_NEAR(physical.pooled_rmse_m * 1e3, 1.728, 5e-4);
+  const study::CheckResult sampled = check_of("physical-sampled-loop.toml");
+  EXPECT_FALSE(sampled.pass);
+  EXPECT_NEAR(sampled.pooled_rmse_m * 1e3, 1.732, 5e-4);
+  // paper-point-1khz.toml: 1.401 mm, 0.45 mm more than the continuous controller's 0.954 mm.
+  const study::CheckResult khz = check_of("paper-point-1khz.toml");
+  EXPECT_FALSE(khz.pass);
+  EXPECT_NEAR(khz.pooled_rmse_m * 1e3, 1.401, 5e-4);
+  EXPECT_NEAR((khz.pooled_rmse_m - r.grid_point(35.0, 0.65).rmse_m) * 1e3, 0.45, 5e-3);
+}
+
 }  // namespace
 }  // namespace seareq::io

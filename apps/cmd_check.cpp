@@ -117,10 +117,12 @@ void setup_check(CLI::App& root) {
       const sim::JointActuator& a = actuators.joints[j];
       if (a.model != sim::ActuatorModel::physical || !sim::has_joint(result.links, j)) continue;  // two links: no ankle
       const actuator::Equivalent eq = actuator::equivalent_parametric(a.physical);
-      out() << sim::kJointNames[j] << ": physical SEA, Eqs. 6-9 give omega_n "
-            << format_number(eq.params.omega_n_rad_s / (2.0 * std::numbers::pi)) << " Hz, xi "
-            << format_number(eq.params.xi) << ", Ks " << format_number(eq.params.ks_nm_per_rad) << " N*m/rad, rho "
-            << format_number(eq.params.rho_per_s) << " 1/s\n";
+      // Four digits, as the verdict prints its RMSEs (a person reads this line; check.json has every digit).
+      char line[200];
+      std::snprintf(line, sizeof line, ": physical SEA, Eqs. 6-9 give omega_n %.4g Hz, xi %.4g, Ks %.4g N*m/rad, rho %.4g 1/s",
+                    eq.params.omega_n_rad_s / (2.0 * std::numbers::pi), eq.params.xi, eq.params.ks_nm_per_rad,
+                    eq.params.rho_per_s);
+      out() << sim::kJointNames[j] << line << '\n';
       if (study::ranks::is_root())
         for (const std::string& w : eq.warnings)
           std::cerr << "seareq: warning: " << sim::kJointNames[j] << ": " << w << '\n';

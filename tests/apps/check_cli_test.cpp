@@ -93,6 +93,9 @@ TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
   const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
                                             (dir / "out").string() + "'");
   EXPECT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  // Its Eq. 6-9 equivalent as a person reads it (four digits; xi is 0.6500000000000001 in full).
+  EXPECT_NE(run.out.find("knee: physical SEA, Eqs. 6-9 give omega_n 35 Hz, xi 0.65, Ks 100 N*m/rad, rho 5 1/s\n"),
+            std::string::npos) << run.out;
   const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
   const auto& parameters = json.at("actuators").at("knee").at("parameters");
   EXPECT_EQ(parameters.at("torque_loop_rate_hz").get<double>(), 4000.0);

@@ -104,11 +104,13 @@ void setup_check(CLI::App& root) {
     if (cache && !cache->warning().empty()) std::cerr << "seareq: warning: " << cache->warning() << '\n';
     if (!cache_off.empty())
       std::cerr << "seareq: warning: the stage cache is off (" << cache_off << "): stages 1-3 are computed\n";
+    std::vector<report::LookupMargin> lookup_margins;  // with --study: printed below, and on check.html
     if (transaction) {
       const std::filesystem::path& staging = transaction->staging();
       io::write_check(result, actuators, study, staging);
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
       if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators, result.links);
+      lookup_margins = sources.lookup_margins;
       report::write_check_page(result, actuators, study, sources, staging);
       throw_if_cancelled();
       transaction->commit();  // from here on the check is done: a signal no longer undoes it
@@ -129,6 +131,10 @@ void setup_check(CLI::App& root) {
     }
     out() << "threshold: " << result.threshold_source << '\n';
     out() << study::check_verdict(result) << '\n';
+    // The margin to the requirement (issue 18: the actuator's ωn against ωn_min at its own Ks, from the study's
+    // lookup), one line per lookup panel it lies on.
+    for (const report::LookupMargin& m : lookup_margins)
+      out() << "margin, round " << m.round << ": " << report::lookup_margin_plain_text(m) << '\n';
     out() << "results: " << args->output_dir << '\n';
     if (args->timings) {
       io::print_timings(out(), result.timings);

@@ -111,11 +111,12 @@ LookupMargin margin_of(const ResultsData& data, const LookupPanel& p, const Pane
 }
 
 // "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 (falls short)", escaped for HTML.
-std::string margin_text(const LookupMargin& m) {
-  std::string s = escape(m.label) + ": " + escape(symbol(m.param)) + " " + label(m.value, 4) + " against " +
-                  escape(m.bound_word) + " " +
+// `quote` is escape() for the page, the identity for the terminal.
+std::string margin_text(const LookupMargin& m, std::string (*quote)(std::string_view)) {
+  std::string s = quote(m.label) + ": " + quote(symbol(m.param)) + " " + label(m.value, 4) + " against " +
+                  quote(m.bound_word) + " " +
                   (std::isfinite(m.bound) ? label(m.bound, 4) : std::string("(no refined crossing there)")) +
-                  " at its " + escape(symbol(m.other)) + " = " + label(m.at, 4);
+                  " at its " + quote(symbol(m.other)) + " = " + label(m.at, 4);
   if (std::isfinite(m.margin)) s += ", margin " + label(m.margin, 3) + (m.margin >= 1.0 ? " (meets it)" : " (falls short)");
   return s;
 }
@@ -136,7 +137,10 @@ std::vector<LookupMargin> lookup_margins(const ResultsData& data) {
   return out;
 }
 
-std::string lookup_margin_text(const LookupMargin& margin) { return margin_text(margin); }
+std::string lookup_margin_text(const LookupMargin& margin) { return margin_text(margin, escape); }
+std::string lookup_margin_plain_text(const LookupMargin& margin) {
+  return margin_text(margin, [](std::string_view t) { return std::string(t); });
+}
 
 std::string lookup_figure(const ResultsData& data, int figure_number) {
   std::string out = "<figure class=\"figure\" id=\"fig-lookup\">";
@@ -211,7 +215,7 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
       c.append(attr(m.value)).append("\" data-bound=\"").append(attr(m.bound)).append("\" data-margin=\"").append(attr(m.margin));
       c.append("\" cx=\"").append(attr(f.x(m.at))).append("\" cy=\"").append(attr(f.y(m.value))).append("\" r=\"5\"/>");
       g.append(c);
-      margins.append(margins.empty() ? "" : "; ").append(margin_text(m));
+      margins.append(margins.empty() ? "" : "; ").append(margin_text(m, escape));
     }
     body.append(g).append("</g>");
     if (k) caption.append("; ");

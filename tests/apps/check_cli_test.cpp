@@ -80,6 +80,32 @@ TEST(CheckCli, HelpListsChecksOwnExitStatuses) {
   EXPECT_EQ(run.out.find("without a requirement"), std::string::npos) << run.out;
 }
 
+// With --study the terminal states the margin to the requirement: the actuator's ωn against ωn_min at its own Ks
+// (round IV's lookup) and every other lookup panel it lies on, the lines check.html lists.
+TEST(CheckCli, WithAStudyTheTerminalStatesTheLookupMargins) {
+  const fs::path dir = scratch("margins");
+  const fs::path config = write(dir, "study.toml", std::string(kSmallStudy) + "[frontier]\nbootstrap_resamples = 0\n");
+  const auto study = seareq::test::run_seareq("run --quiet '" + config.string() + "' -o '" + (dir / "study").string() + "'");
+  ASSERT_TRUE(study.status == 0 || study.status == 4) << study.out << study.err;
+  const fs::path actuator = write(dir, "a.toml",
+                                  "[all]\nmodel = \"parametric\"\nomega_n_hz = 35\nxi = 0.65\nks_nm_per_rad = 100\n"
+                                  "rho_per_s = 5\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "' --study '" + (dir / "study").string() + "'");
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  const std::string page = seareq::test::read_file(dir / "out" / "check.html");
+  std::size_t items = 0, lines = 0;
+  for (std::size_t at = 0; (at = page.find("<li class=\"lookup-margin\"", at)) != std::string::npos; ++at) ++items;
+  for (std::size_t at = 0; (at = run.out.find("\nmargin, round ", at)) != std::string::npos; ++at) ++lines;
+  EXPECT_GT(items, 0u) << page;
+  EXPECT_EQ(lines, items) << run.out;
+  EXPECT_NE(run.out.find("\nmargin, round IV: ankle and knee: ωn 35 against ωn_min "), std::string::npos) << run.out;
+  // Without --study, none.
+  const auto plain = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                              (dir / "plain").string() + "'");
+  EXPECT_EQ(plain.out.find("margin, round"), std::string::npos) << plain.out;
+}
+
 // A physical SEA with a sampled torque loop and its sensors, from the file's keys to the page; a sensor without
 // a rate is bad input naming the key.
 TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {

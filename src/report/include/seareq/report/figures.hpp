@@ -71,6 +71,7 @@ struct LookupMargin {
 std::vector<LookupMargin> lookup_margins(const ResultsData& data);
 // One margin as a sentence (HTML-escaped): "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 …".
 std::string lookup_margin_text(const LookupMargin& margin);
+std::string lookup_margin_plain_text(const LookupMargin& margin);  // the same, unescaped: for the terminal
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);
 std::string frequency_figure(const ResultsData& data, int figure_number);

@@ -106,6 +106,28 @@ TEST(CheckCli, WithAStudyTheTerminalStatesTheLookupMargins) {
   EXPECT_EQ(plain.out.find("margin, round"), std::string::npos) << plain.out;
 }
 
+// A physical SEA whose Eq. 10 approximation fails (Kp·Ka = 4, issue 18 item 1: "the approximation warnings of
+// physical.hpp are printed and written"): the warning on stderr, per joint, and the same text in check.json.
+TEST(CheckCli, APhysicalSeasApproximationWarningsArePrintedAndWritten) {
+  const fs::path dir = scratch("warn");
+  const fs::path config = write(dir, "study.toml", kSmallStudy);
+  const fs::path actuator = write(dir, "weak.toml",
+                                  "[knee]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1.5e-6\ngear_ratio = 100\n"
+                                  "rotor_damping_nms_per_rad = 2e-6\nks_nm_per_rad = 120\nkp = 4\nkd = 0.03\nka = 1\n"
+                                  "[ankle]\nmodel = \"ideal\"\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "'");
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
+  const auto& warnings = json.at("actuators").at("knee").at("warnings");
+  ASSERT_EQ(warnings.size(), 1u) << warnings.dump();
+  const std::string text = warnings.at(0).get<std::string>();
+  EXPECT_NE(text.find("Kp*Ka = 4 "), std::string::npos) << text;
+  EXPECT_NE(run.err.find("seareq: warning: knee: " + text + "\n"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("warning: ankle"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("knee: physical SEA, Eqs. 6-9 give omega_n "), std::string::npos) << run.out;
+}
+
 // A physical SEA with a sampled torque loop and its sensors, from the file's keys to the page; a sensor without
 // a rate is bad input naming the key.
 TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {

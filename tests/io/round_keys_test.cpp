@@ -216,6 +216,31 @@ TEST(RoundKeys, TheControlRateCrossingAgreesWithAScanRunDirectly) {
   EXPECT_TRUE(j["requirements"]["controller.rate_hz"].contains("min"));
 }
 
+// A round whose controller reads noisy, quantised sensors (issue 18 item 2: noise keyed by seed, sample, grid point
+// and instant) gives the same study on one thread and two, bit for bit: every grid point's per-sample RMSEs,
+// the refined crossings and requirements.json. The noise acts (the same round without it differs), so the
+// comparison is not between two noiseless runs.
+TEST(RoundKeys, ANoisyControllersRoundDoesNotDependOnTheThreadCount) {
+  std::string text = rate_study("{ kind = \"rmse_m\", value = 0.0006 }", "min = 500.0, max = 4000.0, points = 3");
+  const std::string sensors = "encoder_counts_per_rev = 16384.0\nangle_noise_rad = 2e-4\nvelocity_filter_hz = 300.0\n";
+  text.replace(text.find("rate_hz = 1000.0\n"), 16, "rate_hz = 1000.0\n" + sensors);
+  const study::StudyConfig config = load_config_text(text, "t.toml");
+  study::RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const study::StudyResult a = study::run_study(config, one), b = study::run_study(config, two);
+  ASSERT_EQ(a.rounds.size(), 1u);
+  ASSERT_TRUE(a.rounds[0].ran);
+  ASSERT_EQ(a.rounds[0].grid.size(), b.rounds[0].grid.size());
+  for (std::size_t p = 0; p < a.rounds[0].grid.size(); ++p)
+    EXPECT_EQ(a.rounds[0].grid[p].per_sample_rmse_m, b.rounds[0].grid[p].per_sample_rmse_m) << "point " << p;
+  EXPECT_EQ(requirements_json(a).dump(), requirements_json(b).dump());
+  std::string quiet = text;
+  quiet.replace(quiet.find("angle_noise_rad = 2e-4"), 22, "angle_noise_rad = 0.0");
+  const study::StudyResult c = study::run_study(load_config_text(quiet, "t.toml"), one);
+  EXPECT_NE(c.rounds[0].grid.front().per_sample_rmse_m, a.rounds[0].grid.front().per_sample_rmse_m);
+}
+
 // The physical SEA's torque-loop keys are round axes too, each with its direction, and a swept value reaches the
 // trial: at the config's own value the point runs as the unswept config bit for bit, at another it differs.
 // Without noise (its stream is keyed by every value of the point, so it differs between the two configs); the

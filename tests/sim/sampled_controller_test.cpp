@@ -36,6 +36,10 @@ TEST(SampledController, ConvergesToTheContinuousControllerAtFirstOrder) {
     const double error = max_height_difference(sampled, continuous);
     std::printf("rate %6.0f Hz: max |dy| %.3e m, RMSE %.6e m (continuous %.6e), steps %d\n", rate, error,
                 sampled.rmse_m, continuous.rmse_m, sampled.steps);
+    // The integration restarts at every sample instant (the held command jumps there): at least one step per
+    // period, against the continuous run's few dozen over the whole stance.
+    ASSERT_FALSE(sampled.trajectory.empty());
+    EXPECT_GE(sampled.steps, static_cast<int>(std::floor(sampled.trajectory.back().t_s * rate))) << rate;
     if (previous > 0.0) {
       const double order = std::log2(previous / error);
       EXPECT_NEAR(order, 1.0, 0.15) << rate << " Hz";

@@ -55,13 +55,17 @@ sim::ActuatorSet load_actuator_text(std::string_view text, const std::string& so
       actuators.insert(key, std::move(*t));
       continue;
     }
+    std::vector<std::string> refused;
     for (auto&& [leaf, value] : *t) {
       if (std::find(kControllerKeys.begin(), kControllerKeys.end(), leaf.str()) != kControllerKeys.end()) continue;
       std::string list;
       for (std::string_view k : kControllerKeys) list.append(list.empty() ? "" : ", ").append(k);
       errors.push_back(position(source, leaf.source()) + "key 'controller." + std::string(leaf.str()) +
                        "': unknown key in an actuator file; expected one of " + list);
+      refused.emplace_back(leaf.str());
     }
+    // Reported once, here: the study config's reader would report it again, offering the study's gains.
+    for (const std::string& leaf : refused) t->erase(leaf);
     wrapped.insert(key, std::move(*t));
   }
   wrapped.insert("actuator", std::move(actuators));

@@ -102,6 +102,12 @@ TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
   const std::string gains = actuator_file_error("[all]\nmodel = \"ideal\"\n[controller]\nkp_per_s2 = 10\n");
   EXPECT_NE(gains.find("act.toml:4:1: key 'controller.kp_per_s2': unknown key in an actuator file"), std::string::npos)
       << gains;
+  // A key neither file takes is one line too, not a second one from the study config's reader offering its gains.
+  const std::string typo = actuator_file_error("[all]\nmodel = \"ideal\"\n[controller]\nkp = 10\n");
+  EXPECT_EQ(typo.rfind("act.toml:4:1: key 'controller.kp': unknown key in an actuator file; expected one of rate_hz", 0), 0u)
+      << typo;
+  EXPECT_EQ(typo.find('\n'), std::string::npos) << typo;
+  EXPECT_EQ(typo.find("kp_per_s2"), std::string::npos) << typo;
   const std::string table = actuator_file_error("[all]\nmodel = \"ideal\"\n[motor]\nx = 1\n");
   EXPECT_NE(table.find("key 'motor': unknown table"), std::string::npos) << table;
   const std::string wn = actuator_file_error("[all]\nmodel = \"parametric\"\nxi = 1\nks_nm_per_rad = 1\nrho_per_s = 1\n");

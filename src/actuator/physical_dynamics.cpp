@@ -32,7 +32,7 @@ void PhysicalActuator::validate(std::string_view context) const {
                      "the torque loop's sample instants)");
   }
   if (limits.limits_torque() && std::isinf(derivative_filter_hz) && !sampled()) {
-    throw InputError(std::string(context) + ".derivative_filter_hz", "inf",
+    throw InputError(std::string(context) + ".derivative_filter_hz", "inf (absent: no filter)",
                      "a finite corner frequency when peak_torque_nm is given to a continuous loop (the unfiltered "
                      "loop's motor torque contains the derivative of the commanded torque, so it cannot be limited)");
   }

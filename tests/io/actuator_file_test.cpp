@@ -117,6 +117,9 @@ TEST(ActuatorFile, ErrorsNameFileLineColumnKeyAndWhatIsAllowed) {
       "[all]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1e-5\ngear_ratio = 100\nrotor_damping_nms_per_rad = 0\n"
       "ks_nm_per_rad = 100\nkp = 48\nkd = 0.28\nka = 1\npeak_torque_nm = 10\n");
   EXPECT_NE(limited.find("key 'all.derivative_filter_hz'"), std::string::npos) << limited;
+  // Not written: the message says that absent is the unfiltered derivative, not only "inf".
+  EXPECT_NE(limited.find("'all.derivative_filter_hz': inf (absent: no filter) is not allowed"), std::string::npos)
+      << limited;
   const std::string line = actuator_file_error("[all]\nmodel = \"parametric\"\nomega_n_hz = 35.0\nxi = 0.65\nks_nm_per_rad = 100\n"
                                     "rho_per_s = 5\nno_load_speed_rad_s = 10\n");
   EXPECT_NE(line.find("act.toml:7:23: key 'all.no_load_speed_rad_s'"), std::string::npos) << line;

@@ -107,10 +107,11 @@ void setup_check(CLI::App& root) {
     std::vector<report::LookupMargin> lookup_margins;  // with --study: printed below, and on check.html
     if (transaction) {
       const std::filesystem::path& staging = transaction->staging();
-      io::write_check(result, actuators, study, staging);
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
       if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators, result.links);
       lookup_margins = sources.lookup_margins;
+      io::write_check(result, actuators, study, staging,
+                      study ? report::lookup_margins_json(lookup_margins) : nlohmann::json(nullptr));
       report::write_check_page(result, actuators, study, sources, staging);
       throw_if_cancelled();
       transaction->commit();  // from here on the check is done: a signal no longer undoes it

@@ -188,7 +188,8 @@ nlohmann::json actuators_json(const sim::ActuatorSet& actuators, int links) {
 }
 
 void write_check(const study::CheckResult& result, const sim::ActuatorSet& actuators,
-                 const std::optional<StudyRequirements>& study, const std::filesystem::path& dir) {
+                 const std::optional<StudyRequirements>& study, const std::filesystem::path& dir,
+                 const nlohmann::json& lookup_margins) {
   std::filesystem::create_directories(dir);
   nlohmann::json j;
   const int links = result.links;
@@ -203,6 +204,7 @@ void write_check(const study::CheckResult& result, const sim::ActuatorSet& actua
   j["gaits"] = {{"checked", result.n_gaits}, {"pass", result.n_pass}, {"fail", result.n_gaits - result.n_pass}};
   j["reasons"] = result.reason_counts;
   if (study) j["margins"] = check_margins(actuators, study->requirements, links);
+  if (!lookup_margins.is_null()) j["lookup_margins"] = lookup_margins;
   nlohmann::json rows = nlohmann::json::array();
   for (const study::GaitCheck& g : result.gaits) {
     nlohmann::json row = {{"id", g.id},         {"status", std::string(sim::to_string(g.status))},

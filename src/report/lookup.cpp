@@ -138,6 +138,16 @@ std::vector<LookupMargin> lookup_margins(const ResultsData& data) {
 }
 
 std::string lookup_margin_text(const LookupMargin& margin) { return margin_text(margin, escape); }
+nlohmann::json lookup_margins_json(const std::vector<LookupMargin>& margins) {
+  nlohmann::json out = nlohmann::json::array();
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  for (const LookupMargin& m : margins)
+    out.push_back({{"round", m.round}, {"param", m.param}, {"other", m.other}, {"bound_word", m.bound_word},
+                   {"label", m.label}, {"at", m.at}, {"value", m.value}, {"bound", number(m.bound)},
+                   {"margin", number(m.margin)}, {"meets", std::isfinite(m.margin) && m.margin >= 1.0}});
+  return out;
+}
+
 std::string lookup_margin_plain_text(const LookupMargin& margin) {
   return margin_text(margin, [](std::string_view t) { return std::string(t); });
 }

@@ -100,10 +100,26 @@ TEST(CheckCli, WithAStudyTheTerminalStatesTheLookupMargins) {
   EXPECT_GT(items, 0u) << page;
   EXPECT_EQ(lines, items) << run.out;
   EXPECT_NE(run.out.find("\nmargin, round IV: ankle and knee: ωn 35 against ωn_min "), std::string::npos) << run.out;
+  // check.json holds the same margins, each with the page's value.
+  const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
+  const auto& lookup = json.at("lookup_margins");
+  ASSERT_EQ(lookup.size(), items) << lookup.dump();
+  for (const auto& m : lookup) {
+    EXPECT_NE(page.find("data-round=\"" + m.at("round").get<std::string>() + "\" data-param=\"" +
+                        m.at("param").get<std::string>() + "\""),
+              std::string::npos) << m.dump();
+    if (m.at("margin").is_number()) {
+      EXPECT_EQ(m.at("meets").get<bool>(), m.at("margin").get<double>() >= 1.0) << m.dump();
+    }
+  }
+  EXPECT_EQ(lookup.at(0).at("round"), "IV") << lookup.dump();
+  EXPECT_EQ(lookup.at(0).at("value").get<double>(), 35.0);
+  EXPECT_NEAR(lookup.at(0).at("margin").get<double>(), 35.0 / lookup.at(0).at("bound").get<double>(), 1e-12);
   // Without --study, none.
   const auto plain = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
                                               (dir / "plain").string() + "'");
   EXPECT_EQ(plain.out.find("margin, round"), std::string::npos) << plain.out;
+  EXPECT_FALSE(nlohmann::json::parse(seareq::test::read_file(dir / "plain" / "check.json")).contains("lookup_margins"));
 }
 
 // A physical SEA whose Eq. 10 approximation fails (Kp·Ka = 4, issue 18 item 1: "the approximation warnings of

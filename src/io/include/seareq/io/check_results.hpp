@@ -44,8 +44,11 @@ nlohmann::json check_margins(const sim::ActuatorSet& actuators, const nlohmann::
 // joints a leg of `links` links has.
 nlohmann::json actuators_json(const sim::ActuatorSet& actuators, int links);
 
-// Writes check.json and check.csv into dir (created if needed). `study` adds the margins.
+// Writes check.json and check.csv into dir (created if needed). `study` adds the margins; `lookup_margins`, when
+// not null, is check.json's "lookup_margins" (the margins on the study's lookup panels, computed by the report
+// layer: report::lookup_margins_json).
 void write_check(const study::CheckResult& result, const sim::ActuatorSet& actuators,
-                 const std::optional<StudyRequirements>& study, const std::filesystem::path& dir);
+                 const std::optional<StudyRequirements>& study, const std::filesystem::path& dir,
+                 const nlohmann::json& lookup_margins = nullptr);
 
 }  // namespace seareq::io

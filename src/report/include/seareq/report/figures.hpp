@@ -72,6 +72,9 @@ std::vector<LookupMargin> lookup_margins(const ResultsData& data);
 // One margin as a sentence (HTML-escaped): "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 …".
 std::string lookup_margin_text(const LookupMargin& margin);
 std::string lookup_margin_plain_text(const LookupMargin& margin);  // the same, unescaped: for the terminal
+// As check.json's "lookup_margins": per margin its round, param (the bound's), other (where it is interpolated),
+// label, at, value, bound, margin (null where no refined crossing brackets it) and meets.
+nlohmann::json lookup_margins_json(const std::vector<LookupMargin>& margins);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);
 std::string frequency_figure(const ResultsData& data, int figure_number);

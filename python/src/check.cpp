@@ -111,9 +111,11 @@ std::unique_ptr<CheckRun> run_check(const std::string& actuator, bool is_text, c
         watched.cancel = &stop;
         const study::CheckResult result = study::run_check(study_config, actuators, watched);
         const TemporaryDirectory dir;
-        io::write_check(result, actuators, requirements, dir.path());
         report::CheckSources sources{is_text ? "(text)" : actuator, "", {}};
         if (study_dir) sources.lookup_margins = report::study_lookup_margins(*study_dir, actuators, result.links);
+        // check.json as `seareq check` writes it: with a study, its lookup margins too.
+        io::write_check(result, actuators, requirements, dir.path(),
+                        study_dir ? report::lookup_margins_json(sources.lookup_margins) : nlohmann::json(nullptr));
         report::write_check_page(result, actuators, requirements, sources, dir.path());
         out->json_text = read_all(dir.path() / "check.json");
         out->csv_text = read_all(dir.path() / "check.csv");

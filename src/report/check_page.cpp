@@ -20,6 +20,8 @@ ul.warnings { color: #8a4b00; margin: 0; padding-left: 18px; }
 tr.gait.fail td, tr.limit.exceeded td { color: #b3122b; }
 svg .gait { stroke: #fff; stroke-width: 0.8; } svg .gait.pass { fill: #1b7f3b; } svg .gait.fail { fill: #b3122b; }
 svg .legend-gait.pass { fill: #1b7f3b; } svg .legend-gait.fail { fill: #b3122b; }
+svg .operating { stroke: #fff; stroke-width: 0.6; fill-opacity: 0.8; } svg .operating.pass { fill: #1b7f3b; }
+svg .operating.fail { fill: #b3122b; }
 )css";
 
 std::string td(const std::string& content) { return "<td>" + content + "</td>"; }
@@ -184,7 +186,7 @@ std::string margin_section(const sim::ActuatorSet& actuators, const std::optiona
   return s + "</tbody></table>";
 }
 
-std::string rmse_figure(const study::CheckResult& r) {
+std::string rmse_figure(const study::CheckResult& r, bool any_sea) {  // any_sea: Fig. 1 is the operating figure
   if (r.gaits.empty()) return "<p class=\"empty\">No gait was checked.</p>";
   const double w = 900, h = 330;
   double top = r.threshold_m;
@@ -217,7 +219,7 @@ std::string rmse_figure(const study::CheckResult& r) {
           text(364, ly, "threshold " + number(r.threshold_m * 1e3) + " mm", "start", "legend") + "</g>";
   std::string out = "<figure class=\"figure\" id=\"fig-check-rmse\">";
   out += svg_element("check-rmse", "plot", w, h, body, "RMSE of each gait against the threshold");
-  out += "<figcaption><b>Fig. 1.</b> The hip-height RMSE of each checked gait (" + std::to_string(r.gaits.size()) +
+  out += "<figcaption><b>Fig. " + std::string(any_sea ? "2" : "1") + ".</b> The hip-height RMSE of each checked gait (" + std::to_string(r.gaits.size()) +
          ", in id order) against the study's threshold. The verdict is the criterion's " +
          std::string(study::to_string(r.statistic)) + " RMSE over all of them (" + number(r.statistic_m * 1e3) +
          " mm); a gait also fails when its run did not complete or its spring passed its travel.</figcaption></figure>";
@@ -264,6 +266,7 @@ std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& stud
 
 std::string check_html(const study::CheckResult& result, const sim::ActuatorSet& actuators,
                        const std::optional<io::StudyRequirements>& study, const CheckSources& sources) {
+  const std::string operating = check_operating_figure(result, actuators);
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>seareq check</title><style>";
   html.append(page_css()).append(kCheckCss).append("</style></head><body>");
   html += "<h1>Does this actuator do the task?</h1><p class=\"meta\">seareq check of <code>" +
@@ -278,10 +281,10 @@ std::string check_html(const study::CheckResult& result, const sim::ActuatorSet&
   html += "<section id=\"actuators-section\"><h2>1 The actuators</h2>" + actuator_table(actuators, result.links) + "</section>";
   html += "<section id=\"reasons-section\"><h2>2 Why gaits fail</h2>" + reason_table(result) + "</section>";
   html += "<section id=\"limits-section\"><h2>3 What limits it: saturation, speed, travel</h2>" +
-          limit_table(result, actuators) + "</section>";
+          operating + limit_table(result, actuators) + "</section>";
   html += "<section id=\"margin-section\"><h2>4 Margin to the study's requirement</h2>" +
           margin_section(actuators, study, result.links) + lookup_list(sources.lookup_margins) + "</section>";
-  html += "<section id=\"gaits-section\"><h2>5 Gait by gait</h2>" + rmse_figure(result) +
+  html += "<section id=\"gaits-section\"><h2>5 Gait by gait</h2>" + rmse_figure(result, !operating.empty()) +
           gait_table(result, actuators) + "</section></body></html>\n";
   return html;
 }

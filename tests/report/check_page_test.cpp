@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <utility>
+#include <vector>
+
 #include "seareq/core/units.hpp"
 #include "seareq/report/svg.hpp"
 #include "support/files.hpp"
@@ -53,6 +57,49 @@ TEST(CheckPage, HoldsEveryGaitReasonAndLimit) {
   EXPECT_NE(html.find("id=\"no-margin\""), std::string::npos);
   EXPECT_EQ(count_of(html, "<script"), 0u);
   EXPECT_EQ(count_of(html, "<link"), 0u);
+}
+
+// The operating-point figure: per SEA joint (ankle and knee; the hip is ideal) a point per gait at its peaks, and
+// the knee's limits (6 N·m, a line to 15 rad/s) as the torque they allow at each speed; the ankle has none. The
+// line's ends are read back through the panel's frame: τp at rest, 0 from ω0 on.
+TEST(CheckPage, TheOperatingFigureShowsEachGaitsPeaksAgainstTheLimitsLine) {
+  const Checked& c = checked();
+  const std::string html = check_html(c.result, c.set, std::nullopt, {"knee.toml", "", {}});
+  const auto n = static_cast<std::size_t>(c.result.n_gaits);
+  EXPECT_EQ(count_of(html, "<circle class=\"operating pass\" data-joint=\"knee\"") +
+                count_of(html, "<circle class=\"operating fail\" data-joint=\"knee\""),
+            n);
+  EXPECT_EQ(count_of(html, "data-joint=\"ankle\" data-id="), n);
+  EXPECT_EQ(count_of(html, "data-joint=\"hip\" data-id="), 0u);
+  const study::GaitCheck& g = c.result.gaits.front();
+  EXPECT_NE(html.find("data-joint=\"knee\" data-id=\"" + std::to_string(g.id) + "\" data-speed-rad-s=\"" +
+                      attr(g.usage[1].peak_motor_speed_rad_s) + "\" data-torque-nm=\"" +
+                      attr(g.usage[1].peak_motor_torque_nm) + "\""),
+            std::string::npos);
+  EXPECT_EQ(count_of(html, "<polyline class=\"torque-speed-line given\" data-joint=\"knee\" data-peak-torque-nm=\"6\" "
+                           "data-no-load-speed-rad-s=\"15\""),
+            1u);
+  EXPECT_EQ(count_of(html, "<polyline class=\"torque-speed-line given\""), 1u);  // none at the ankle
+  // The knee's panel is the second: its frame spans x from 490 (420 + 70), 320 wide; y from 36, 220 high, with
+  // torque 0 at the bottom. The line starts at the top of its range (τp at rest) and ends on the bottom (0 beyond ω0).
+  const std::size_t at = html.find("points=\"", html.find("<polyline class=\"torque-speed-line given\"")) + 8;
+  std::istringstream points(html.substr(at, html.find('"', at) - at));
+  std::vector<std::pair<double, double>> xy;
+  double x = 0.0, y = 0.0;
+  char comma = 0;
+  while (points >> x >> comma >> y) xy.emplace_back(x, y);
+  ASSERT_EQ(xy.size(), 65u);
+  EXPECT_NEAR(xy.front().first, 490.0, 0.05);
+  EXPECT_NEAR(xy.back().first, 490.0 + 320.0, 0.05);
+  EXPECT_NEAR(xy.back().second, 36.0 + 220.0, 0.05) << "no torque left at the end of the speed axis (beyond 15 rad/s)";
+  EXPECT_LT(xy.front().second, 36.0 + 220.0 - 50.0) << "6 N·m at rest";
+  for (std::size_t k = 1; k < xy.size(); ++k) EXPECT_GE(xy[k].second, xy[k - 1].second) << "the line falls with speed";
+  EXPECT_NE(html.find("<figcaption><b>Fig. 2.</b> The hip-height RMSE"), std::string::npos);
+  // With ideal joints only there is no figure, and the RMSE figure is Fig. 1.
+  sim::ActuatorSet ideal;
+  const std::string none = check_html(c.result, ideal, std::nullopt, {"ideal.toml", "", {}});
+  EXPECT_EQ(none.find("check-operating"), std::string::npos);
+  EXPECT_NE(none.find("<figcaption><b>Fig. 1.</b> The hip-height RMSE"), std::string::npos);
 }
 
 TEST(CheckPage, AStudyAddsTheMarginsAndEverythingUserSuppliedIsEscaped) {

@@ -13,6 +13,9 @@
 //                                  against the actuator's limits, and the time at each torque bound
 //   <table id="margin-table">     with a study (--study): one <tr class="margin" data-joint data-param data-margin>
 //                                  per requirement (io::check_margins); a paragraph saying how to get it otherwise
+//   <svg id="check-operating">    per SEA joint one <circle class="operating" data-joint data-id data-speed-rad-s
+//                                  data-torque-nm> per gait (its peak motor speed and torque) and, with a torque
+//                                  limit, <polyline class="torque-speed-line given" data-joint>: what the limits allow
 //   <svg id="check-rmse">         one <circle class="gait" data-id data-rmse-m data-pass> per gait, its RMSE
 //                                  against the threshold <line class="threshold" data-threshold-m>
 //   <table id="gait-table">       one <tr class="gait" data-id data-pass> per gait: status, RMSE, pass, reason and
@@ -46,6 +49,9 @@ struct CheckSources {
 // leg's (a two-link leg's ankle is no actuator point).
 std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators,
                                                int links);
+
+// The page's operating-point figure (check_operating.cpp); "" when no joint is a SEA.
+std::string check_operating_figure(const study::CheckResult& result, const sim::ActuatorSet& actuators);
 
 std::string check_html(const study::CheckResult& result, const sim::ActuatorSet& actuators,
                        const std::optional<io::StudyRequirements>& study, const CheckSources& sources);

@@ -131,15 +131,23 @@ namespace {
 // in use at all (a sensor needs a rate, a torque–speed line a peak, a limited continuous loop a filter), and
 // every point of an axis but possibly its least end uses its key, so such a round is checked at stand-ins: a SEA
 // parameter from an earlier round at the paper's point (35 Hz, 0.65, 100 N·m/rad, 5 1/s, always valid), a key
-// axis with one end from an earlier round at its literal end. A key axis whose two ends both come from earlier
-// rounds has no stand-in and is checked when it runs.
+// axis with one end from an earlier round at its literal end, one with both ends from earlier rounds at the
+// literal end of the earlier round's axis over the same key (the round that gives them; none: checked when it runs).
 constexpr std::array<double, 4> kStandInSea{35.0, 0.65, 100.0, 5.0};
 
-std::vector<double> checked_values(const Axis& a) {
+std::vector<double> checked_values(const StudyConfig& config, const Axis& a, int depth = 0) {
   if (a.min.from_round.empty() && a.max.from_round.empty()) return axis_values(a);
   if (a.param.is_sea()) return {kStandInSea[static_cast<std::size_t>(a.param.index)]};
   if (a.max.from_round.empty()) return {a.max.value};
   if (a.min.from_round.empty()) return {a.min.value};
+  if (depth < static_cast<int>(config.rounds.size()))  // rounds refer only to earlier ones; the bound is a guard
+    for (const RoundSpec& earlier : config.rounds)
+      if (earlier.name == a.max.from_round)
+        for (const Axis* e : {&earlier.x, &earlier.y})
+          if (e->param == a.param) {
+            const std::vector<double> values = checked_values(config, *e, depth + 1);
+            if (!values.empty()) return {values.back()};
+          }
   return {};
 }
 
@@ -155,7 +163,7 @@ void check_actuators_on_grid(const StudyConfig& config, const RoundSpec& round, 
   }
   for (const Axis* a : {&round.x, &round.y})
     stand_ins = stand_ins || !a->min.from_round.empty() || !a->max.from_round.empty();
-  const std::vector<double> xs = checked_values(round.x), ys = checked_values(round.y);
+  const std::vector<double> xs = checked_values(config, round.x), ys = checked_values(config, round.y);
   for (double x : xs) {
     for (double y : ys) {
       v[static_cast<std::size_t>(round.x.param.index)] = x;

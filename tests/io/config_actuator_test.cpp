@@ -166,6 +166,20 @@ TEST(ConfigActuators, ASensorAxisWithoutARateIsRefusedAtLoadEvenAfterAnEarlierRo
   EXPECT_NE(bad.find("stand-in"), std::string::npos) << bad;
   EXPECT_EQ(actuator_config_error(physical + "torque_loop_rate_hz = 4000.0\n" + first + sensor_round(counts, "\"I\"", omega)),
             "");
+  // Both ends from an earlier round that swept the same key against the rate: the earlier round's literal end
+  // stands in, and the continuous controller of the later round is refused.
+  const std::string encoder_vs_rate =
+      "[[rounds]]\nname = \"E\"\nx = { param = \"controller.encoder_counts_per_rev\", min = 1024.0, max = 65536.0, "
+      "points = 3 }\ny = { param = \"controller.rate_hz\", min = 500.0, max = 2000.0, points = 2 }\n"
+      "fixed = { omega_n_hz = 50.0, xi = 0.7, ks = 100.0, rho = 5.0 }\ncriterion = { kind = \"rmse_m\", value = 0.001 }\n";
+  const std::string from_e = axis("controller.encoder_counts_per_rev", "min = \"E\", max = \"E\", points = 3");
+  const std::string chained = actuator_config_error(parametric + encoder_vs_rate + sensor_round(from_e, "0.7", omega));
+  EXPECT_NE(chained.find(":5: key 'rounds[1].x': controller.encoder_counts_per_rev = 65536"), std::string::npos)
+      << chained;
+  EXPECT_NE(chained.find("controller.rate_hz: 0 is not allowed"), std::string::npos) << chained;
+  EXPECT_EQ(actuator_config_error("[controller]\nrate_hz = 1000.0\n" + parametric + encoder_vs_rate +
+                                  sensor_round(from_e, "0.7", omega)),
+            "");
 }
 
 TEST(ConfigActuators, KeyPathSetChecksTheTables) {

@@ -37,8 +37,10 @@ double first_round_threshold(const StudyConfig& config, const StudyResult& stage
   const RoundSpec& round = config.rounds.front();
   const Criterion& criterion = round.criterion;
   if (criterion.kind != Criterion::Kind::reduction_min) {
+    char mm[32];  // in the verdict's unit too: "rmse_m 8e-04" alone beside "threshold 0.8 mm" reads as another number
+    std::snprintf(mm, sizeof mm, "%.4g mm", criterion.value * 1e3);
     source = "round " + round.name + ": rmse_m " + format_number(criterion.value) + " (" +
-             std::string(to_string(criterion.statistic)) + ")";
+             std::string(to_string(criterion.statistic)) + " RMSE at most " + mm + ")";
     return criterion_threshold(criterion, {});
   }
   // The first round cannot refer to an earlier one: its reference is explicit or its least demanding corner

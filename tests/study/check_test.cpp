@@ -74,6 +74,9 @@ TEST(Check, TheThresholdIsTheStudysForAnyStatisticAndReference) {
     EXPECT_EQ(check.pass, check.statistic_m <= check.threshold_m);
     if (c.kind == Criterion::Kind::reduction_min) {
       EXPECT_EQ(check.threshold_m, (1.0 - criterion.value) * round.requirement.reference_rmse_m);
+    } else {  // the source in the verdict's unit as well as the key's
+      EXPECT_NE(check.threshold_source.find(": rmse_m 0.002 (max RMSE at most 2 mm)"), std::string::npos)
+          << check.threshold_source;
     }
   }
 }

@@ -37,8 +37,12 @@ void setup_check(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand(
       "check",
       "Check an actuator against the study's task: run every ok gait with it and judge each against the study's "
-      "criterion (docs/check.md); writes check.json, check.csv and the page check.html and prints a one-line verdict. Exit status: "
-      "0 the actuator passes, 1 it does not (a result: the files are written), 2 bad input (nothing written)");
+      "criterion (docs/check.md); writes check.json, check.csv and the page check.html and prints a one-line verdict");
+  // check's own statuses, in place of the other commands' list (which has no 1 and whose 4 is run's).
+  cmd->footer(
+      "Exit status: 0 the actuator passes; 1 it does not (a result, not an error: the files are written); 2 bad input "
+      "(one line naming the file, line, column and key; nothing written); 3 a write failed (DIR as it was); 70 "
+      "internal error; 130/143 stopped by SIGINT/SIGTERM (DIR as it was).");
   cmd->add_option("actuator", args->actuator_file,
                   "actuator file (TOML): [ankle], [knee] (and [hip]) or [all]; model = parametric|physical|ideal")
       ->required();
@@ -100,11 +104,14 @@ void setup_check(CLI::App& root) {
     if (cache && !cache->warning().empty()) std::cerr << "seareq: warning: " << cache->warning() << '\n';
     if (!cache_off.empty())
       std::cerr << "seareq: warning: the stage cache is off (" << cache_off << "): stages 1-3 are computed\n";
+    std::vector<report::LookupMargin> lookup_margins;  // with --study: printed below, and on check.html
     if (transaction) {
       const std::filesystem::path& staging = transaction->staging();
-      io::write_check(result, actuators, study, staging);
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
       if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators, result.links);
+      lookup_margins = sources.lookup_margins;
+      io::write_check(result, actuators, study, staging,
+                      study ? report::lookup_margins_json(lookup_margins) : nlohmann::json(nullptr));
       report::write_check_page(result, actuators, study, sources, staging);
       throw_if_cancelled();
       transaction->commit();  // from here on the check is done: a signal no longer undoes it
@@ -113,16 +120,22 @@ void setup_check(CLI::App& root) {
       const sim::JointActuator& a = actuators.joints[j];
       if (a.model != sim::ActuatorModel::physical || !sim::has_joint(result.links, j)) continue;  // two links: no ankle
       const actuator::Equivalent eq = actuator::equivalent_parametric(a.physical);
-      out() << sim::kJointNames[j] << ": physical SEA, Eqs. 6-9 give omega_n "
-            << format_number(eq.params.omega_n_rad_s / (2.0 * std::numbers::pi)) << " Hz, xi "
-            << format_number(eq.params.xi) << ", Ks " << format_number(eq.params.ks_nm_per_rad) << " N*m/rad, rho "
-            << format_number(eq.params.rho_per_s) << " 1/s\n";
+      // Four digits, as the verdict prints its RMSEs (a person reads this line; check.json has every digit).
+      char line[200];
+      std::snprintf(line, sizeof line, ": physical SEA, Eqs. 6-9 give omega_n %.4g Hz, xi %.4g, Ks %.4g N*m/rad, rho %.4g 1/s",
+                    eq.params.omega_n_rad_s / (2.0 * std::numbers::pi), eq.params.xi, eq.params.ks_nm_per_rad,
+                    eq.params.rho_per_s);
+      out() << sim::kJointNames[j] << line << '\n';
       if (study::ranks::is_root())
         for (const std::string& w : eq.warnings)
           std::cerr << "seareq: warning: " << sim::kJointNames[j] << ": " << w << '\n';
     }
     out() << "threshold: " << result.threshold_source << '\n';
     out() << study::check_verdict(result) << '\n';
+    // The margin to the requirement (issue 18: the actuator's ωn against ωn_min at its own Ks, from the study's
+    // lookup), one line per lookup panel it lies on.
+    for (const report::LookupMargin& m : lookup_margins)
+      out() << "margin, round " << m.round << ": " << report::lookup_margin_plain_text(m) << '\n';
     out() << "results: " << args->output_dir << '\n';
     if (args->timings) {
       io::print_timings(out(), result.timings);

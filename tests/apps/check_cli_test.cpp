@@ -68,6 +68,82 @@ TEST(CheckCli, AFailingActuatorIsAResultWithStatusOne) {
   EXPECT_NE(page.find("slow.toml"), std::string::npos);
 }
 
+// --help lists check's own exit statuses (a failing actuator is 1, a result), not the other commands' list, whose
+// 4 is run's "no requirement" and which has no 1.
+TEST(CheckCli, HelpListsChecksOwnExitStatuses) {
+  const auto run = seareq::test::run_seareq("check --help");
+  EXPECT_EQ(run.status, 0) << run.err;
+  const std::size_t at = run.out.find("Exit status:");
+  ASSERT_NE(at, std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("Exit status:", at + 1), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("0 the actuator passes; 1 it does not", at), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("without a requirement"), std::string::npos) << run.out;
+}
+
+// With --study the terminal states the margin to the requirement: the actuator's ωn against ωn_min at its own Ks
+// (round IV's lookup) and every other lookup panel it lies on, the lines check.html lists.
+TEST(CheckCli, WithAStudyTheTerminalStatesTheLookupMargins) {
+  const fs::path dir = scratch("margins");
+  const fs::path config = write(dir, "study.toml", std::string(kSmallStudy) + "[frontier]\nbootstrap_resamples = 0\n");
+  const auto study = seareq::test::run_seareq("run --quiet '" + config.string() + "' -o '" + (dir / "study").string() + "'");
+  ASSERT_TRUE(study.status == 0 || study.status == 4) << study.out << study.err;
+  const fs::path actuator = write(dir, "a.toml",
+                                  "[all]\nmodel = \"parametric\"\nomega_n_hz = 35\nxi = 0.65\nks_nm_per_rad = 100\n"
+                                  "rho_per_s = 5\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "' --study '" + (dir / "study").string() + "'");
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  const std::string page = seareq::test::read_file(dir / "out" / "check.html");
+  std::size_t items = 0, lines = 0;
+  for (std::size_t at = 0; (at = page.find("<li class=\"lookup-margin\"", at)) != std::string::npos; ++at) ++items;
+  for (std::size_t at = 0; (at = run.out.find("\nmargin, round ", at)) != std::string::npos; ++at) ++lines;
+  EXPECT_GT(items, 0u) << page;
+  EXPECT_EQ(lines, items) << run.out;
+  EXPECT_NE(run.out.find("\nmargin, round IV: ankle and knee: ωn 35 against ωn_min "), std::string::npos) << run.out;
+  // check.json holds the same margins, each with the page's value.
+  const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
+  const auto& lookup = json.at("lookup_margins");
+  ASSERT_EQ(lookup.size(), items) << lookup.dump();
+  for (const auto& m : lookup) {
+    EXPECT_NE(page.find("data-round=\"" + m.at("round").get<std::string>() + "\" data-param=\"" +
+                        m.at("param").get<std::string>() + "\""),
+              std::string::npos) << m.dump();
+    if (m.at("margin").is_number()) {
+      EXPECT_EQ(m.at("meets").get<bool>(), m.at("margin").get<double>() >= 1.0) << m.dump();
+    }
+  }
+  EXPECT_EQ(lookup.at(0).at("round"), "IV") << lookup.dump();
+  EXPECT_EQ(lookup.at(0).at("value").get<double>(), 35.0);
+  EXPECT_NEAR(lookup.at(0).at("margin").get<double>(), 35.0 / lookup.at(0).at("bound").get<double>(), 1e-12);
+  // Without --study, none.
+  const auto plain = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                              (dir / "plain").string() + "'");
+  EXPECT_EQ(plain.out.find("margin, round"), std::string::npos) << plain.out;
+  EXPECT_FALSE(nlohmann::json::parse(seareq::test::read_file(dir / "plain" / "check.json")).contains("lookup_margins"));
+}
+
+// A physical SEA whose Eq. 10 approximation fails (Kp·Ka = 4, issue 18 item 1: "the approximation warnings of
+// physical.hpp are printed and written"): the warning on stderr, per joint, and the same text in check.json.
+TEST(CheckCli, APhysicalSeasApproximationWarningsArePrintedAndWritten) {
+  const fs::path dir = scratch("warn");
+  const fs::path config = write(dir, "study.toml", kSmallStudy);
+  const fs::path actuator = write(dir, "weak.toml",
+                                  "[knee]\nmodel = \"physical\"\nrotor_inertia_kg_m2 = 1.5e-6\ngear_ratio = 100\n"
+                                  "rotor_damping_nms_per_rad = 2e-6\nks_nm_per_rad = 120\nkp = 4\nkd = 0.03\nka = 1\n"
+                                  "[ankle]\nmodel = \"ideal\"\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "'");
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
+  const auto& warnings = json.at("actuators").at("knee").at("warnings");
+  ASSERT_EQ(warnings.size(), 1u) << warnings.dump();
+  const std::string text = warnings.at(0).get<std::string>();
+  EXPECT_NE(text.find("Kp*Ka = 4 "), std::string::npos) << text;
+  EXPECT_NE(run.err.find("seareq: warning: knee: " + text + "\n"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("warning: ankle"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("knee: physical SEA, Eqs. 6-9 give omega_n "), std::string::npos) << run.out;
+}
+
 // A physical SEA with a sampled torque loop and its sensors, from the file's keys to the page; a sensor without
 // a rate is bad input naming the key.
 TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
@@ -81,6 +157,9 @@ TEST(CheckCli, ASampledTorqueLoopIsReadAndRun) {
   const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
                                             (dir / "out").string() + "'");
   EXPECT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  // Its Eq. 6-9 equivalent as a person reads it (four digits; xi is 0.6500000000000001 in full).
+  EXPECT_NE(run.out.find("knee: physical SEA, Eqs. 6-9 give omega_n 35 Hz, xi 0.65, Ks 100 N*m/rad, rho 5 1/s\n"),
+            std::string::npos) << run.out;
   const auto json = nlohmann::json::parse(seareq::test::read_file(dir / "out" / "check.json"));
   const auto& parameters = json.at("actuators").at("knee").at("parameters");
   EXPECT_EQ(parameters.at("torque_loop_rate_hz").get<double>(), 4000.0);

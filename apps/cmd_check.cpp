@@ -108,7 +108,10 @@ void setup_check(CLI::App& root) {
     if (transaction) {
       const std::filesystem::path& staging = transaction->staging();
       report::CheckSources sources{args->actuator_file, args->config_file, {}};
-      if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators, result.links);
+      std::string why_none;
+      if (study) sources.lookup_margins = report::study_lookup_margins(args->study_dir, actuators, result.links, &why_none);
+      // A damaged round file must not read as "the actuator lies on no lookup panel".
+      if (!why_none.empty()) std::cerr << "seareq: warning: --study: no lookup margins: " << why_none << '\n';
       lookup_margins = sources.lookup_margins;
       io::write_check(result, actuators, study, staging,
                       study ? report::lookup_margins_json(lookup_margins) : nlohmann::json(nullptr));

@@ -36,7 +36,7 @@ def main():
             light = mesh.norm(value) > 0.6  # dark text on the light (yellow) end of viridis
             ax.annotate(f"{value:.2f}", (omega_n_hz, xi), ha="center", va="center", fontsize=7,
                         color="k" if light else "w")
-    chosen = next(r["chosen"] for r in study.requirements["rounds"] if r["name"] == "I")
+    chosen = next(r.get("chosen") for r in study.requirements["rounds"] if r["name"] == "I")
     if chosen is not None:
         ax.plot(chosen["omega_n_hz"], chosen["xi"], "s", markersize=26, mfc="none", mec="r", mew=2)
     ax.set_xlabel("natural frequency ωn [Hz]")

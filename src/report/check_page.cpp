@@ -154,7 +154,8 @@ std::string lookup_list(const std::vector<LookupMargin>& margins) {
                   "parameter, at the round's fixed values of the remaining two):</p><ul id=\"lookup-margins\">";
   for (const LookupMargin& m : margins) {
     s += "<li class=\"lookup-margin\" data-round=\"" + escape(m.round) + "\" data-param=\"" + escape(m.param) +
-         "\" data-margin=\"" + attr(m.margin) + "\">round " + escape(m.round) + ": " + lookup_margin_text(m) + "</li>";
+         (std::isfinite(m.margin) ? "\" data-margin=\"" + attr(m.margin) : std::string()) + "\" data-meets=\"" +
+         (meets_bound(m) ? "true" : "false") + "\">round " + escape(m.round) + ": " + lookup_margin_text(m) + "</li>";
   }
   return s + "</ul>";
 }
@@ -254,12 +255,13 @@ std::string gait_table(const study::CheckResult& r, const sim::ActuatorSet& actu
 }  // namespace
 
 std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators,
-                                               int links) {
+                                               int links, std::string* why_none) {
   try {
     ResultsData data = read_results_dir(study_dir);
     data.actuators = actuator_points(actuators, "", links);
     return lookup_margins(data);
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    if (why_none != nullptr) *why_none = e.what();
     return {};
   }
 }

@@ -68,15 +68,21 @@ int key_index(const std::string& key) {
   return -1;
 }
 
-// The bound at `at`, linear between the panel's neighbouring refined crossings (NaN outside them).
+// The bound at `at`, linear between the two neighbouring lines when both have a refined crossing; NaN outside
+// the panel, and next to a line without one (interpolating across a line where no value in range suffices would
+// state a bound that does not hold there).
 double bound_at(const LookupPanel& p, double at) {
-  const LookupPoint* below = nullptr;
-  for (const LookupPoint& q : p.points) {
-    if (!(q.status == "crossed" || q.status == "crossed_more_than_once") || !std::isfinite(q.bound)) continue;
-    if (q.at == at) return q.bound;
-    if (q.at < at) below = &q;
-    else if (below != nullptr) return below->bound + (q.bound - below->bound) * (at - below->at) / (q.at - below->at);
-    else return NAN;
+  const auto refined = [](const LookupPoint& q) {
+    return (q.status == "crossed" || q.status == "crossed_more_than_once") && std::isfinite(q.bound);
+  };
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    const LookupPoint& q = p.points[i];
+    if (q.at == at) return refined(q) ? q.bound : NAN;
+    if (q.at < at) continue;
+    if (i == 0) return NAN;
+    const LookupPoint& below = p.points[i - 1];
+    if (!refined(below) || !refined(q)) return NAN;
+    return below.bound + (q.bound - below.bound) * (at - below.at) / (q.at - below.at);
   }
   return NAN;
 }
@@ -117,8 +123,14 @@ std::string margin_text(const LookupMargin& m, std::string (*quote)(std::string_
                   quote(m.bound_word) + " " +
                   (std::isfinite(m.bound) ? label(m.bound, 4) : std::string("(no refined crossing there)")) +
                   " at its " + quote(symbol(m.other)) + " = " + label(m.at, 4);
-  if (std::isfinite(m.margin)) s += ", margin " + label(m.margin, 3) + (m.margin >= 1.0 ? " (meets it)" : " (falls short)");
-  return s;
+  if (!std::isfinite(m.bound)) return s;
+  s += std::isfinite(m.margin) ? ", margin " + label(m.margin, 3) : std::string(", no finite margin");
+  return s + (meets_bound(m) ? " (meets it)" : " (falls short)");
+}
+
+// A data-* attribute for a finite value, nothing otherwise (the page holds no "nan" or "inf").
+std::string finite_attr(const char* name, double v) {
+  return std::isfinite(v) ? std::string("\" ") + name + "=\"" + attr(v) : std::string();
 }
 
 std::string legend_line(double x, double y, const std::string& mark, const std::string& content) {
@@ -137,14 +149,24 @@ std::vector<LookupMargin> lookup_margins(const ResultsData& data) {
   return out;
 }
 
+bool meets_bound(const LookupMargin& m) {
+  if (!std::isfinite(m.bound)) return false;
+  return m.bound_word.ends_with("_max") ? m.value <= m.bound : m.value >= m.bound;
+}
+
 std::string lookup_margin_text(const LookupMargin& margin) { return margin_text(margin, escape); }
 nlohmann::json lookup_margins_json(const std::vector<LookupMargin>& margins) {
   nlohmann::json out = nlohmann::json::array();
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  for (const LookupMargin& m : margins)
-    out.push_back({{"round", m.round}, {"param", m.param}, {"other", m.other}, {"bound_word", m.bound_word},
-                   {"label", m.label}, {"at", m.at}, {"value", m.value}, {"bound", number(m.bound)},
-                   {"margin", number(m.margin)}, {"meets", std::isfinite(m.margin) && m.margin >= 1.0}});
+  for (const LookupMargin& m : margins) {
+    // Numbers are numbers: without a refined crossing on both sides there is no bound (`bracketed` false), and an
+    // actuator at 0 under a maximum meets it with no finite margin; the absent value is left out.
+    nlohmann::json j = {{"round", m.round}, {"param", m.param}, {"other", m.other}, {"bound_word", m.bound_word},
+                        {"label", m.label}, {"at", m.at}, {"value", m.value}, {"bracketed", std::isfinite(m.bound)},
+                        {"meets", meets_bound(m)}};
+    if (std::isfinite(m.bound)) j["bound"] = m.bound;
+    if (std::isfinite(m.margin)) j["margin"] = m.margin;
+    out.push_back(std::move(j));
+  }
   return out;
 }
 
@@ -222,7 +244,7 @@ std::string lookup_figure(const ResultsData& data, int figure_number) {
       const LookupMargin m = margin_of(data, p, mark);
       std::string c = "<circle class=\"actuator-point\" data-label=\"";
       c.append(escape(m.label)).append("\" data-at=\"").append(attr(m.at)).append("\" data-value=\"");
-      c.append(attr(m.value)).append("\" data-bound=\"").append(attr(m.bound)).append("\" data-margin=\"").append(attr(m.margin));
+      c.append(attr(m.value)).append(finite_attr("data-bound", m.bound)).append(finite_attr("data-margin", m.margin));
       c.append("\" cx=\"").append(attr(f.x(m.at))).append("\" cy=\"").append(attr(f.y(m.value))).append("\" r=\"5\"/>");
       g.append(c);
       margins.append(margins.empty() ? "" : "; ").append(margin_text(m, escape));

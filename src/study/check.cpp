@@ -107,6 +107,12 @@ CheckResult run_check(const StudyConfig& config, const sim::ActuatorSet& actuato
   for (int k = 0; k < static_cast<int>(stages.outcomes.size()); ++k)
     if (stages.outcomes[k].slip.status == slip::SlipStatus::ok && stages.outcomes[k].leg.status == sim::LegStatus::ok)
       ok.push_back(k);
+  // No gait to check: a verdict over none would be a PASS or FAIL of nothing, against a threshold of nothing
+  // (a reduction_min criterion's reference RMSE over no gait is not a number).
+  if (ok.empty())
+    throw InputError("CONFIG", "a study none of whose " + std::to_string(stages.outcomes.size()) +
+                                   " samples is an ok gait (SLIP and ideal-leg stages)",
+                     "a study with at least one ok gait to check the actuator on (e.g. a larger sampling.n)");
 
   CheckResult result;
   result.links = config.leg.chain.link_count();

@@ -122,6 +122,106 @@ TEST(CheckCli, WithAStudyTheTerminalStatesTheLookupMargins) {
   EXPECT_FALSE(nlohmann::json::parse(seareq::test::read_file(dir / "plain" / "check.json")).contains("lookup_margins"));
 }
 
+// A lookup margin is interpolated only between two neighbouring lines that both crossed: across a line where no
+// ωn in range suffices it stated a bound that does not hold there. check.json leaves an absent bound or margin
+// out (never null), and an actuator at Ks = 0 under Ks_max meets it with no finite margin (it wrote null and
+// "meets": false).
+TEST(CheckCli, ALookupMarginIsNeitherInterpolatedAcrossAnUncrossedLineNorNull) {
+  const fs::path dir = scratch("uncrossed");
+  const fs::path config = write(dir, "study.toml", std::string(kSmallStudy) + "[frontier]\nbootstrap_resamples = 0\n");
+  const auto study = seareq::test::run_seareq("run --quiet '" + config.string() + "' -o '" + (dir / "study").string() + "'");
+  ASSERT_TRUE(study.status == 0 || study.status == 4) << study.out << study.err;
+  // Round IV's second ωn line (by Ks) made uncrossed; the actuator's Ks halfway between the first two lines.
+  const fs::path frontier = dir / "study" / "round-IV-frontier.csv";
+  std::vector<std::vector<std::string>> rows;
+  {
+    std::ifstream in(frontier);
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> fields(1);
+      for (char ch : line) {
+        if (ch == ',') fields.emplace_back();
+        else fields.back().push_back(ch);
+      }
+      rows.push_back(fields);
+    }
+  }
+  ASSERT_GT(rows.size(), 1u);
+  const auto column = [&](const std::string& name) {
+    for (std::size_t c = 0; c < rows[0].size(); ++c)
+      if (rows[0][c] == name) return c;
+    ADD_FAILURE() << "no column " << name;
+    return std::size_t{0};
+  };
+  const std::size_t param = column("param"), fixed = column("fixed_value"), status = column("status"),
+                    crossing = column("crossing");
+  std::vector<std::size_t> lines;
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    if (rows[r][param] == "omega_n_hz" && rows[r][status] == "crossed") lines.push_back(r);
+  ASSERT_GE(lines.size(), 3u) << "round IV needs three crossed ωn lines for this test";
+  const double ks = (std::stod(rows[lines[0]][fixed]) + std::stod(rows[lines[1]][fixed])) / 2.0;
+  rows[lines[1]][status] = "holds_nowhere";
+  rows[lines[1]][crossing].clear();
+  {
+    std::ofstream out(frontier);
+    for (const auto& fields : rows) {
+      for (std::size_t c = 0; c < fields.size(); ++c) out << (c ? "," : "") << fields[c];
+      out << '\n';
+    }
+  }
+  const fs::path actuator = write(dir, "a.toml", "[all]\nmodel = \"parametric\"\nomega_n_hz = 35\nxi = 0.65\n"
+                                  "ks_nm_per_rad = " + std::to_string(ks) + "\nrho_per_s = 5\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "' --study '" + (dir / "study").string() + "'");
+  ASSERT_TRUE(run.status == 0 || run.status == 1) << run.out << run.err;
+  const std::string text = seareq::test::read_file(dir / "out" / "check.json");
+  EXPECT_EQ(text.find("null"), std::string::npos) << text;
+  const auto lookup = nlohmann::json::parse(text).at("lookup_margins");
+  ASSERT_FALSE(lookup.empty());
+  ASSERT_EQ(lookup.at(0).at("round"), "IV") << lookup.dump();
+  EXPECT_FALSE(lookup.at(0).at("bracketed").get<bool>()) << lookup.dump();
+  EXPECT_FALSE(lookup.at(0).contains("bound")) << lookup.dump();
+  EXPECT_FALSE(lookup.at(0).contains("margin")) << lookup.dump();
+  EXPECT_FALSE(lookup.at(0).at("meets").get<bool>()) << lookup.dump();
+  EXPECT_NE(run.out.find("\nmargin, round IV: ankle and knee: ωn 35 against ωn_min (no refined crossing there)"),
+            std::string::npos) << run.out;
+  EXPECT_EQ(seareq::test::read_file(dir / "out" / "check.html").find("data-margin=\"nan\""), std::string::npos);
+
+  // Ks = 0 under round III's Ks_max: meets it, with no finite margin.
+  const fs::path soft = write(dir, "soft.toml", "[all]\nmodel = \"parametric\"\nomega_n_hz = 60\nxi = 1.0\n"
+                                                "ks_nm_per_rad = 0\nrho_per_s = 5\n");
+  const auto zero = seareq::test::run_seareq("check '" + soft.string() + "' '" + config.string() + "' -o '" +
+                                             (dir / "soft").string() + "' --study '" + (dir / "study").string() + "'");
+  ASSERT_TRUE(zero.status == 0 || zero.status == 1) << zero.out << zero.err;
+  const std::string soft_text = seareq::test::read_file(dir / "soft" / "check.json");
+  EXPECT_EQ(soft_text.find("null"), std::string::npos) << soft_text;
+  bool found = false;
+  const nlohmann::json soft_json = nlohmann::json::parse(soft_text);
+  for (const auto& m : soft_json.at("lookup_margins")) {
+    if (m.at("bound_word").get<std::string>() != "Ks_max") continue;
+    found = true;
+    EXPECT_TRUE(m.at("meets").get<bool>()) << m.dump();
+    EXPECT_FALSE(m.contains("margin")) << m.dump();
+  }
+  EXPECT_TRUE(found) << soft_text;
+  EXPECT_NE(zero.out.find("no finite margin (meets it)"), std::string::npos) << zero.out;
+  EXPECT_EQ(seareq::test::read_file(dir / "soft" / "check.html").find("data-margin=\"inf\""), std::string::npos);
+}
+
+// A study none of whose samples is an ok gait has nothing to check: refused (it printed "threshold nan mm" and a
+// FAIL of 0 gaits, and wrote a null threshold).
+TEST(CheckCli, AStudyWithoutAnOkGaitIsRefused) {
+  const fs::path dir = scratch("no-gait");
+  const fs::path config = write(dir, "study.toml", "[sampling]\nn = 2\n");
+  const fs::path actuator = write(dir, "a.toml", "[all]\nmodel = \"parametric\"\nomega_n_hz = 60\nxi = 1.0\n"
+                                                 "ks_nm_per_rad = 100\nrho_per_s = 5\n");
+  const auto run = seareq::test::run_seareq("check '" + actuator.string() + "' '" + config.string() + "' -o '" +
+                                            (dir / "out").string() + "' --no-cache");
+  EXPECT_EQ(run.status, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("ok gait"), std::string::npos) << run.err;
+  EXPECT_EQ(run.out.find("nan"), std::string::npos) << run.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // A physical SEA whose Eq. 10 approximation fails (Kp·Ka = 4, issue 18 item 1: "the approximation warnings of
 // physical.hpp are printed and written"): the warning on stderr, per joint, and the same text in check.json.
 TEST(CheckCli, APhysicalSeasApproximationWarningsArePrintedAndWritten) {

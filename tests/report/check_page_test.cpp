@@ -113,7 +113,7 @@ TEST(CheckPage, AStudyAddsTheMarginsAndEverythingUserSuppliedIsEscaped) {
   CheckSources sources{"a<b>.toml", "c&d\".toml", {}};
   sources.lookup_margins.push_back({"IV", "omega_n_hz", "ks", "ωn_min", "knee <k>", 100.0, 35.0, 28.0, 1.25});
   const std::string html = check_html(result, c.set, study, sources);
-  EXPECT_NE(html.find("<li class=\"lookup-margin\" data-round=\"IV\" data-param=\"omega_n_hz\" data-margin=\"1.25\">round "
+  EXPECT_NE(html.find("<li class=\"lookup-margin\" data-round=\"IV\" data-param=\"omega_n_hz\" data-margin=\"1.25\" data-meets=\"true\">round "
                       "IV: knee &lt;k&gt;: ωn 35 against ωn_min 28 at its Ks = 100, margin 1.25 (meets it)</li>"),
             std::string::npos);
   EXPECT_EQ(html.find("<b>dir"), std::string::npos);

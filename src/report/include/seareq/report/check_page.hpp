@@ -45,10 +45,11 @@ struct CheckSources {
 };
 
 // The lookup margins of `actuators` on a finished study's results (DIR of `seareq check --study DIR`); empty
-// when DIR lacks the round files the lookup needs (requirements.json alone gives the threshold only). links: the
-// leg's (a two-link leg's ankle is no actuator point).
+// when DIR lacks the round files the lookup needs or they do not read (requirements.json alone gives the
+// threshold only), and then *why_none, when given, says why in one line. links: the leg's (a two-link leg's
+// ankle is no actuator point).
 std::vector<LookupMargin> study_lookup_margins(const std::filesystem::path& study_dir, const sim::ActuatorSet& actuators,
-                                               int links);
+                                               int links, std::string* why_none = nullptr);
 
 // The page's operating-point figure (check_operating.cpp); "" when no joint is a SEA.
 std::string check_operating_figure(const study::CheckResult& result, const sim::ActuatorSet& actuators);

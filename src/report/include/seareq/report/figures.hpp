@@ -63,7 +63,7 @@ std::string lookup_figure(const ResultsData& data, int figure_number);
 // The margins lookup_figure draws: per lookup panel and actuator point of data.actuators within its range, the
 // actuator's value of the bound's parameter over the bound interpolated at its own value of the other one
 // (`bound_word` "ωn_min": value/bound; "…_max": bound/value; ≥ 1 meets it; NaN where no refined crossing
-// brackets it). `seareq check --study` states them on check.html.
+// brackets it, i.e. unless both neighbouring lines crossed). `seareq check --study` states them on check.html.
 struct LookupMargin {
   std::string round, param, other, bound_word, label;
   double at, value, bound, margin;
@@ -72,8 +72,12 @@ std::vector<LookupMargin> lookup_margins(const ResultsData& data);
 // One margin as a sentence (HTML-escaped): "knee: ωn 35 against ωn_min 46.29 at its Ks = 100, margin 0.756 …".
 std::string lookup_margin_text(const LookupMargin& margin);
 std::string lookup_margin_plain_text(const LookupMargin& margin);  // the same, unescaped: for the terminal
-// As check.json's "lookup_margins": per margin its round, param (the bound's), other (where it is interpolated),
-// label, at, value, bound, margin (null where no refined crossing brackets it) and meets.
+// Meets the bound (ωn ≥ ωn_min, Ks ≤ Ks_max: an actuator at 0 under a maximum meets it with an infinite margin);
+// false where no refined crossing brackets it.
+bool meets_bound(const LookupMargin& margin);
+// As check.json's "lookup_margins": per margin its round, param (the bound's), bound_word, other (where it is
+// interpolated), label, at, value, bracketed (false: no refined crossing on both sides, no bound), bound (when
+// bracketed), margin (when finite) and meets.
 nlohmann::json lookup_margins_json(const std::vector<LookupMargin>& margins);
 std::string trajectory_figure(const ResultsData& data, int figure_number);
 std::string tracking_error_figure(const ResultsData& data, int figure_number);
